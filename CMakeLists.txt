@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(gaitopt VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Release | Debug | DebugAsan" FORCE)
+endif()
+# Release is -O2 (not CMake's -O3): measured to be as fast for this code, and what benchmarks use.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
+# Debug with AddressSanitizer and UndefinedBehaviorSanitizer, for the test suite.
+set(sanitize "-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
+set(CMAKE_CXX_FLAGS_DEBUGASAN "-O0 -g ${sanitize}")
+set(CMAKE_C_FLAGS_DEBUGASAN "-O0 -g ${sanitize}")
+set(CMAKE_EXE_LINKER_FLAGS_DEBUGASAN "${sanitize}")
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  find_package(Simbody 3.7 REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,130 @@
+// gaitopt command line: parse arguments, call core, map outcomes to exit codes.
+
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "core/common/cpu_timer.hpp"
+#include "core/common/error.hpp"
+#include "core/io/spec.hpp"
+#include "core/run/solve_spec.hpp"
+
+namespace {
+
+constexpr int kSolved = 0;
+constexpr int kNotConverged = 1;
+constexpr int kBadInput = 2;
+constexpr int kInternalError = 3;
+
+const char* kExitCodes =
+    "Exit codes:\n"
+    "  0  solved (IPOPT converged)\n"
+    "  1  the solver did not converge (the report is still written, with the status)\n"
+    "  2  bad input: spec, data file, option or missing solver library (nothing solved)\n"
+    "  3  internal error in gaitopt (please report it)\n";
+
+// Prints one line per IPOPT iteration, at most every 0.5 s (always the first).
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(bool quiet) : quiet_(quiet) {}
+  void operator()(const gaitopt::IterationInfo& it) {
+    if (quiet_) return;
+    const double now = gaitopt::wall_seconds();
+    if (printed_ && now - last_ < 0.5) return;
+    if (!printed_) std::fprintf(stderr, "  %5s  %-14s  %-9s  %-9s\n", "iter", "objective",
+                                "inf_pr", "inf_du");
+    std::fprintf(stderr, "  %5d%s %-14.8e  %-9.2e  %-9.2e\n", it.iteration,
+                 it.restoration ? "r" : " ", it.objective, it.inf_pr, it.inf_du);
+    printed_ = true;
+    last_ = now;
+  }
+
+ private:
+  bool quiet_;
+  bool printed_ = false;
+  double last_ = 0;
+};
+
+int run_solve(const std::string& spec_file, const std::string& out_dir,
+              const std::vector<std::string>& sets, bool quiet) {
+  const gaitopt::Spec spec = gaitopt::load_spec(spec_file, sets);
+  const std::string dir = out_dir.empty() ? spec.output_dir : out_dir;
+  if (!quiet) {
+    std::fprintf(stderr, "gaitopt: solving %s (%s, %d intervals, derivatives %s, %s, %s)\n",
+                 spec_file.c_str(), spec.problem.c_str(), spec.intervals,
+                 spec.derivatives.c_str(), spec.solver.linear_solver.c_str(),
+                 spec.solver.hessian.c_str());
+  }
+  ProgressPrinter printer(quiet);
+  const auto outcome = gaitopt::solve_spec(spec, dir, std::ref(printer));
+  const auto& r = outcome.record.result;
+  if (!r.callback_error.empty()) std::fprintf(stderr, "gaitopt: %s\n", r.callback_error.c_str());
+  std::printf("%s: %s after %d iterations, objective %.10g, %.3f s CPU; report in %s\n",
+              spec.name.c_str(), r.status.c_str(), r.iterations, r.objective, r.cpu_total,
+              dir.c_str());
+  return r.success ? kSolved : kNotConverged;
+}
+
+int run_validate(const std::string& spec_file, const std::vector<std::string>& sets) {
+  const gaitopt::Spec spec = gaitopt::load_spec(spec_file, sets);
+  gaitopt::check_solvable(spec);
+  std::printf("%s: valid\n%s\n", spec_file.c_str(), gaitopt::effective_spec_yaml(spec).c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "gaitopt — trajectory optimization of human movement by direct collocation and IPOPT.\n"
+      "A YAML spec describes the problem, its transcription, derivatives and solver "
+      "(docs/spec.md); each solve writes a report folder (docs/reports.md).",
+      "gaitopt"};
+  app.set_version_flag("--version", std::string("gaitopt ") + GAITOPT_VERSION);
+  app.footer(std::string("\nExamples:\n"
+                         "  gaitopt solve specs/pendulum/pendulum3.yaml\n"
+                         "  gaitopt solve specs/pendulum/pendulum3.yaml -o reports/p3_ig4 "
+                         "--set initial_guess.number=4\n"
+                         "  gaitopt validate specs/pendulum/pendulum10.yaml\n\n") +
+             kExitCodes);
+  app.require_subcommand(1);
+
+  std::string spec_file, out_dir;
+  std::vector<std::string> sets;
+  bool quiet = false;
+
+  CLI::App* solve = app.add_subcommand("solve", "Solve the problem of a spec and write its report");
+  solve->add_option("SPEC", spec_file, "YAML problem spec")->required();
+  solve->add_option("-o,--output", out_dir, "Report folder (default: the spec's output.dir)");
+  solve->add_option("--set", sets,
+                    "Override a spec key, e.g. --set solver.tol=1e-8 or "
+                    "--set initial_guess.number=3 (repeatable)");
+  solve->add_flag("-q,--quiet", quiet, "No progress lines, only the final result line");
+  solve->footer(kExitCodes);
+
+  CLI::App* validate =
+      app.add_subcommand("validate", "Check a spec (and the solver it names) without solving");
+  validate->add_option("SPEC", spec_file, "YAML problem spec")->required();
+  validate->add_option("--set", sets, "Override a spec key (as for solve)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kBadInput;
+  }
+
+  try {
+    if (solve->parsed()) return run_solve(spec_file, out_dir, sets, quiet);
+    if (validate->parsed()) return run_validate(spec_file, sets);
+  } catch (const gaitopt::Error& e) {
+    std::fprintf(stderr, "gaitopt: error: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gaitopt: internal error: %s\n", e.what());
+    return kInternalError;
+  }
+  return kInternalError;
+}

@@ -1,0 +1,46 @@
+#include "core/common/numeric_table.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include "core/common/error.hpp"
+
+namespace gaitopt {
+
+NumericTable read_numeric_table(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(fmt::format("{}: cannot open the file (does it exist?)", path));
+  NumericTable table{path, {}};
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::vector<double> row;
+    std::stringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) {
+      const auto b = cell.find_first_not_of(" \t");
+      const auto e = cell.find_last_not_of(" \t");
+      const std::string text = b == std::string::npos ? "" : cell.substr(b, e - b + 1);
+      double value = 0;
+      const char* end = text.data() + text.size();
+      const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+      if (ec != std::errc() || ptr != end) {
+        throw Error(fmt::format("{}:{}: expected a number, found '{}'", path, line_no, text));
+      }
+      row.push_back(value);
+    }
+    if (!table.rows.empty() && row.size() != table.rows.front().size()) {
+      throw Error(fmt::format("{}:{}: expected {} columns like the first data row, found {}",
+                              path, line_no, table.rows.front().size(), row.size()));
+    }
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+}  // namespace gaitopt

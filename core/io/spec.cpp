@@ -1,0 +1,286 @@
+#include "core/io/spec.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/common/numeric_table.hpp"
+#include "core/io/yaml_reader.hpp"
+#include "core/solve/derivative_backend.hpp"
+
+#ifndef GAITOPT_SOURCE_DIR
+#define GAITOPT_SOURCE_DIR "."
+#endif
+
+namespace gaitopt {
+namespace fs = std::filesystem;
+
+std::string gaitopt_data_dir() {
+  if (const char* env = std::getenv("GAITOPT_DATA_DIR")) return env;
+  return (fs::path(GAITOPT_SOURCE_DIR) / "data").string();
+}
+
+std::string shared_data_dir() {
+  if (const char* env = std::getenv("GAITOPT_SHARED_DATA")) return env;
+  return (fs::path(GAITOPT_SOURCE_DIR) / ".." / "shared" / "data").lexically_normal().string();
+}
+
+namespace {
+
+// The paper's mesh per pendulum size (FORMULATION §1.3).
+int paper_intervals(int dofs) { return dofs <= 6 ? 25 : (dofs <= 9 ? 50 : 100); }
+
+void apply_override(YAML::Node& root, const std::string& assignment, SpecSource& source) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw Error(fmt::format("--set {}: expected key.path=value (e.g. --set solver.tol=1e-8)",
+                            assignment));
+  }
+  const std::string path = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(fmt::format("--set {}: the value is not valid YAML: {}", assignment, e.msg));
+  }
+  std::vector<std::string> keys;
+  std::stringstream ss(path);
+  for (std::string k; std::getline(ss, k, '.');) {
+    if (k.empty()) throw Error(fmt::format("--set {}: empty key in '{}'", assignment, path));
+    keys.push_back(k);
+  }
+  YAML::Node cur = root;
+  std::string walked;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    walked += (walked.empty() ? "" : ".") + keys[i];
+    YAML::Node next = cur[keys[i]];
+    if (!next || next.IsNull()) {
+      cur[keys[i]] = YAML::Node(YAML::NodeType::Map);
+      next = cur[keys[i]];
+    } else if (!next.IsMap()) {
+      throw Error(fmt::format("--set {}: '{}' is a single value in the spec, not a map of keys",
+                              assignment, walked));
+    }
+    cur.reset(next);
+  }
+  cur[keys.back()] = value;
+  source.overridden.insert(path);
+}
+
+void read_pendulum(MapReader& top, Spec& spec) {
+  MapReader model = top.map("model");
+  PendulumOptions& p = spec.pendulum;
+  p.dofs = model.required_integer("dofs", 1, 50);
+  const auto links = model.list_of_maps("links");
+  const std::vector<PlanarLink> paper = paper_pendulum_links(p.dofs);
+  if (links.empty()) {
+    p.links = paper;
+  } else {
+    if (static_cast<int>(links.size()) != p.dofs) {
+      model.fail("links", fmt::format("expected {} links (one per DOF, model.dofs), got {}",
+                                      p.dofs, links.size()));
+    }
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      MapReader l = links[i];
+      const PlanarLink& d = paper[i];
+      p.links.push_back({l.number("mass", d.mass, 1e-9, 1e6), l.number("com", d.com, -100, 100),
+                         l.number("inertia", d.inertia, 0, 1e6),
+                         l.number("length", d.length, 0, 100)});
+      l.finish();
+    }
+  }
+  spec.perturbation_file = model.existing_file(
+      "perturbation", (fs::path(gaitopt_data_dir()) / "pendulum" / "perturbation.csv").string());
+  model.finish();
+
+  const NumericTable table = read_numeric_table(spec.perturbation_file);
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const auto& row = table.rows[r];
+    if (row.size() != 2) {
+      model.fail("perturbation", fmt::format("'{}' must have 2 columns (time [s], p [g]), has {}",
+                                             spec.perturbation_file, row.size()));
+    }
+    if (r > 0 && row[0] <= p.perturbation_time.back()) {
+      model.fail("perturbation",
+                 fmt::format("'{}': times must increase (row {})", spec.perturbation_file, r + 1));
+    }
+    p.perturbation_time.push_back(row[0]);
+    p.perturbation_value.push_back(row[1]);
+  }
+  if (p.perturbation_time.empty()) {
+    model.fail("perturbation", fmt::format("'{}' has no data rows", spec.perturbation_file));
+  }
+
+  MapReader ocp = top.map("ocp");
+  p.duration = ocp.number("duration", 1.0, 1e-6, 1e4);
+  p.scaling = ocp.choice("scaling", "intended", {"paper", "intended"}) == "paper"
+                  ? PendulumScaling::kPaper
+                  : PendulumScaling::kIntended;
+  MapReader bounds = ocp.map("bounds");
+  p.q_max = bounds.number("q", M_PI / 2, 1e-9, 1e3);
+  p.qdot_max = bounds.number("qdot", 20.0, 1e-9, 1e6);
+  p.qddot_max = bounds.number("qddot", 500.0, 1e-9, 1e9);
+  p.torque_max = bounds.number("torque", 1000.0, 1e-9, 1e9);
+  bounds.finish();
+  MapReader scale = ocp.map("scale");
+  p.q_scale = scale.number("q", 3.0, 1e-9, 1e9);
+  p.qdot_scale = scale.number("qdot", 15.0, 1e-9, 1e9);
+  p.qddot_scale = scale.number("qddot", 75.0, 1e-9, 1e9);
+  p.torque_scale = scale.number("torque", 500.0, 1e-9, 1e9);
+  scale.finish();
+  p.acceleration_weight = ocp.number("acceleration_weight", 0.1, 0, 1e9);
+  ocp.finish();
+}
+
+void read_guess(MapReader& top, Spec& spec) {
+  MapReader g = top.map("initial_guess");
+  GuessSpec& guess = spec.guess;
+  guess.number = g.integer("number", 1, 1, 1000000);
+  guess.seed = static_cast<unsigned>(g.integer("seed", guess.number, 0, 2147483647));
+  guess.amplitude_deg = g.number("amplitude_deg", 20.0, 0.0, 180.0);
+  guess.file_was_default = !g.has("file");
+  const std::string fallback =
+      (fs::path(shared_data_dir()) / "pendulum" / "initial_guesses" /
+       fmt::format("Pendulum_{}dofs_IG.csv", spec.pendulum.dofs))
+          .string();
+  if (guess.file_was_default) {
+    g.path("file", "");  // mark the key as known
+    guess.file = fs::is_regular_file(fallback) ? fallback : "";
+  } else {
+    guess.file = g.existing_file("file", fallback);
+  }
+  g.finish();
+}
+
+void read_solver(MapReader& top, Spec& spec) {
+  MapReader s = top.map("solver");
+  SolverOptions& o = spec.solver;
+  o.linear_solver = s.choice("linear_solver", "mumps", linear_solver_names());
+  o.hessian = s.choice("hessian", "limited-memory", hessian_mode_names());
+  o.tol = s.number("tol", 1e-6, 1e-16, 1e3);
+  o.max_iter = s.integer("max_iter", 3000, 0, 100000000);
+  o.mu_strategy = s.choice("mu_strategy", "adaptive", mu_strategy_names());
+  o.print_level = s.integer("print_level", 5, 0, 12);
+  MapReader extra = s.map("ipopt");
+  for (const auto& [name, text, where] : extra.scalar_entries()) {
+    o.extra.push_back({name, text, where});
+  }
+  if (o.hessian == "exact" && spec.derivatives == "fd") {
+    s.fail("hessian",
+           "'exact' needs second derivatives, which derivatives: fd does not provide "
+           "(finite differences give first derivatives only); use hessian: limited-memory");
+  }
+  s.finish();
+}
+
+}  // namespace
+
+Spec load_spec(const std::string& file, const std::vector<std::string>& overrides) {
+  auto source = std::make_shared<SpecSource>();
+  source->file = file;
+  source->base_dir = fs::path(file).parent_path().string();
+  if (!fs::is_regular_file(file)) {
+    throw Error(fmt::format("{}: spec file not found", file));
+  }
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::ParserException& e) {
+    throw Error(fmt::format("{}:{}:{}: not valid YAML: {}", file, e.mark.line + 1,
+                            e.mark.column + 1, e.msg));
+  }
+  if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  for (const auto& o : overrides) apply_override(root, o, *source);
+
+  MapReader top(root, "", source);
+  Spec spec;
+  spec.file = file;
+  spec.name = fs::path(file).stem().string();
+  if (!top.has("problem")) {
+    top.fail("problem", "required key missing; valid choices: pendulum");
+  }
+  spec.problem = top.choice("problem", "", {"pendulum"});
+  spec.derivatives = top.choice("derivatives", "fd", derivative_backend_names());
+  read_pendulum(top, spec);
+
+  MapReader t = top.map("transcription");
+  spec.scheme = t.choice("scheme", "radau3", {"radau3"});
+  spec.intervals = t.integer("intervals", paper_intervals(spec.pendulum.dofs), 1, 100000);
+  t.finish();
+
+  read_solver(top, spec);
+  read_guess(top, spec);
+
+  MapReader out = top.map("output");
+  spec.output_dir = out.string("dir", (fs::path("reports") / spec.name).string());
+  out.finish();
+  top.finish();
+  return spec;
+}
+
+std::string effective_spec_yaml(const Spec& s) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(10);
+  e << YAML::BeginMap;
+  e << YAML::Key << "problem" << YAML::Value << s.problem;
+  e << YAML::Key << "model" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "dofs" << YAML::Value << s.pendulum.dofs;
+  e << YAML::Key << "links" << YAML::Value << YAML::BeginSeq;
+  for (const auto& l : s.pendulum.links) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "mass" << YAML::Value << l.mass
+      << YAML::Key << "com" << YAML::Value << l.com << YAML::Key << "inertia" << YAML::Value
+      << l.inertia << YAML::Key << "length" << YAML::Value << l.length << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "perturbation" << YAML::Value << s.perturbation_file << YAML::EndMap;
+  const PendulumOptions& p = s.pendulum;
+  e << YAML::Key << "ocp" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "duration" << YAML::Value << p.duration;
+  e << YAML::Key << "scaling" << YAML::Value
+    << (p.scaling == PendulumScaling::kPaper ? "paper" : "intended");
+  e << YAML::Key << "bounds" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "q"
+    << YAML::Value << p.q_max << YAML::Key << "qdot" << YAML::Value << p.qdot_max << YAML::Key
+    << "qddot" << YAML::Value << p.qddot_max << YAML::Key << "torque" << YAML::Value
+    << p.torque_max << YAML::EndMap;
+  e << YAML::Key << "scale" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "q"
+    << YAML::Value << p.q_scale << YAML::Key << "qdot" << YAML::Value << p.qdot_scale
+    << YAML::Key << "qddot" << YAML::Value << p.qddot_scale << YAML::Key << "torque"
+    << YAML::Value << p.torque_scale << YAML::EndMap;
+  e << YAML::Key << "acceleration_weight" << YAML::Value << p.acceleration_weight;
+  e << YAML::EndMap;
+  e << YAML::Key << "transcription" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+    << "scheme" << YAML::Value << s.scheme << YAML::Key << "intervals" << YAML::Value
+    << s.intervals << YAML::EndMap;
+  e << YAML::Key << "derivatives" << YAML::Value << s.derivatives;
+  const SolverOptions& o = s.solver;
+  e << YAML::Key << "solver" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "linear_solver" << YAML::Value << o.linear_solver;
+  e << YAML::Key << "hessian" << YAML::Value << o.hessian;
+  e << YAML::Key << "tol" << YAML::Value << o.tol;
+  e << YAML::Key << "max_iter" << YAML::Value << o.max_iter;
+  e << YAML::Key << "mu_strategy" << YAML::Value << o.mu_strategy;
+  e << YAML::Key << "print_level" << YAML::Value << o.print_level;
+  if (!o.extra.empty()) {
+    e << YAML::Key << "ipopt" << YAML::Value << YAML::BeginMap;
+    for (const auto& x : o.extra) e << YAML::Key << x.name << YAML::Value << x.text;
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+  e << YAML::Key << "initial_guess" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "number" << YAML::Value << s.guess.number;
+  e << YAML::Key << "file" << YAML::Value << (s.guess.file.empty() ? "none" : s.guess.file);
+  e << YAML::Key << "seed" << YAML::Value << s.guess.seed;
+  e << YAML::Key << "amplitude_deg" << YAML::Value << s.guess.amplitude_deg;
+  e << YAML::EndMap;
+  e << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "dir"
+    << YAML::Value << s.output_dir << YAML::EndMap;
+  e << YAML::EndMap;
+  return e.c_str();
+}
+
+}  // namespace gaitopt

@@ -1,0 +1,48 @@
+#pragma once
+// The YAML problem spec (documented in docs/spec.md): parsing, validation, --set overrides.
+
+#include <string>
+#include <vector>
+
+#include "core/problems/pendulum/pendulum_problem.hpp"
+#include "core/solve/solver_options.hpp"
+
+namespace gaitopt {
+
+struct GuessSpec {
+  int number = 1;          ///< 1 = zeros; 2..10 = the paper's frozen random guesses
+  std::string file;        ///< guess table; "" = none found (regenerate from the seed)
+  bool file_was_default = true;
+  unsigned seed = 0;       ///< for regenerated guesses
+  double amplitude_deg = 20.0;
+};
+
+struct Spec {
+  std::string file;     ///< the spec file as given
+  std::string name;     ///< its stem, e.g. "pendulum3"
+  std::string problem;  ///< "pendulum"
+  PendulumOptions pendulum;
+  std::string perturbation_file;
+  std::string scheme = "radau3";
+  int intervals = 25;
+  std::string derivatives = "fd";
+  SolverOptions solver;
+  GuessSpec guess;
+  std::string output_dir;
+};
+
+/// Where gaitopt's own data folder is (GAITOPT_DATA_DIR, else the source tree's data/).
+std::string gaitopt_data_dir();
+/// Where the shared reference data are (GAITOPT_SHARED_DATA, else ../shared/data beside the
+/// source tree); may not exist.
+std::string shared_data_dir();
+
+/// Parses `file` after applying `overrides` ("key.path=value", YAML values), validates every
+/// key and loads the data files it names. Throws gaitopt::Error with file, line, column, key
+/// path, expectation and valid choices.
+Spec load_spec(const std::string& file, const std::vector<std::string>& overrides = {});
+
+/// The spec with every default filled in, as YAML (echoed into reports).
+std::string effective_spec_yaml(const Spec& spec);
+
+}  // namespace gaitopt

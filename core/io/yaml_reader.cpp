@@ -1,0 +1,223 @@
+#include "core/io/yaml_reader.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+
+namespace gaitopt {
+namespace {
+
+std::string join_path(const std::string& base, const std::string& key) {
+  return base.empty() ? key : base + "." + key;
+}
+
+int edit_distance(const std::string& a, const std::string& b) {
+  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = static_cast<int>(i);
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string describe(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  return "nothing";
+}
+
+}  // namespace
+
+std::string closest_match(const std::string& word, const std::vector<std::string>& choices) {
+  std::string best;
+  int best_d = 1 << 30;
+  for (const auto& c : choices) {
+    const int d = edit_distance(word, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  const int limit = std::max(1, static_cast<int>(word.size()) / 3);
+  return best_d <= limit ? best : "";
+}
+
+MapReader::MapReader(YAML::Node node, std::string path, std::shared_ptr<const SpecSource> source)
+    : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {
+  if (node_ && !node_.IsNull() && !node_.IsMap()) {
+    throw Error(fmt::format("{}: expected a map of keys, got {}", location(), describe(node_)));
+  }
+}
+
+bool MapReader::has(const std::string& key) const {
+  return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+}
+
+std::string MapReader::path_of(const std::string& key) const { return join_path(path_, key); }
+
+std::string MapReader::location(const std::string& key) const {
+  const std::string p = key.empty() ? path_ : path_of(key);
+  // A key replaced on the command line (or inside a replaced map) is reported as such.
+  for (const auto& o : source_->overridden) {
+    if (p == o || p.rfind(o + ".", 0) == 0) return fmt::format("--set {}: {}", o, p);
+  }
+  YAML::Mark mark = YAML::Mark::null_mark();
+  if (!key.empty() && has(key)) {
+    mark = node_[key].Mark();
+  } else if (node_) {
+    mark = node_.Mark();
+  }
+  const std::string where = p.empty() ? "(top level)" : p;
+  if (mark.is_null()) return fmt::format("{}: {}", source_->file, where);
+  return fmt::format("{}:{}:{}: {}", source_->file, mark.line + 1, mark.column + 1, where);
+}
+
+void MapReader::fail(const std::string& key, const std::string& message) const {
+  throw Error(fmt::format("{}: {}", location(key), message));
+}
+
+std::optional<YAML::Node> MapReader::scalar_node(const std::string& key, const char* expected) {
+  read_.insert(key);
+  if (!has(key)) return std::nullopt;
+  YAML::Node n = node_[key];
+  if (!n.IsScalar()) fail(key, fmt::format("expected {}, got {}", expected, describe(n)));
+  return n;
+}
+
+double MapReader::number(const std::string& key, double fallback, double min, double max) {
+  const auto n = scalar_node(key, "a number");
+  if (!n) return fallback;
+  const std::string& text = n->Scalar();
+  double v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v)) {
+    fail(key, fmt::format("expected a number, got '{}'", text));
+  }
+  if (v < min || v > max) {
+    fail(key, fmt::format("expected a number in [{}, {}], got {}", min, max, text));
+  }
+  return v;
+}
+
+int MapReader::integer(const std::string& key, int fallback, int min, int max) {
+  const auto n = scalar_node(key, "an integer");
+  if (!n) return fallback;
+  const std::string& text = n->Scalar();
+  int v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size()) {
+    fail(key, fmt::format("expected an integer, got '{}'", text));
+  }
+  if (v < min || v > max) {
+    fail(key, fmt::format("expected an integer in [{}, {}], got {}", min, max, v));
+  }
+  return v;
+}
+
+int MapReader::required_integer(const std::string& key, int min, int max) {
+  if (!has(key)) {
+    fail(key, fmt::format("required key missing: expected an integer in [{}, {}]", min, max));
+  }
+  return integer(key, 0, min, max);
+}
+
+bool MapReader::boolean(const std::string& key, bool fallback) {
+  const auto n = scalar_node(key, "true or false");
+  if (!n) return fallback;
+  const std::string& t = n->Scalar();
+  if (t == "true" || t == "yes" || t == "on") return true;
+  if (t == "false" || t == "no" || t == "off") return false;
+  fail(key, fmt::format("expected true or false, got '{}'", t));
+}
+
+std::string MapReader::string(const std::string& key, const std::string& fallback) {
+  const auto n = scalar_node(key, "a string");
+  return n ? n->Scalar() : fallback;
+}
+
+std::string MapReader::choice(const std::string& key, const std::string& fallback,
+                              const std::vector<std::string>& choices) {
+  const std::string v = string(key, fallback);
+  if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
+  const std::string hint = closest_match(v, choices);
+  fail(key, fmt::format("got '{}'; valid choices: {}{}", v, fmt::join(choices, ", "),
+                        hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
+}
+
+std::string MapReader::resolve(const std::string& key, const std::string& text) const {
+  namespace fs = std::filesystem;
+  if (text.empty() || fs::path(text).is_absolute()) return text;
+  const bool from_command_line = location(key).rfind("--set", 0) == 0;
+  if (from_command_line || !has(key)) return text;  // relative to the working folder
+  return (fs::path(source_->base_dir) / text).lexically_normal().string();
+}
+
+std::string MapReader::path(const std::string& key, const std::string& fallback) {
+  return resolve(key, string(key, fallback));
+}
+
+std::string MapReader::existing_file(const std::string& key, const std::string& fallback) {
+  const std::string p = path(key, fallback);
+  if (!std::filesystem::is_regular_file(p)) {
+    fail(key, fmt::format("file '{}' does not exist{}", p,
+                          has(key) ? "" : " (this is the default; set the key to another file)"));
+  }
+  return p;
+}
+
+MapReader MapReader::map(const std::string& key) {
+  read_.insert(key);
+  return MapReader(has(key) ? node_[key] : YAML::Node(), path_of(key), source_);
+}
+
+std::vector<MapReader> MapReader::list_of_maps(const std::string& key) {
+  read_.insert(key);
+  std::vector<MapReader> out;
+  if (!has(key)) return out;
+  YAML::Node n = node_[key];
+  if (!n.IsSequence()) fail(key, fmt::format("expected a list, got {}", describe(n)));
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    out.emplace_back(n[i], fmt::format("{}[{}]", path_of(key), i), source_);
+  }
+  return out;
+}
+
+std::vector<std::array<std::string, 3>> MapReader::scalar_entries() {
+  std::vector<std::array<std::string, 3>> out;
+  if (!node_ || !node_.IsMap()) return out;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    read_.insert(key);
+    if (!kv.second.IsScalar()) {
+      fail(key, fmt::format("expected a single value, got {}", describe(kv.second)));
+    }
+    out.push_back({key, kv.second.Scalar(), location(key)});
+  }
+  return out;
+}
+
+void MapReader::finish() const {
+  if (!node_ || !node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    if (read_.count(key)) continue;
+    std::vector<std::string> valid(read_.begin(), read_.end());
+    const std::string hint = closest_match(key, valid);
+    const YAML::Mark m = kv.first.Mark();
+    std::string where = location(key);
+    if (where.rfind("--set", 0) != 0 && !m.is_null()) {
+      where = fmt::format("{}:{}:{}: {}", source_->file, m.line + 1, m.column + 1, path_of(key));
+    }
+    throw Error(fmt::format("{}: unknown key '{}'; valid keys here: {}{}", where, key,
+                            fmt::join(valid, ", "),
+                            hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
+  }
+}
+
+}  // namespace gaitopt

@@ -1,0 +1,75 @@
+#pragma once
+// Checked access to a YAML spec: every read names the file, line and column, the key path,
+// what was expected and the valid choices; keys nobody read are reported as unknown.
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/common/error.hpp"
+
+namespace gaitopt {
+
+/// Where a spec came from: its file and the key paths replaced by `--set key=value`.
+struct SpecSource {
+  std::string file;
+  std::string base_dir;  ///< folder that relative paths in the file are relative to
+  std::set<std::string> overridden;  ///< dotted key paths set on the command line
+};
+
+/// Reads one YAML map. Create the top level with `MapReader(root, "", source)`.
+class MapReader {
+ public:
+  MapReader(YAML::Node node, std::string path, std::shared_ptr<const SpecSource> source);
+
+  bool has(const std::string& key) const;
+  std::string path_of(const std::string& key) const;
+
+  double number(const std::string& key, double fallback, double min, double max);
+  int integer(const std::string& key, int fallback, int min, int max);
+  int required_integer(const std::string& key, int min, int max);
+  bool boolean(const std::string& key, bool fallback);
+  std::string string(const std::string& key, const std::string& fallback);
+  /// One of `choices`; the error lists them and suggests the closest.
+  std::string choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& choices);
+  /// A file path, resolved against the spec's folder (or the working folder for --set).
+  /// The file must exist.
+  std::string existing_file(const std::string& key, const std::string& fallback);
+  /// A path resolved like existing_file, not required to exist.
+  std::string path(const std::string& key, const std::string& fallback);
+
+  /// The nested map at key (an empty map when absent).
+  MapReader map(const std::string& key);
+  /// The sequence of maps at key (empty when absent).
+  std::vector<MapReader> list_of_maps(const std::string& key);
+  /// Every key of this map as (key, scalar text, location), marking them read.
+  std::vector<std::array<std::string, 3>> scalar_entries();
+
+  /// Throws for keys that were never read, listing the valid ones.
+  void finish() const;
+
+  /// "file:line:col: key.path" (or "--set key.path") of a key or of this map.
+  std::string location(const std::string& key = "") const;
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+
+ private:
+  /// The scalar at key, or nullopt when the key is absent (or null).
+  std::optional<YAML::Node> scalar_node(const std::string& key, const char* expected);
+  std::string resolve(const std::string& key, const std::string& text) const;
+
+  YAML::Node node_;
+  std::string path_;
+  std::shared_ptr<const SpecSource> source_;
+  std::set<std::string> read_;
+};
+
+/// The closest of `choices` to `word` if it is a plausible typo, else "".
+std::string closest_match(const std::string& word, const std::vector<std::string>& choices);
+
+}  // namespace gaitopt

@@ -1,0 +1,56 @@
+#pragma once
+// Kernels: the small functions an NLP is assembled from (DESIGN.md "The NLP is made of kernels").
+//
+// A kernel maps differentiable inputs `in` (dim n_in) and constant per-instance data `param`
+// (dim n_param, e.g. the mesh-interval duration or a measured signal at that interval) to
+// constraint outputs `out` (dim n_out) and an objective contribution `objective` (a scalar,
+// left at zero by kernels without one). One kernel serves many instances: the N mesh
+// intervals share one interval kernel and differ only in which NLP variables they read and
+// which data they get.
+//
+// Kernels are written once as a member template `compute<Scalar>`; KernelFor<Derived> expands
+// it into the virtual overloads for every supported scalar, listed here once.
+
+#include <string>
+
+#include "core/ocp/dependency_scalar.hpp"
+
+namespace gaitopt {
+
+class Kernel {
+ public:
+  virtual ~Kernel() = default;
+
+  virtual std::string name() const = 0;
+  virtual int n_in() const = 0;
+  virtual int n_param() const = 0;
+  virtual int n_out() const = 0;
+  virtual bool has_objective() const = 0;
+
+  virtual void eval(const double* in, const double* param, double* out,
+                    double* objective) const = 0;
+  virtual void eval(const Dep* in, const Dep* param, Dep* out, Dep* objective) const = 0;
+};
+
+/// Implements the virtual evaluation overloads of Kernel by forwarding to
+/// `Derived::compute<Scalar>(in, param, out, objective)`.
+template <class Derived>
+class KernelFor : public Kernel {
+ public:
+  void eval(const double* in, const double* param, double* out,
+            double* objective) const override {
+    run(in, param, out, objective);
+  }
+  void eval(const Dep* in, const Dep* param, Dep* out, Dep* objective) const override {
+    run(in, param, out, objective);
+  }
+
+ private:
+  template <class S>
+  void run(const S* in, const S* param, S* out, S* objective) const {
+    *objective = S(0.0);
+    static_cast<const Derived*>(this)->template compute<S>(in, param, out, objective);
+  }
+};
+
+}  // namespace gaitopt

@@ -1,0 +1,189 @@
+#pragma once
+// Direct collocation with 3rd-order Radau, FORMULATION.md §0.1, for any problem that follows
+// the interface in ocp.hpp.
+//
+// NLP variables (all scaled), in this order: X_0 (nx); then for each interval k:
+// U_k (nu), X_{k,1}, X_{k,2}, X_{k,3} (collocation states, nx each), X_{k+1} (mesh state).
+// Constraints: the boundary kernel first, then per interval the interval kernel's
+// collocation defects (3·nx), path constraints (n_path) and continuity (nx).
+
+#include <memory>
+#include <vector>
+
+#include "core/common/error.hpp"
+#include "core/ocp/kernel.hpp"
+#include "core/ocp/nlp.hpp"
+#include "core/ocp/ocp.hpp"
+#include "core/ocp/radau.hpp"
+
+namespace gaitopt {
+
+/// Where the variables of a transcribed problem live in the NLP vector.
+class RadauLayout {
+ public:
+  RadauLayout(int nx, int nu, int intervals) : nx_(nx), nu_(nu), n_(intervals) {}
+  int intervals() const { return n_; }
+  int n_variables() const { return nx_ + n_ * (nu_ + 4 * nx_); }
+  /// First variable of mesh state X_k, k = 0..N.
+  int mesh_state(int k) const { return k == 0 ? 0 : block(k - 1) + nu_ + 3 * nx_; }
+  /// First variable of collocation state X_{k,j}, j = 1..3.
+  int collocation_state(int k, int j) const { return block(k) + nu_ + (j - 1) * nx_; }
+  int control(int k) const { return block(k); }
+
+ private:
+  int block(int k) const { return nx_ + k * (nu_ + 4 * nx_); }
+  int nx_, nu_, n_;
+};
+
+/// The interval kernel: inputs [X_k, U_k, X_{k,1}, X_{k,2}, X_{k,3}, X_{k+1}] (scaled),
+/// param [h, data...]; outputs [collocation defects (3·nx), path (n_path), continuity (nx)];
+/// objective Σ_j B_j·h·L(X_{k,j}, U_k).
+template <class Problem>
+class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
+ public:
+  explicit RadauIntervalKernel(const Problem& problem)
+      : problem_(problem), d_(problem.description()) {}
+
+  std::string name() const override { return problem_.name() + "_interval"; }
+  int n_in() const override { return 5 * d_.nx + d_.nu; }
+  int n_param() const override { return 1 + d_.n_data; }
+  int n_out() const override { return 4 * d_.nx + d_.n_path; }
+  bool has_objective() const override { return true; }
+
+  template <class S>
+  void compute(const S* in, const S* param, S* out, S* objective) const {
+    const int nx = d_.nx, nu = d_.nu;
+    const RadauScheme& rs = radau3();
+    // Physical values: X[r] for r = 0..3 (mesh start + collocation points), U, X_next.
+    std::vector<S> X(4 * nx), U(nu), X_next(nx), f(nx);
+    const S* in_x0 = in;
+    const S* in_u = in + nx;
+    const S* in_xc = in + nx + nu;  // X_{k,1..3}
+    const S* in_xn = in + 4 * nx + nu;
+    for (int i = 0; i < nx; ++i) {
+      X[i] = in_x0[i] * d_.x_scale[i];
+      for (int j = 1; j <= 3; ++j) X[j * nx + i] = in_xc[(j - 1) * nx + i] * d_.x_scale[i];
+      X_next[i] = in_xn[i] * d_.x_scale[i];
+    }
+    for (int i = 0; i < nu; ++i) U[i] = in_u[i] * d_.u_scale[i];
+    const S& h = param[0];
+    const S* data = param + 1;
+
+    for (int j = 1; j <= 3; ++j) {
+      problem_.dynamics(&X[j * nx], U.data(), data, f.data());
+      for (int i = 0; i < nx; ++i) {
+        S slope = rs.C[0][j] * X[i];
+        for (int b = 1; b < RadauScheme::kNodes; ++b) slope += rs.C[b][j] * X[b * nx + i];
+        out[(j - 1) * nx + i] = (h * f[i] - slope) / d_.x_scale[i];
+      }
+      *objective += rs.B[j] * h * problem_.lagrange(&X[j * nx], U.data(), data);
+    }
+    problem_.path(X.data(), U.data(), data, out + 3 * nx);
+    S* continuity = out + 3 * nx + d_.n_path;
+    for (int i = 0; i < nx; ++i) {
+      continuity[i] = d_.continuity_in_scaled_units ? in_xc[2 * nx + i] - in_xn[i]
+                                                    : X[3 * nx + i] - X_next[i];
+    }
+  }
+
+ private:
+  const Problem& problem_;
+  const OcpDescription& d_;
+};
+
+/// The boundary kernel: inputs [X_0, X_N] (scaled), outputs problem.boundary(...).
+template <class Problem>
+class RadauBoundaryKernel : public KernelFor<RadauBoundaryKernel<Problem>> {
+ public:
+  explicit RadauBoundaryKernel(const Problem& problem)
+      : problem_(problem), d_(problem.description()) {}
+
+  std::string name() const override { return problem_.name() + "_boundary"; }
+  int n_in() const override { return 2 * d_.nx; }
+  int n_param() const override { return 0; }
+  int n_out() const override { return d_.n_boundary; }
+  bool has_objective() const override { return false; }
+
+  template <class S>
+  void compute(const S* in, const S*, S* out, S*) const {
+    std::vector<S> x0(d_.nx), xN(d_.nx);
+    for (int i = 0; i < d_.nx; ++i) {
+      x0[i] = in[i] * d_.x_scale[i];
+      xN[i] = in[d_.nx + i] * d_.x_scale[i];
+    }
+    problem_.boundary(x0.data(), xN.data(), out);
+  }
+
+ private:
+  const Problem& problem_;
+  const OcpDescription& d_;
+};
+
+/// Transcribes `problem` on `intervals` mesh intervals. The problem must outlive the NLP.
+template <class Problem>
+Nlp transcribe_radau(const Problem& problem, int intervals, const OcpGuess& guess) {
+  const OcpDescription& d = problem.description();
+  const RadauLayout layout(d.nx, d.nu, intervals);
+  const int N = intervals;
+  const double h = d.duration / N;
+  GAITOPT_ASSERT(static_cast<int>(guess.states.size()) == 4 * N + 1, "guess states");
+  GAITOPT_ASSERT(static_cast<int>(guess.controls.size()) == N, "guess controls");
+
+  Nlp nlp;
+  nlp.add_variables(layout.n_variables(), 0.0, 0.0, 0.0);
+  auto set_state = [&](int first, const std::vector<double>& x_phys) {
+    for (int i = 0; i < d.nx; ++i) {
+      nlp.set_variable(first + i, d.x_bounds.lower[i] / d.x_scale[i],
+                       d.x_bounds.upper[i] / d.x_scale[i], x_phys[i] / d.x_scale[i]);
+    }
+  };
+  set_state(layout.mesh_state(0), guess.states[0]);
+  for (int k = 0; k < N; ++k) {
+    for (int i = 0; i < d.nu; ++i) {
+      nlp.set_variable(layout.control(k) + i, d.u_bounds.lower[i] / d.u_scale[i],
+                       d.u_bounds.upper[i] / d.u_scale[i],
+                       guess.controls[k][i] / d.u_scale[i]);
+    }
+    for (int j = 1; j <= 3; ++j) set_state(layout.collocation_state(k, j), guess.states[4 * k + j]);
+    set_state(layout.mesh_state(k + 1), guess.states[4 * (k + 1)]);
+  }
+
+  auto range = [](int first, int count, std::vector<int>& into) {
+    for (int i = 0; i < count; ++i) into.push_back(first + i);
+  };
+
+  const int boundary = nlp.add_kernel(std::make_unique<RadauBoundaryKernel<Problem>>(problem));
+  {
+    std::vector<int> inputs;
+    range(layout.mesh_state(0), d.nx, inputs);
+    range(layout.mesh_state(N), d.nx, inputs);
+    nlp.add_instance(boundary, std::move(inputs), {}, d.boundary_bounds.lower,
+                     d.boundary_bounds.upper);
+  }
+
+  const int interval = nlp.add_kernel(std::make_unique<RadauIntervalKernel<Problem>>(problem));
+  std::vector<double> lower(4 * d.nx + d.n_path, 0.0), upper = lower;
+  for (int i = 0; i < d.n_path; ++i) {
+    lower[3 * d.nx + i] = d.path_bounds.lower[i];
+    upper[3 * d.nx + i] = d.path_bounds.upper[i];
+  }
+  for (int k = 0; k < N; ++k) {
+    std::vector<int> inputs;
+    range(layout.mesh_state(k), d.nx, inputs);
+    range(layout.control(k), d.nu, inputs);
+    for (int j = 1; j <= 3; ++j) range(layout.collocation_state(k, j), d.nx, inputs);
+    range(layout.mesh_state(k + 1), d.nx, inputs);
+    std::vector<double> param{h};
+    const std::vector<double> data = problem.interval_data(k, k * h);
+    GAITOPT_ASSERT(static_cast<int>(data.size()) == d.n_data, "interval data size");
+    param.insert(param.end(), data.begin(), data.end());
+    nlp.add_instance(interval, std::move(inputs), std::move(param), lower, upper);
+  }
+  return nlp;
+}
+
+/// The solution in physical units at t_0 and at the 3N collocation points.
+Trajectory extract_radau_trajectory(const OcpDescription& d, int intervals,
+                                    const std::vector<double>& x_scaled);
+
+}  // namespace gaitopt

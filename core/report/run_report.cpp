@@ -1,0 +1,98 @@
+#include "core/report/run_report.hpp"
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.hpp"
+
+namespace gaitopt {
+
+void write_metrics_json(const std::string& path, const RunRecord& r) {
+  const SolveResult& s = r.result;
+  const CallbackTimes& t = s.times;
+  nlohmann::ordered_json j;
+  j["problem"] = {{"name", r.problem_name},
+                  {"variables", r.variables},
+                  {"fixed_variables", r.fixed_variables},
+                  {"equality_constraints", r.equality_constraints},
+                  {"inequality_constraints", r.inequality_constraints},
+                  {"jacobian_nonzeros", r.jacobian_nonzeros}};
+  j["solver"] = {{"status", s.status},         {"success", s.success},
+                 {"iterations", s.iterations}, {"objective", s.objective},
+                 {"inf_pr", s.inf_pr},         {"inf_du", s.inf_du},
+                 {"linear_solver", r.linear_solver}, {"hessian", r.hessian}};
+  j["derivatives"] = {{"backend", r.backend}};
+  j["timing_s"] = {{"total", s.cpu_total},
+                   {"ipopt_other", s.cpu_total - t.sum()},
+                   {"nlp_f", t.nlp_f},
+                   {"nlp_g", t.nlp_g},
+                   {"grad_f", t.grad_f},
+                   {"jac_g", t.jac_g},
+                   {"hess_l", t.hess_l},
+                   {"setup", r.setup_seconds},
+                   {"wall", s.wall_total}};
+  j["calls"] = {{"nlp_f", t.n_f},
+                {"nlp_g", t.n_g},
+                {"grad_f", t.n_grad_f},
+                {"jac_g", t.n_jac_g},
+                {"hess_l", t.n_hess_l}};
+  j["spec"] = r.spec_file;
+  j["notes"] = r.notes;
+  if (!s.callback_error.empty()) j["error"] = s.callback_error;
+  std::ofstream out(path);
+  if (!out) throw Error(fmt::format("{}: cannot write the file", path));
+  out << j.dump(2) << '\n';
+}
+
+void write_summary_md(const std::string& path, const RunRecord& r) {
+  const SolveResult& s = r.result;
+  const CallbackTimes& t = s.times;
+  std::ofstream out(path);
+  if (!out) throw Error(fmt::format("{}: cannot write the file", path));
+  out << fmt::format("# {} — {}\n\n", r.problem_name, s.success ? "solved" : "NOT solved");
+  out << fmt::format("Spec: `{}`\n\n", r.spec_file);
+  if (!s.callback_error.empty()) out << fmt::format("**Error:** {}\n\n", s.callback_error);
+  for (const auto& n : r.notes) out << "- Note: " << n << '\n';
+  if (!r.notes.empty()) out << '\n';
+
+  out << "## Result\n\n| | |\n|---|---|\n";
+  out << fmt::format("| status | {} |\n| iterations | {} |\n| objective | {:.10g} |\n", s.status,
+                     s.iterations, s.objective);
+  out << fmt::format("| primal / dual infeasibility | {:.3g} / {:.3g} |\n", s.inf_pr, s.inf_du);
+  out << fmt::format("| derivatives | {} |\n| linear solver | {} |\n| Hessian | {} |\n\n",
+                     r.backend, r.linear_solver, r.hessian);
+
+  out << "## Problem size\n\n| | |\n|---|---|\n";
+  out << fmt::format("| variables | {} ({} fixed by equal bounds) |\n", r.variables,
+                     r.fixed_variables);
+  out << fmt::format("| equality constraints | {} |\n| inequality constraints | {} |\n",
+                     r.equality_constraints, r.inequality_constraints);
+  out << fmt::format("| constraint Jacobian nonzeros | {} |\n\n", r.jacobian_nonzeros);
+
+  out << "## CPU time\n\n"
+         "| part | seconds | calls | share |\n|---|---:|---:|---:|\n";
+  const double total = s.cpu_total > 0 ? s.cpu_total : 1.0;
+  auto row = [&](const char* name, double sec, int calls) {
+    out << fmt::format("| {} | {:.4f} | {} | {:.1f} % |\n", name, sec, calls, 100 * sec / total);
+  };
+  row("IPOPT (all but callbacks)", s.cpu_total - t.sum(), 0);
+  row("nlp_f (objective)", t.nlp_f, t.n_f);
+  row("nlp_g (constraints)", t.nlp_g, t.n_g);
+  row("grad_f (objective gradient)", t.grad_f, t.n_grad_f);
+  row("jac_g (constraint Jacobian)", t.jac_g, t.n_jac_g);
+  row("hess_l (Hessian of the Lagrangian)", t.hess_l, t.n_hess_l);
+  out << fmt::format("| **total (solve)** | **{:.4f}** | | |\n", s.cpu_total);
+  out << fmt::format("\nDerivative set-up (structure, coloring; before the solve): {:.4f} s CPU. "
+                     "Wall time of the solve: {:.3f} s.\n\n",
+                     r.setup_seconds, s.wall_total);
+
+  if (!r.files.empty()) {
+    out << "## Files\n\n";
+    for (const auto& f : r.files) out << "- " << f << '\n';
+    out << '\n';
+  }
+  out << "## Effective spec\n\n```yaml\n" << r.spec_yaml << "\n```\n";
+}
+
+}  // namespace gaitopt

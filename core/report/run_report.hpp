@@ -1,0 +1,30 @@
+#pragma once
+// The report of one solve (layout in docs/reports.md): summary.md and metrics.json.
+
+#include <string>
+#include <vector>
+
+#include "core/solve/ipopt_solver.hpp"
+
+namespace gaitopt {
+
+/// Everything a report says about one run.
+struct RunRecord {
+  std::string spec_file;
+  std::string spec_yaml;  ///< effective spec, defaults filled in
+  std::string problem_name;
+  int variables = 0, fixed_variables = 0;
+  int equality_constraints = 0, inequality_constraints = 0;
+  int jacobian_nonzeros = 0;
+  std::string backend;
+  std::string linear_solver, hessian;
+  double setup_seconds = 0;
+  SolveResult result;
+  std::vector<std::string> notes;  ///< things the user should know (regenerated guess, …)
+  std::vector<std::string> files;  ///< other files written, for the summary
+};
+
+void write_metrics_json(const std::string& path, const RunRecord& r);
+void write_summary_md(const std::string& path, const RunRecord& r);
+
+}  // namespace gaitopt

@@ -1,0 +1,49 @@
+#include "core/report/trajectory_files.hpp"
+
+#include <fstream>
+
+#include "core/common/error.hpp"
+
+namespace gaitopt {
+namespace {
+
+std::ofstream open_for_writing(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw Error(fmt::format("{}: cannot write the file (is the folder writable?)", path));
+  out.precision(12);
+  return out;
+}
+
+}  // namespace
+
+void write_solution_csv(const std::string& path, const OcpDescription& d, const Trajectory& t) {
+  std::ofstream out = open_for_writing(path);
+  out << "time [s]";
+  for (int i = 0; i < d.nx; ++i) out << ',' << d.state_names[i] << " [" << d.state_units[i] << ']';
+  for (int i = 0; i < d.nu; ++i) {
+    out << ',' << d.control_names[i] << " [" << d.control_units[i] << ']';
+  }
+  out << '\n';
+  for (std::size_t r = 0; r < t.time.size(); ++r) {
+    out << t.time[r];
+    for (double v : t.states[r]) out << ',' << v;
+    for (double v : t.controls[r]) out << ',' << v;
+    out << '\n';
+  }
+}
+
+void write_mot(const std::string& path, const std::string& title, const std::vector<double>& time,
+               const std::vector<MotColumn>& columns, bool in_degrees) {
+  std::ofstream out = open_for_writing(path);
+  out << title << "\nversion=1\nnRows=" << time.size() << "\nnColumns=" << columns.size() + 1
+      << "\ninDegrees=" << (in_degrees ? "yes" : "no") << "\nendheader\ntime";
+  for (const auto& c : columns) out << '\t' << c.name;
+  out << '\n';
+  for (std::size_t r = 0; r < time.size(); ++r) {
+    out << time[r];
+    for (const auto& c : columns) out << '\t' << c.values[r];
+    out << '\n';
+  }
+}
+
+}  // namespace gaitopt

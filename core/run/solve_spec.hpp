@@ -1,0 +1,26 @@
+#pragma once
+// One solve end to end: spec → problem → transcription → derivatives → IPOPT → report.
+
+#include <string>
+
+#include "core/io/spec.hpp"
+#include "core/report/run_report.hpp"
+#include "core/solve/ipopt_solver.hpp"
+
+namespace gaitopt {
+
+struct RunOutcome {
+  RunRecord record;
+  std::string output_dir;
+};
+
+/// Solves `spec` and writes its report into `output_dir` (created if needed), also when the
+/// solver does not converge. Throws gaitopt::Error for unusable input or environment.
+RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
+                      const ProgressCallback& progress);
+
+/// Checks what solve_spec would need beyond the spec itself (linear solver library, IPOPT
+/// options); throws gaitopt::Error.
+void check_solvable(const Spec& spec);
+
+}  // namespace gaitopt

@@ -1,0 +1,46 @@
+#pragma once
+// The interface every derivative backend implements (fd now; codegen, vm and adolc plug in
+// here). A backend prepares one KernelDerivatives per kernel; the NlpEvaluator evaluates it
+// once per instance and scatters the blocks into IPOPT's vectors.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/ocp/kernel.hpp"
+#include "core/ocp/kernel_structure.hpp"
+
+namespace gaitopt {
+
+/// Values and derivatives of one kernel. Implementations may keep work memory, so one object
+/// is used by one thread at a time.
+class KernelDerivatives {
+ public:
+  virtual ~KernelDerivatives() = default;
+
+  /// out (dim n_out) and objective (scalar) at in (dim n_in), param (dim n_param).
+  virtual void values(const double* in, const double* param, double* out,
+                      double* objective) = 0;
+  /// Nonzeros of d out / d in, in the order of KernelStructure::jacobian.
+  virtual void jacobian(const double* in, const double* param, double* jac_nz) = 0;
+  /// d objective / d in at the inputs KernelStructure::gradient_deps (same order).
+  virtual void gradient(const double* in, const double* param, double* grad) = 0;
+};
+
+class DerivativeBackend {
+ public:
+  virtual ~DerivativeBackend() = default;
+  virtual std::string name() const = 0;
+  /// True when the backend provides the Hessian of the Lagrangian (hessian: exact).
+  virtual bool provides_exact_hessian() const = 0;
+  virtual std::unique_ptr<KernelDerivatives> prepare(const Kernel& kernel,
+                                                     const KernelStructure& structure) = 0;
+};
+
+/// Backends this build knows, in the order shown to users.
+const std::vector<std::string>& derivative_backend_names();
+
+/// The backend called `name` (one of derivative_backend_names()).
+std::unique_ptr<DerivativeBackend> make_derivative_backend(const std::string& name);
+
+}  // namespace gaitopt

@@ -1,0 +1,246 @@
+#include "core/solve/ipopt_solver.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <sstream>
+
+#include "core/common/cpu_timer.hpp"
+#include "core/common/error.hpp"
+
+namespace gaitopt {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+std::string status_name(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+#define GAITOPT_STATUS(name) \
+  case Ipopt::name:          \
+    return #name;
+    GAITOPT_STATUS(Solve_Succeeded)
+    GAITOPT_STATUS(Solved_To_Acceptable_Level)
+    GAITOPT_STATUS(Infeasible_Problem_Detected)
+    GAITOPT_STATUS(Search_Direction_Becomes_Too_Small)
+    GAITOPT_STATUS(Diverging_Iterates)
+    GAITOPT_STATUS(User_Requested_Stop)
+    GAITOPT_STATUS(Feasible_Point_Found)
+    GAITOPT_STATUS(Maximum_Iterations_Exceeded)
+    GAITOPT_STATUS(Restoration_Failed)
+    GAITOPT_STATUS(Error_In_Step_Computation)
+    GAITOPT_STATUS(Maximum_CpuTime_Exceeded)
+    GAITOPT_STATUS(Not_Enough_Degrees_Of_Freedom)
+    GAITOPT_STATUS(Invalid_Problem_Definition)
+    GAITOPT_STATUS(Invalid_Option)
+    GAITOPT_STATUS(Invalid_Number_Detected)
+    GAITOPT_STATUS(Unrecoverable_Exception)
+    GAITOPT_STATUS(NonIpopt_Exception_Thrown)
+    GAITOPT_STATUS(Insufficient_Memory)
+    GAITOPT_STATUS(Internal_Error)
+#undef GAITOPT_STATUS
+  }
+  return "Unknown_Status";
+}
+
+// The TNLP adapter: forwards to NlpEvaluator; no exception ever crosses into IPOPT.
+class GaitoptTnlp : public Ipopt::TNLP {
+ public:
+  GaitoptTnlp(NlpEvaluator& ev, const ProgressCallback& progress, SolveResult& result)
+      : ev_(ev), nlp_(ev.nlp()), progress_(progress), result_(result) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = nlp_.n_variables();
+    m = nlp_.n_constraints();
+    nnz_jac_g = ev_.jacobian_sparsity().nnz();
+    nnz_h_lag = 0;  // limited-memory only until a backend provides Hessians
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    std::copy_n(nlp_.x_lower().data(), n, x_l);
+    std::copy_n(nlp_.x_upper().data(), n, x_u);
+    std::copy_n(nlp_.g_lower().data(), m, g_l);
+    std::copy_n(nlp_.g_upper().data(), m, g_u);
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*,
+                          Index, bool init_lambda, Number*) override {
+    if (init_z || init_lambda) return false;  // no multiplier warm start
+    if (init_x) std::copy_n(nlp_.x_start().data(), n, x);
+    return true;
+  }
+
+  bool eval_f(Index, const Number* x, bool, Number& obj) override {
+    return guarded("objective", [&] { obj = ev_.f(x); });
+  }
+  bool eval_grad_f(Index, const Number* x, bool, Number* grad) override {
+    return guarded("objective gradient", [&] { ev_.grad_f(x, grad); });
+  }
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    return guarded("constraints", [&] { ev_.g(x, g); });
+  }
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols,
+                  Number* values) override {
+    if (values == nullptr) {  // structure request
+      const Sparsity& s = ev_.jacobian_sparsity();
+      std::copy(s.row.begin(), s.row.end(), rows);
+      std::copy(s.col.begin(), s.col.end(), cols);
+      return true;
+    }
+    return guarded("constraint Jacobian", [&] { ev_.jac_g(x, values); });
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj_value,
+                             Number inf_pr, Number inf_du, Number, Number, Number, Number,
+                             Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    result_.iterations = iter;
+    result_.inf_pr = inf_pr;
+    result_.inf_du = inf_du;
+    if (progress_) {
+      try {
+        progress_({iter, obj_value, inf_pr, inf_du, mode == Ipopt::RestorationPhaseMode});
+      } catch (...) {
+        return false;  // stop cleanly rather than unwind through IPOPT
+      }
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
+                         const Number*, Index, const Number*, const Number*, Number obj_value,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    result_.x.assign(x, x + n);
+    result_.objective = obj_value;
+  }
+
+ private:
+  template <class F>
+  bool guarded(const char* what, F&& f) {
+    try {
+      f();
+      return true;
+    } catch (const std::exception& e) {
+      if (result_.callback_error.empty()) {
+        result_.callback_error = fmt::format("evaluating the {}: {}", what, e.what());
+      }
+    } catch (...) {
+      if (result_.callback_error.empty()) {
+        result_.callback_error = fmt::format("evaluating the {}: unknown exception", what);
+      }
+    }
+    return false;
+  }
+
+  NlpEvaluator& ev_;
+  const Nlp& nlp_;
+  const ProgressCallback& progress_;
+  SolveResult& result_;
+};
+
+// Sets one pass-through option with the type IPOPT registered for it.
+void set_extra_option(Ipopt::IpoptApplication& app, const IpoptOption& opt) {
+  auto reg = app.RegOptions()->GetOption(opt.name);
+  if (!Ipopt::IsValid(reg)) {
+    throw Error(fmt::format("{}: '{}' is not an IPOPT 3.11 option (see `gaitopt solve --help` "
+                            "or IPOPT's option list)",
+                            opt.location, opt.name));
+  }
+  auto options = app.Options();
+  bool ok = false;
+  const char* b = opt.text.data();
+  const char* e = b + opt.text.size();
+  switch (reg->Type()) {
+    case Ipopt::OT_Number: {
+      double v = 0;
+      const auto r = std::from_chars(b, e, v);
+      if (r.ec != std::errc() || r.ptr != e) {
+        throw Error(fmt::format("{}: IPOPT option '{}' expects a number, got '{}'", opt.location,
+                                opt.name, opt.text));
+      }
+      ok = options->SetNumericValue(opt.name, v) && reg->IsValidNumberSetting(v);
+      break;
+    }
+    case Ipopt::OT_Integer: {
+      int v = 0;
+      const auto r = std::from_chars(b, e, v);
+      if (r.ec != std::errc() || r.ptr != e) {
+        throw Error(fmt::format("{}: IPOPT option '{}' expects an integer, got '{}'",
+                                opt.location, opt.name, opt.text));
+      }
+      ok = options->SetIntegerValue(opt.name, v) && reg->IsValidIntegerSetting(v);
+      break;
+    }
+    case Ipopt::OT_String: {
+      if (!reg->IsValidStringSetting(opt.text)) {
+        std::vector<std::string> valid;
+        for (const auto& s : reg->GetValidStrings()) valid.push_back(s.value_);
+        throw Error(fmt::format("{}: IPOPT option '{}' got '{}'; valid: {}", opt.location,
+                                opt.name, opt.text, fmt::join(valid, ", ")));
+      }
+      ok = options->SetStringValue(opt.name, opt.text);
+      break;
+    }
+    default:
+      break;
+  }
+  if (!ok) {
+    throw Error(fmt::format("{}: IPOPT rejected '{}' = '{}' (out of its range?)", opt.location,
+                            opt.name, opt.text));
+  }
+}
+
+Ipopt::SmartPtr<Ipopt::IpoptApplication> configured_application(const SolverOptions& o) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  auto opts = app->Options();
+  opts->SetNumericValue("tol", o.tol);
+  opts->SetIntegerValue("max_iter", o.max_iter);
+  opts->SetStringValue("mu_strategy", o.mu_strategy);
+  opts->SetStringValue("linear_solver", o.linear_solver);
+  opts->SetStringValue("hessian_approximation", o.hessian);
+  opts->SetIntegerValue("file_print_level", o.print_level);
+  opts->SetIntegerValue("print_level", 0);  // the console shows gaitopt's progress instead
+  opts->SetStringValue("sb", "yes");
+  for (const auto& extra : o.extra) set_extra_option(*app, extra);
+  return app;
+}
+
+}  // namespace
+
+void check_ipopt_options(const SolverOptions& options) { configured_application(options); }
+
+SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
+                             const std::string& log_file, const ProgressCallback& progress) {
+  SolveResult result;
+  auto app = configured_application(options);
+  if (!log_file.empty()) app->Options()->SetStringValue("output_file", log_file);
+  std::istringstream no_options_file;  // never read a stray ipopt.opt from the working folder
+  if (app->Initialize(no_options_file) != Ipopt::Solve_Succeeded) {
+    throw InternalError("IPOPT failed to initialize with validated options");
+  }
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new GaitoptTnlp(ev, progress, result);
+  ev.reset_times();
+  const double cpu0 = process_cpu_seconds(), wall0 = wall_seconds();
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
+  result.cpu_total = process_cpu_seconds() - cpu0;
+  result.wall_total = wall_seconds() - wall0;
+  result.status = status_name(status);
+  result.success =
+      status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  result.times = ev.times();
+  if (Ipopt::IsValid(app->Statistics())) {
+    result.iterations = app->Statistics()->IterationCount();
+  }
+  if (result.x.empty()) result.x = ev.nlp().x_start();
+  return result;
+}
+
+}  // namespace gaitopt

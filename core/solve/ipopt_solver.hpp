@@ -1,0 +1,41 @@
+#pragma once
+// Solving an Nlp with IPOPT through its C++ TNLP interface.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/solve/nlp_evaluator.hpp"
+#include "core/solve/solver_options.hpp"
+
+namespace gaitopt {
+
+struct IterationInfo {
+  int iteration = 0;
+  double objective = 0, inf_pr = 0, inf_du = 0;
+  bool restoration = false;
+};
+using ProgressCallback = std::function<void(const IterationInfo&)>;
+
+struct SolveResult {
+  std::string status;   ///< IPOPT's return status, e.g. "Solve_Succeeded"
+  bool success = false; ///< converged to the requested (or acceptable) tolerance
+  int iterations = 0;
+  double objective = 0;
+  double inf_pr = 0, inf_du = 0;
+  std::vector<double> x;  ///< final (scaled) variables, the last iterate if not converged
+  CallbackTimes times;
+  double cpu_total = 0;   ///< CPU seconds in IPOPT's optimize call, callbacks included
+  double wall_total = 0;
+  std::string callback_error;  ///< why a callback failed, when one did
+};
+
+/// Checks options against IPOPT's registry (names, types, valid strings) without solving;
+/// throws gaitopt::Error naming the spec location. Used by `gaitopt validate` and by solve.
+void check_ipopt_options(const SolverOptions& options);
+
+/// Runs IPOPT from nlp.x_start(). IPOPT's own output goes to `log_file`.
+SolveResult solve_with_ipopt(NlpEvaluator& evaluator, const SolverOptions& options,
+                             const std::string& log_file, const ProgressCallback& progress);
+
+}  // namespace gaitopt

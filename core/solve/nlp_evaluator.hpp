@@ -1,0 +1,54 @@
+#pragma once
+// Evaluates an Nlp with one derivative backend: gathers each instance's inputs, calls its
+// kernel's KernelDerivatives and scatters the blocks into IPOPT's vectors. Keeps the CPU time
+// of each callback (the seed paper's t_proc_* columns).
+
+#include <memory>
+#include <vector>
+
+#include "core/ocp/kernel_structure.hpp"
+#include "core/ocp/nlp.hpp"
+#include "core/ocp/sparsity.hpp"
+#include "core/solve/derivative_backend.hpp"
+
+namespace gaitopt {
+
+struct CallbackTimes {
+  double nlp_f = 0, nlp_g = 0, grad_f = 0, jac_g = 0, hess_l = 0;  ///< CPU seconds
+  int n_f = 0, n_g = 0, n_grad_f = 0, n_jac_g = 0, n_hess_l = 0;  ///< call counts
+  double sum() const { return nlp_f + nlp_g + grad_f + jac_g + hess_l; }
+};
+
+class NlpEvaluator {
+ public:
+  /// Analyzes every kernel's structure and prepares the backend (timed as setup).
+  NlpEvaluator(const Nlp& nlp, DerivativeBackend& backend);
+
+  const Nlp& nlp() const { return nlp_; }
+  const std::string& backend_name() const { return backend_name_; }
+  double setup_seconds() const { return setup_seconds_; }
+  const Sparsity& jacobian_sparsity() const { return jacobian_; }
+
+  double f(const double* x);
+  void g(const double* x, double* g);
+  void grad_f(const double* x, double* grad);
+  void jac_g(const double* x, double* values);
+
+  const CallbackTimes& times() const { return times_; }
+  void reset_times() { times_ = {}; }
+
+ private:
+  const double* gather(const KernelInstance& inst, const double* x);
+
+  const Nlp& nlp_;
+  std::string backend_name_;
+  std::vector<KernelStructure> structures_;                  // per kernel
+  std::vector<std::unique_ptr<KernelDerivatives>> derivs_;   // per kernel
+  Sparsity jacobian_;                                        // of g, global
+  std::vector<std::vector<int>> jac_scatter_;                // per instance: local nz → global
+  std::vector<double> in_, out_, block_;                     // work memory
+  double setup_seconds_ = 0;
+  CallbackTimes times_;
+};
+
+}  // namespace gaitopt

@@ -1,0 +1,39 @@
+#pragma once
+// IPOPT settings as gaitopt exposes them, and the checks that turn IPOPT's raw complaints
+// into messages a user can act on.
+
+#include <string>
+#include <vector>
+
+namespace gaitopt {
+
+/// An IPOPT option passed through from the spec (`solver.ipopt: {name: value}`).
+struct IpoptOption {
+  std::string name;
+  std::string text;      ///< the value as written
+  std::string location;  ///< where it was written, for error messages
+};
+
+struct SolverOptions {
+  std::string linear_solver = "mumps";
+  std::string hessian = "limited-memory";  ///< limited-memory | exact
+  double tol = 1e-6;
+  int max_iter = 3000;                     ///< IPOPT's default, as the paper's pendulum runs
+  std::string mu_strategy = "adaptive";
+  int print_level = 5;                     ///< detail of ipopt.log (0–12)
+  std::vector<IpoptOption> extra;
+};
+
+/// Linear solvers IPOPT 3.11 can use, in the order shown to users.
+const std::vector<std::string>& linear_solver_names();
+const std::vector<std::string>& hessian_mode_names();
+const std::vector<std::string>& mu_strategy_names();
+
+/// Shared library an IPOPT linear solver is loaded from at run time ("" if built in).
+std::string linear_solver_library(const std::string& linear_solver);
+
+/// Throws gaitopt::Error when the linear solver's library cannot be loaded, saying which
+/// library is missing and how to provide it. `where` names the spec key for the message.
+void require_linear_solver_available(const std::string& linear_solver, const std::string& where);
+
+}  // namespace gaitopt

@@ -1,0 +1,39 @@
+# 10-DOF inverted pendulum balancing a base-of-support perturbation: example 1 of
+# Falisse et al. 2019 (PLoS ONE 14(10): e0217730), exactly as the paper's code states it.
+# Paper Table 1: 10020 variables, 9040 equality constraints; optimum J* = 3.5742278.
+#
+# scaling: paper reproduces the code's quirk (FORMULATION.md §1.5): the scale vector
+# [3 x10, 15 x10] is applied element-wise to the INTERLEAVED state [q1, qdot1, q2, qdot2, ...],
+# so state element j is divided by 3 if j <= 10 and by 15 otherwise. Bounds are stated in
+# scaled units ([q/3, qdot/15] repeated), which makes the effective physical bounds differ from
+# the nominal ones (e.g. |qdot1| <= 4 rad/s). The initial guesses are placed the same quirky way.
+#
+# At this size the quirky bounds are ACTIVE at the published optimum: |qdot2| sits on its
+# effective bound of 4 rad/s and |torque2| reaches 1000 N*m, so the intended scaling
+# (ocp.scaling: intended, see pendulum9_intended.yaml) finds a lower objective.
+
+problem: pendulum
+model:
+  dofs: 10                 # links as FORMULATION.md §1.1 (the default)
+ocp:
+  duration: 1.0
+  scaling: paper
+  bounds:
+    q: 1.5707963267949   # pi/2, as the paper's code for every n but 3
+    qdot: 20
+    qddot: 500
+    torque: 1000
+transcription:
+  scheme: radau3
+  intervals: 100
+derivatives: fd
+solver:
+  linear_solver: mumps
+  hessian: limited-memory
+  tol: 1.0e-6
+  mu_strategy: adaptive
+  max_iter: 3000            # IPOPT's default; the paper's pendulum scripts do not set it
+initial_guess:
+  number: 1                 # 1 = zeros; 2..10 = the paper's frozen random-spline guesses
+output:
+  dir: reports/pendulum10
