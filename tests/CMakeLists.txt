@@ -1,1 +1,30 @@
+# Tests mirror core/. Each file is its own executable so ctest runs them in parallel.
+include(GoogleTest)
 
+function(gaitopt_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE gaitopt_core GTest::gtest_main GTest::gmock
+                                        nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  target_compile_definitions(${name} PRIVATE GAITOPT_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             GAITOPT_BINARY="$<TARGET_FILE:gaitopt>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+gaitopt_test(radau_test ocp/radau_test.cpp)
+gaitopt_test(kernel_structure_test ocp/kernel_structure_test.cpp)
+gaitopt_test(fd_backend_test solve/fd_backend_test.cpp)
+gaitopt_test(nlp_evaluator_test solve/nlp_evaluator_test.cpp)
+gaitopt_test(spec_test io/spec_test.cpp)
+gaitopt_test(pendulum_guess_test problems/pendulum_guess_test.cpp)
+gaitopt_test(pendulum_table_test problems/pendulum_table_test.cpp)
+gaitopt_test(cli_test app/cli_test.cpp)
+add_dependencies(cli_test gaitopt)
+
+# Simbody is the oracle. Debian's Simbody 3.7 was built without NDEBUG and its State layout
+# depends on it, so code including its headers must not define NDEBUG (simbody#701).
+gaitopt_test(planar_chain_simbody_test dynamics/planar_chain_simbody_test.cpp)
+target_link_libraries(planar_chain_simbody_test PRIVATE SimTKsimbody SimTKmath SimTKcommon)
+target_compile_options(planar_chain_simbody_test PRIVATE -UNDEBUG)
+# Simbody 3.7's headers do not compile as C++20 (ambiguous rewritten operator== in
+# ContactGeometry.h), so the oracle is compiled as C++17; the code it tests is plain C++17.
+set_target_properties(planar_chain_simbody_test PROPERTIES CXX_STANDARD 17)

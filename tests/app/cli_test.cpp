@@ -1,0 +1,124 @@
+// The gaitopt executable: exit codes, messages and the report of a run that did not converge.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <dlfcn.h>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/test_support.hpp"
+
+namespace gaitopt {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct CliRun {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+CliRun gaitopt(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + " " + GAITOPT_BINARY + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string spec(int n) { return testing::source_dir() + "/specs/pendulum/pendulum" + std::to_string(n) + ".yaml"; }
+std::string tmp(const std::string& name) { return (fs::temp_directory_path() / "gaitopt_cli_test" / name).string(); }
+
+TEST(Cli, VersionAndHelp) {
+  EXPECT_THAT(gaitopt("--version").output, HasSubstr("gaitopt 0."));
+  const CliRun help = gaitopt("solve --help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_THAT(help.output, HasSubstr("--set"));
+  EXPECT_THAT(help.output, HasSubstr("1  the solver did not converge"));
+}
+
+TEST(Cli, SolveWritesTheReportAndExitsZero) {
+  const std::string out = tmp("solved");
+  const CliRun r = gaitopt("solve " + spec(2) + " -o " + out + " -q");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("Solve_Succeeded"));
+  for (const char* f : {"summary.md", "metrics.json", "solution.csv", "coordinates.mot", "ipopt.log"}) {
+    EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  }
+  std::ifstream mot(fs::path(out) / "coordinates.mot");
+  std::stringstream text;
+  text << mot.rdbuf();
+  EXPECT_THAT(text.str(), HasSubstr("inDegrees=yes"));
+  EXPECT_THAT(text.str(), HasSubstr("endheader\ntime\tq1\tq2\n"));
+}
+
+TEST(Cli, ProgressLinesUnlessQuiet) {
+  const CliRun r = gaitopt("solve " + spec(2) + " -o " + tmp("progress"));
+  EXPECT_EQ(r.code, 0);
+  EXPECT_THAT(r.output, HasSubstr("iter  objective"));
+  const CliRun q = gaitopt("solve " + spec(2) + " -o " + tmp("progress") + " -q");
+  EXPECT_THAT(q.output, ::testing::Not(HasSubstr("iter  objective")));
+}
+
+TEST(Cli, NotConvergedExitsOneAndStillReports) {
+  const std::string out = tmp("maxiter");
+  const CliRun r = gaitopt("solve " + spec(3) + " -o " + out + " -q --set solver.max_iter=3");
+  EXPECT_EQ(r.code, 1) << r.output;
+  std::ifstream in(fs::path(out) / "metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(in);
+  EXPECT_EQ(m["solver"]["status"], "Maximum_Iterations_Exceeded");
+  EXPECT_EQ(m["solver"]["success"], false);
+  EXPECT_EQ(m["solver"]["iterations"], 3);
+  EXPECT_TRUE(fs::exists(fs::path(out) / "summary.md"));
+}
+
+TEST(Cli, BadInputExitsTwoWithTheLocation) {
+  const CliRun r = gaitopt("solve " + spec(2) + " -q --set solver.linear_solver=foo");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.output, HasSubstr("solver.linear_solver: got 'foo'; valid choices: mumps"));
+  const CliRun v = gaitopt("validate /no/such/spec.yaml");
+  EXPECT_EQ(v.code, 2);
+  EXPECT_THAT(v.output, HasSubstr("spec file not found"));
+  EXPECT_EQ(gaitopt("solve").code, 2);  // missing SPEC argument
+  EXPECT_EQ(gaitopt("frobnicate").code, 2);
+}
+
+TEST(Cli, UnknownIpoptOptionIsCaught) {
+  const CliRun r = gaitopt("validate " + spec(2) + " --set solver.ipopt.no_such_option=1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.output, HasSubstr("'no_such_option' is not an IPOPT 3.11 option"));
+  const CliRun ok = gaitopt("validate " + spec(2) + " --set solver.ipopt.acceptable_tol=1e-4");
+  EXPECT_EQ(ok.code, 0) << ok.output;
+  const CliRun bad = gaitopt("validate " + spec(2) + " --set solver.ipopt.nlp_scaling_method=fancy");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("valid: none, user-scaling, gradient-based"));
+}
+
+TEST(Cli, MissingHslLibrarySaysHowToProvideIt) {
+  // Point the loader at an empty folder; the check must not find libhsl.so there.
+  void* existing = dlopen("libhsl.so", RTLD_NOW);
+  if (existing != nullptr) {
+    dlclose(existing);
+    GTEST_SKIP() << "libhsl.so is installed on this machine";
+  }
+  const CliRun r = gaitopt("solve " + spec(2) + " -q --set solver.linear_solver=ma57");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.output, HasSubstr("linear solver 'ma57' needs libhsl.so"));
+  EXPECT_THAT(r.output, HasSubstr("LD_LIBRARY_PATH"));
+  EXPECT_THAT(r.output, HasSubstr("Available without extra libraries: mumps"));
+  const CliRun p = gaitopt("validate " + spec(2) + " --set solver.linear_solver=pardiso");
+  EXPECT_EQ(p.code, 2);
+  EXPECT_THAT(p.output, HasSubstr("libpardiso.so"));
+}
+
+}  // namespace
+}  // namespace gaitopt

@@ -1,0 +1,151 @@
+// Spec parsing: defaults, --set overrides and the error messages users see (by pattern).
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/io/spec.hpp"
+#include "tests/test_support.hpp"
+
+namespace gaitopt {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
+
+std::string write_spec(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "gaitopt_spec_test";
+  fs::create_directories(dir);
+  const fs::path file = dir / (name + ".yaml");
+  std::ofstream(file) << text;
+  return file.string();
+}
+
+std::string error_of(const std::string& file, const std::vector<std::string>& sets = {}) {
+  try {
+    load_spec(file, sets);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+const char* kMinimal = "problem: pendulum\nmodel:\n  dofs: 3\n";
+
+TEST(Spec, DefaultsFollowThePaper) {
+  const Spec s = load_spec(write_spec("minimal", kMinimal));
+  EXPECT_EQ(s.problem, "pendulum");
+  EXPECT_EQ(s.pendulum.dofs, 3);
+  EXPECT_EQ(s.intervals, 25);
+  EXPECT_EQ(s.derivatives, "fd");
+  EXPECT_EQ(s.solver.linear_solver, "mumps");
+  EXPECT_EQ(s.solver.hessian, "limited-memory");
+  EXPECT_DOUBLE_EQ(s.solver.tol, 1e-6);
+  EXPECT_EQ(s.solver.mu_strategy, "adaptive");
+  EXPECT_EQ(s.pendulum.perturbation_time.size(), 100u);
+  EXPECT_DOUBLE_EQ(s.pendulum.links[1].mass, 46.0);
+  EXPECT_EQ(s.output_dir, "reports/minimal");
+}
+
+TEST(Spec, SetOverridesAnyKey) {
+  const Spec s = load_spec(write_spec("override", kMinimal),
+                           {"solver.tol=1e-8", "transcription.intervals=10",
+                            "initial_guess.number=4", "ocp.bounds.q=1.0"});
+  EXPECT_DOUBLE_EQ(s.solver.tol, 1e-8);
+  EXPECT_EQ(s.intervals, 10);
+  EXPECT_EQ(s.guess.number, 4);
+  EXPECT_DOUBLE_EQ(s.pendulum.q_max, 1.0);
+}
+
+TEST(SpecErrors, UnknownKeyNamesLineColumnPathAndSuggestion) {
+  const std::string f = write_spec("unknown", "problem: pendulum\nmodel:\n  dofs: 3\nsolver:\n  tool: 1e-6\n");
+  EXPECT_THAT(error_of(f), MatchesRegex(".*unknown\\.yaml:5:3: solver\\.tool: unknown key 'tool'; "
+                                        "valid keys here: .*\\(did you mean 'tol'\\?\\).*"));
+}
+
+TEST(SpecErrors, WrongTypeSaysWhatWasExpected) {
+  const std::string f = write_spec("wrongtype", "problem: pendulum\nmodel:\n  dofs: three\n");
+  EXPECT_THAT(error_of(f), MatchesRegex(".*wrongtype\\.yaml:3:9: model\\.dofs: expected an "
+                                        "integer, got 'three'.*"));
+  const std::string g = write_spec("wrongtype2", "problem: pendulum\nmodel:\n  dofs: 2\nsolver: fast\n");
+  EXPECT_THAT(error_of(g), HasSubstr("solver: expected a map of keys, got 'fast'"));
+}
+
+TEST(SpecErrors, OutOfRange) {
+  const std::string f = write_spec("range", "problem: pendulum\nmodel:\n  dofs: 2\nsolver:\n  tol: -1\n");
+  EXPECT_THAT(error_of(f), HasSubstr("range.yaml:5:8: solver.tol: expected a number in [1e-16, 1000], got -1"));
+}
+
+TEST(SpecErrors, BadLinearSolverListsTheChoices) {
+  const std::string f = write_spec("solver", "problem: pendulum\nmodel:\n  dofs: 2\nsolver:\n  linear_solver: mumsp\n");
+  EXPECT_THAT(error_of(f), HasSubstr("solver.yaml:5:18: solver.linear_solver: got 'mumsp'; valid "
+                                     "choices: mumps, ma27, ma57, ma77, ma86, ma97, pardiso "
+                                     "(did you mean 'mumps'?)"));
+}
+
+TEST(SpecErrors, MissingFilesAreNamed) {
+  EXPECT_THAT(error_of("/nonexistent/spec.yaml"), HasSubstr("/nonexistent/spec.yaml: spec file not found"));
+  const std::string f = write_spec(
+      "missing", "problem: pendulum\nmodel:\n  dofs: 2\n  perturbation: no_such_file.csv\n");
+  EXPECT_THAT(error_of(f), MatchesRegex(".*missing\\.yaml:4:17: model\\.perturbation: file "
+                                        "'.*no_such_file\\.csv' does not exist.*"));
+  const std::string g = write_spec(
+      "missing_guess", "problem: pendulum\nmodel:\n  dofs: 2\ninitial_guess:\n  file: nope.csv\n");
+  EXPECT_THAT(error_of(g), HasSubstr("initial_guess.file: file"));
+}
+
+TEST(SpecErrors, RequiredKeysAndProblemChoice) {
+  EXPECT_THAT(error_of(write_spec("noproblem", "model:\n  dofs: 2\n")),
+              HasSubstr("problem: required key missing; valid choices: pendulum"));
+  EXPECT_THAT(error_of(write_spec("nodofs", "problem: pendulum\n")),
+              HasSubstr("model.dofs: required key missing"));
+  EXPECT_THAT(error_of(write_spec("badproblem", "problem: pendullum\nmodel:\n  dofs: 2\n")),
+              HasSubstr("got 'pendullum'; valid choices: pendulum (did you mean 'pendulum'?)"));
+}
+
+TEST(SpecErrors, ExactHessianNeedsSecondDerivatives) {
+  const std::string f = write_spec("exact", "problem: pendulum\nmodel:\n  dofs: 2\nsolver:\n  hessian: exact\n");
+  EXPECT_THAT(error_of(f), HasSubstr("solver.hessian: 'exact' needs second derivatives"));
+}
+
+TEST(SpecErrors, SetErrorsPointAtTheCommandLine) {
+  const std::string f = write_spec("seterr", kMinimal);
+  EXPECT_THAT(error_of(f, {"solver.tol=abc"}),
+              HasSubstr("--set solver.tol: solver.tol: expected a number, got 'abc'"));
+  EXPECT_THAT(error_of(f, {"solver.tolerance=1"}),
+              HasSubstr("--set solver.tolerance: solver.tolerance: unknown key 'tolerance'"));
+  EXPECT_THAT(error_of(f, {"solver"}), HasSubstr("expected key.path=value"));
+  EXPECT_THAT(error_of(f, {"model.dofs.x=1"}), HasSubstr("'model.dofs' is a single value"));
+}
+
+TEST(SpecErrors, InvalidYamlReportsItsPosition) {
+  const std::string f = write_spec("badyaml", "problem: pendulum\nmodel: [dofs: 2\n");
+  EXPECT_THAT(error_of(f), MatchesRegex(".*badyaml\\.yaml:[0-9]+:[0-9]+: not valid YAML.*"));
+}
+
+TEST(Spec, ShippedPerturbationMatchesTheSharedData) {
+  const std::string shared = testing::shared_data() + "/pendulum/perturbation.csv";
+  if (!fs::exists(shared)) GTEST_SKIP() << "shared data not found at " << shared;
+  const Spec ours = load_spec(write_spec("pert", kMinimal));
+  const Spec theirs = load_spec(write_spec("pert2", std::string(kMinimal) + "  perturbation: " + shared + "\n"));
+  ASSERT_EQ(ours.pendulum.perturbation_value.size(), theirs.pendulum.perturbation_value.size());
+  for (std::size_t i = 0; i < ours.pendulum.perturbation_value.size(); ++i) {
+    EXPECT_DOUBLE_EQ(ours.pendulum.perturbation_value[i], theirs.pendulum.perturbation_value[i]);
+    EXPECT_NEAR(ours.pendulum.perturbation_time[i], 0.01 * i, 1e-12);
+  }
+}
+
+TEST(Spec, PaperSpecsValidate) {
+  for (int n = 2; n <= 10; ++n) {
+    const std::string file = testing::source_dir() + "/specs/pendulum/pendulum" + std::to_string(n) + ".yaml";
+    const Spec s = load_spec(file);
+    EXPECT_EQ(s.pendulum.dofs, n);
+    EXPECT_EQ(s.pendulum.scaling, PendulumScaling::kPaper);
+    EXPECT_NEAR(s.pendulum.q_max, n == 3 ? 3 * M_PI : M_PI / 2, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace gaitopt

@@ -1,0 +1,62 @@
+#pragma once
+// Helpers shared by the tests: small problems and dense finite differences.
+
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/ocp/radau_transcription.hpp"
+#include "core/problems/pendulum/pendulum_guess.hpp"
+#include "core/problems/pendulum/pendulum_problem.hpp"
+
+namespace gaitopt::testing {
+
+/// A pendulum with the paper's links and a smooth synthetic perturbation.
+inline PendulumOptions pendulum_options(int n, PendulumScaling scaling = PendulumScaling::kPaper) {
+  PendulumOptions o;
+  o.dofs = n;
+  o.links = paper_pendulum_links(n);
+  o.scaling = scaling;
+  for (int i = 0; i <= 100; ++i) {
+    o.perturbation_time.push_back(0.01 * i);
+    o.perturbation_value.push_back(0.3 * std::sin(7.0 * 0.01 * i));
+  }
+  return o;
+}
+
+/// Central differences of f: R^n → R^m at x (dense, m × n, row-major).
+inline std::vector<double> dense_jacobian(
+    const std::function<void(const double*, double*)>& f, std::vector<double> x, int m,
+    double h = 1e-6) {
+  const int n = static_cast<int>(x.size());
+  std::vector<double> J(static_cast<std::size_t>(m) * n), plus(m), minus(m);
+  for (int c = 0; c < n; ++c) {
+    const double x0 = x[c];
+    x[c] = x0 + h;
+    f(x.data(), plus.data());
+    x[c] = x0 - h;
+    f(x.data(), minus.data());
+    x[c] = x0;
+    for (int r = 0; r < m; ++r) J[static_cast<std::size_t>(r) * n + c] = (plus[r] - minus[r]) / (2 * h);
+  }
+  return J;
+}
+
+inline std::vector<double> random_vector(int n, std::mt19937& rng, double lo = -1, double hi = 1) {
+  std::uniform_real_distribution<double> d(lo, hi);
+  std::vector<double> v(n);
+  for (double& x : v) x = d(rng);
+  return v;
+}
+
+/// gaitopt's source tree (for specs and data) and the shared reference data.
+inline std::string source_dir() { return GAITOPT_TEST_SOURCE_DIR; }
+inline std::string shared_data() {
+  if (const char* env = std::getenv("GAITOPT_SHARED_DATA")) return env;
+  return source_dir() + "/../shared/data";
+}
+
+}  // namespace gaitopt::testing
