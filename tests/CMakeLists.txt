@@ -12,6 +12,7 @@ endfunction()
 
 gaitopt_test(radau_test ocp/radau_test.cpp)
 gaitopt_test(kernel_structure_test ocp/kernel_structure_test.cpp)
+gaitopt_test(free_final_time_test ocp/free_final_time_test.cpp)
 gaitopt_test(fd_backend_test solve/fd_backend_test.cpp)
 gaitopt_test(nlp_evaluator_test solve/nlp_evaluator_test.cpp)
 gaitopt_test(spec_test io/spec_test.cpp)

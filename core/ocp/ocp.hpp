@@ -2,18 +2,23 @@
 // The description of an optimal control problem that the Radau transcription consumes.
 //
 // A problem class provides an `OcpDescription` (dimensions, scaling, bounds, names) and these
-// member templates, all in physical (unscaled) units:
+// member templates, all in physical (unscaled) units; `p` are the static parameters
+// (dim n_parameters, constant over time, decided by the optimizer):
 //
-//   template <class S> void dynamics(const S* x, const S* u, const S* data, S* xdot) const;
+//   template <class S> void dynamics(const S* x, const S* u, const S* p, const S* data,
+//                                    S* xdot) const;
 //       state derivative (dim nx) at a collocation point
-//   template <class S> void path(const S* x, const S* u, const S* data, S* c) const;
+//   template <class S> void path(const S* x, const S* u, const S* p, const S* data, S* c) const;
 //       path constraints (dim n_path) at the mesh point that starts an interval
-//   template <class S> S lagrange(const S* x, const S* u, const S* data) const;
+//   template <class S> S lagrange(const S* x, const S* u, const S* p, const S* data) const;
 //       integrand of the objective, integrated by Radau quadrature
-//   template <class S> void boundary(const S* x0, const S* xN, S* c) const;
-//       boundary constraints (dim n_boundary) on the first and last mesh states
+//   template <class S> void boundary(const S* x0, const S* xN, const S* p, const S& T,
+//                                    S* c) const;
+//       boundary constraints (dim n_boundary) on the first and last mesh states, the
+//       parameters and the final time T (periodicity, average speed, …)
 //   std::vector<double> interval_data(int k, double t_k) const;
-//       constant data of interval k (dim n_data), e.g. a measured perturbation at t_k
+//       constant data of interval k (dim n_data), e.g. a measured perturbation at t_k (with a
+//       free final time, t_k is computed from OcpDescription::duration, the guess)
 //
 // Controls are piecewise constant per mesh interval.
 
@@ -32,10 +37,16 @@ struct OcpDescription {
   int n_path = 0;      ///< path constraints per mesh point
   int n_boundary = 0;  ///< boundary constraints
   int n_data = 0;      ///< constant data per interval
-  double duration = 1.0;  ///< fixed final time [s]
+  int n_parameters = 0;   ///< static parameters (decision variables constant in time)
+  double duration = 1.0;  ///< the final time [s] when fixed; its initial guess when free
+
+  /// The final time T is a decision variable with these bounds and scale.
+  bool free_final_time = false;
+  double final_time_lower = 0, final_time_upper = 0, final_time_scale = 1;
 
   std::vector<double> x_scale, u_scale;  ///< physical = scaled · scale (dims nx, nu)
-  Bounds x_bounds, u_bounds;             ///< physical units (dims nx, nu)
+  std::vector<double> p_scale;           ///< (dim n_parameters)
+  Bounds x_bounds, u_bounds, p_bounds;   ///< physical units (dims nx, nu, n_parameters)
   Bounds path_bounds, boundary_bounds;   ///< (dims n_path, n_boundary)
 
   /// Continuity x_{k,3} = x_{k+1} imposed on scaled (true) or physical (false) states.
@@ -43,6 +54,7 @@ struct OcpDescription {
 
   std::vector<std::string> state_names, control_names;  ///< for reports
   std::vector<std::string> state_units, control_units;
+  std::vector<std::string> parameter_names, parameter_units;
 };
 
 /// A starting point in physical units on the transcription grid: states at the 4N+1 points
@@ -50,6 +62,7 @@ struct OcpDescription {
 struct OcpGuess {
   std::vector<std::vector<double>> states;    ///< (4N+1) × nx
   std::vector<std::vector<double>> controls;  ///< N × nu
+  std::vector<double> parameters;             ///< n_parameters
 };
 
 /// A solution trajectory in physical units: the initial mesh point and the 3N collocation
@@ -58,6 +71,8 @@ struct Trajectory {
   std::vector<double> time;
   std::vector<std::vector<double>> states;    ///< rows × nx
   std::vector<std::vector<double>> controls;  ///< rows × nu
+  std::vector<double> parameters;             ///< n_parameters
+  double final_time = 0;
 };
 
 }  // namespace gaitopt

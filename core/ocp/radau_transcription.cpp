@@ -1,14 +1,57 @@
 #include "core/ocp/radau_transcription.hpp"
 
 namespace gaitopt {
+namespace detail {
+
+void place_variables(const OcpDescription& d, const RadauLayout& layout, const OcpGuess& guess,
+                     Nlp& nlp) {
+  const int N = layout.intervals();
+  GAITOPT_ASSERT(static_cast<int>(guess.states.size()) == 4 * N + 1, "guess states");
+  GAITOPT_ASSERT(static_cast<int>(guess.controls.size()) == N, "guess controls");
+  GAITOPT_ASSERT(static_cast<int>(guess.parameters.size()) == d.n_parameters, "guess parameters");
+  nlp.add_variables(layout.n_variables(), 0.0, 0.0, 0.0);
+  auto place = [&](int first, int count, const std::vector<double>& scale, const Bounds& b,
+                   const std::vector<double>& value) {
+    for (int i = 0; i < count; ++i) {
+      nlp.set_variable(first + i, b.lower[i] / scale[i], b.upper[i] / scale[i],
+                       value[i] / scale[i]);
+    }
+  };
+  place(layout.mesh_state(0), d.nx, d.x_scale, d.x_bounds, guess.states[0]);
+  for (int k = 0; k < N; ++k) {
+    place(layout.control(k), d.nu, d.u_scale, d.u_bounds, guess.controls[k]);
+    for (int j = 1; j <= 3; ++j) {
+      place(layout.collocation_state(k, j), d.nx, d.x_scale, d.x_bounds, guess.states[4 * k + j]);
+    }
+    place(layout.mesh_state(k + 1), d.nx, d.x_scale, d.x_bounds, guess.states[4 * (k + 1)]);
+  }
+  place(layout.parameters(), d.n_parameters, d.p_scale, d.p_bounds, guess.parameters);
+  if (d.free_final_time) {
+    const double s = d.final_time_scale;
+    nlp.set_variable(layout.final_time(), d.final_time_lower / s, d.final_time_upper / s,
+                     d.duration / s);
+  }
+}
+
+void append_trailing_inputs(const OcpDescription& d, const RadauLayout& layout,
+                            std::vector<int>& inputs) {
+  for (int i = 0; i < d.n_parameters; ++i) inputs.push_back(layout.parameters() + i);
+  if (d.free_final_time) inputs.push_back(layout.final_time());
+}
+
+}  // namespace detail
 
 Trajectory extract_radau_trajectory(const OcpDescription& d, int intervals,
                                     const std::vector<double>& x) {
-  const RadauLayout layout(d.nx, d.nu, intervals);
+  const RadauLayout layout(d, intervals);
   GAITOPT_ASSERT(static_cast<int>(x.size()) == layout.n_variables(), "solution size");
-  const double h = d.duration / intervals;
-  const RadauScheme& rs = radau3();
   Trajectory t;
+  t.final_time = d.free_final_time ? x[layout.final_time()] * d.final_time_scale : d.duration;
+  for (int i = 0; i < d.n_parameters; ++i) {
+    t.parameters.push_back(x[layout.parameters() + i] * d.p_scale[i]);
+  }
+  const double h = t.final_time / intervals;
+  const RadauScheme& rs = radau3();
   auto state = [&](int first) {
     std::vector<double> s(d.nx);
     for (int i = 0; i < d.nx; ++i) s[i] = x[first + i] * d.x_scale[i];

@@ -3,7 +3,8 @@
 // the interface in ocp.hpp.
 //
 // NLP variables (all scaled), in this order: X_0 (nx); then for each interval k:
-// U_k (nu), X_{k,1}, X_{k,2}, X_{k,3} (collocation states, nx each), X_{k+1} (mesh state).
+// U_k (nu), X_{k,1}, X_{k,2}, X_{k,3} (collocation states, nx each), X_{k+1} (mesh state);
+// then the static parameters P (n_parameters) and, when free, the final time T.
 // Constraints: the boundary kernel first, then per interval the interval kernel's
 // collocation defects (3·nx), path constraints (n_path) and continuity (nx).
 
@@ -21,23 +22,41 @@ namespace gaitopt {
 /// Where the variables of a transcribed problem live in the NLP vector.
 class RadauLayout {
  public:
-  RadauLayout(int nx, int nu, int intervals) : nx_(nx), nu_(nu), n_(intervals) {}
+  RadauLayout(const OcpDescription& d, int intervals)
+      : nx_(d.nx), nu_(d.nu), np_(d.n_parameters), free_t_(d.free_final_time), n_(intervals) {}
   int intervals() const { return n_; }
-  int n_variables() const { return nx_ + n_ * (nu_ + 4 * nx_); }
+  int n_variables() const { return parameters() + np_ + (free_t_ ? 1 : 0); }
   /// First variable of mesh state X_k, k = 0..N.
   int mesh_state(int k) const { return k == 0 ? 0 : block(k - 1) + nu_ + 3 * nx_; }
   /// First variable of collocation state X_{k,j}, j = 1..3.
   int collocation_state(int k, int j) const { return block(k) + nu_ + (j - 1) * nx_; }
   int control(int k) const { return block(k); }
+  int parameters() const { return block(n_); }
+  /// The final time variable, or -1 when the horizon is fixed.
+  int final_time() const { return free_t_ ? parameters() + np_ : -1; }
 
  private:
   int block(int k) const { return nx_ + k * (nu_ + 4 * nx_); }
-  int nx_, nu_, n_;
+  int nx_, nu_, np_;
+  bool free_t_;
+  int n_;
 };
 
-/// The interval kernel: inputs [X_k, U_k, X_{k,1}, X_{k,2}, X_{k,3}, X_{k+1}] (scaled),
-/// param [h, data...]; outputs [collocation defects (3·nx), path (n_path), continuity (nx)];
-/// objective Σ_j B_j·h·L(X_{k,j}, U_k).
+/// Unscaling shared by the kernels: the trailing inputs [P (n_parameters), T (if free)].
+template <class S>
+struct TrailingInputs {
+  std::vector<S> p;
+  S final_time;
+  TrailingInputs(const OcpDescription& d, const S* in) : p(d.n_parameters) {
+    for (int i = 0; i < d.n_parameters; ++i) p[i] = in[i] * d.p_scale[i];
+    final_time = d.free_final_time ? in[d.n_parameters] * d.final_time_scale : S(d.duration);
+  }
+  static int count(const OcpDescription& d) { return d.n_parameters + (d.free_final_time ? 1 : 0); }
+};
+
+/// The interval kernel: inputs [X_k, U_k, X_{k,1}, X_{k,2}, X_{k,3}, X_{k+1}, P, T?] (scaled),
+/// param [share of the horizon (1/N), data...], so h = T·param[0]; outputs [collocation
+/// defects (3·nx), path (n_path), continuity (nx)]; objective Σ_j B_j·h·L(X_{k,j}, U_k, P).
 template <class Problem>
 class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
  public:
@@ -45,7 +64,7 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
       : problem_(problem), d_(problem.description()) {}
 
   std::string name() const override { return problem_.name() + "_interval"; }
-  int n_in() const override { return 5 * d_.nx + d_.nu; }
+  int n_in() const override { return 5 * d_.nx + d_.nu + TrailingInputs<double>::count(d_); }
   int n_param() const override { return 1 + d_.n_data; }
   int n_out() const override { return 4 * d_.nx + d_.n_path; }
   bool has_objective() const override { return true; }
@@ -60,25 +79,27 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
     const S* in_u = in + nx;
     const S* in_xc = in + nx + nu;  // X_{k,1..3}
     const S* in_xn = in + 4 * nx + nu;
+    const TrailingInputs<S> trailing(d_, in + 5 * nx + nu);
+    const S* p = trailing.p.data();
     for (int i = 0; i < nx; ++i) {
       X[i] = in_x0[i] * d_.x_scale[i];
       for (int j = 1; j <= 3; ++j) X[j * nx + i] = in_xc[(j - 1) * nx + i] * d_.x_scale[i];
       X_next[i] = in_xn[i] * d_.x_scale[i];
     }
     for (int i = 0; i < nu; ++i) U[i] = in_u[i] * d_.u_scale[i];
-    const S& h = param[0];
+    const S h = trailing.final_time * param[0];
     const S* data = param + 1;
 
     for (int j = 1; j <= 3; ++j) {
-      problem_.dynamics(&X[j * nx], U.data(), data, f.data());
+      problem_.dynamics(&X[j * nx], U.data(), p, data, f.data());
       for (int i = 0; i < nx; ++i) {
         S slope = rs.C[0][j] * X[i];
         for (int b = 1; b < RadauScheme::kNodes; ++b) slope += rs.C[b][j] * X[b * nx + i];
         out[(j - 1) * nx + i] = (h * f[i] - slope) / d_.x_scale[i];
       }
-      *objective += rs.B[j] * h * problem_.lagrange(&X[j * nx], U.data(), data);
+      *objective += rs.B[j] * h * problem_.lagrange(&X[j * nx], U.data(), p, data);
     }
-    problem_.path(X.data(), U.data(), data, out + 3 * nx);
+    problem_.path(X.data(), U.data(), p, data, out + 3 * nx);
     S* continuity = out + 3 * nx + d_.n_path;
     for (int i = 0; i < nx; ++i) {
       continuity[i] = d_.continuity_in_scaled_units ? in_xc[2 * nx + i] - in_xn[i]
@@ -91,7 +112,7 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
   const OcpDescription& d_;
 };
 
-/// The boundary kernel: inputs [X_0, X_N] (scaled), outputs problem.boundary(...).
+/// The boundary kernel: inputs [X_0, X_N, P, T?] (scaled), outputs problem.boundary(...).
 template <class Problem>
 class RadauBoundaryKernel : public KernelFor<RadauBoundaryKernel<Problem>> {
  public:
@@ -99,7 +120,7 @@ class RadauBoundaryKernel : public KernelFor<RadauBoundaryKernel<Problem>> {
       : problem_(problem), d_(problem.description()) {}
 
   std::string name() const override { return problem_.name() + "_boundary"; }
-  int n_in() const override { return 2 * d_.nx; }
+  int n_in() const override { return 2 * d_.nx + TrailingInputs<double>::count(d_); }
   int n_param() const override { return 0; }
   int n_out() const override { return d_.n_boundary; }
   bool has_objective() const override { return false; }
@@ -111,7 +132,8 @@ class RadauBoundaryKernel : public KernelFor<RadauBoundaryKernel<Problem>> {
       x0[i] = in[i] * d_.x_scale[i];
       xN[i] = in[d_.nx + i] * d_.x_scale[i];
     }
-    problem_.boundary(x0.data(), xN.data(), out);
+    const TrailingInputs<S> trailing(d_, in + 2 * d_.nx);
+    problem_.boundary(x0.data(), xN.data(), trailing.p.data(), trailing.final_time, out);
   }
 
  private:
@@ -119,34 +141,23 @@ class RadauBoundaryKernel : public KernelFor<RadauBoundaryKernel<Problem>> {
   const OcpDescription& d_;
 };
 
+namespace detail {
+/// Sets bounds and start of the NLP's variables from the description and the guess.
+void place_variables(const OcpDescription& d, const RadauLayout& layout, const OcpGuess& guess,
+                     Nlp& nlp);
+/// Appends the trailing inputs [P, T?] of a kernel instance.
+void append_trailing_inputs(const OcpDescription& d, const RadauLayout& layout,
+                            std::vector<int>& inputs);
+}  // namespace detail
+
 /// Transcribes `problem` on `intervals` mesh intervals. The problem must outlive the NLP.
 template <class Problem>
 Nlp transcribe_radau(const Problem& problem, int intervals, const OcpGuess& guess) {
   const OcpDescription& d = problem.description();
-  const RadauLayout layout(d.nx, d.nu, intervals);
+  const RadauLayout layout(d, intervals);
   const int N = intervals;
-  const double h = d.duration / N;
-  GAITOPT_ASSERT(static_cast<int>(guess.states.size()) == 4 * N + 1, "guess states");
-  GAITOPT_ASSERT(static_cast<int>(guess.controls.size()) == N, "guess controls");
-
   Nlp nlp;
-  nlp.add_variables(layout.n_variables(), 0.0, 0.0, 0.0);
-  auto set_state = [&](int first, const std::vector<double>& x_phys) {
-    for (int i = 0; i < d.nx; ++i) {
-      nlp.set_variable(first + i, d.x_bounds.lower[i] / d.x_scale[i],
-                       d.x_bounds.upper[i] / d.x_scale[i], x_phys[i] / d.x_scale[i]);
-    }
-  };
-  set_state(layout.mesh_state(0), guess.states[0]);
-  for (int k = 0; k < N; ++k) {
-    for (int i = 0; i < d.nu; ++i) {
-      nlp.set_variable(layout.control(k) + i, d.u_bounds.lower[i] / d.u_scale[i],
-                       d.u_bounds.upper[i] / d.u_scale[i],
-                       guess.controls[k][i] / d.u_scale[i]);
-    }
-    for (int j = 1; j <= 3; ++j) set_state(layout.collocation_state(k, j), guess.states[4 * k + j]);
-    set_state(layout.mesh_state(k + 1), guess.states[4 * (k + 1)]);
-  }
+  detail::place_variables(d, layout, guess, nlp);
 
   auto range = [](int first, int count, std::vector<int>& into) {
     for (int i = 0; i < count; ++i) into.push_back(first + i);
@@ -157,6 +168,7 @@ Nlp transcribe_radau(const Problem& problem, int intervals, const OcpGuess& gues
     std::vector<int> inputs;
     range(layout.mesh_state(0), d.nx, inputs);
     range(layout.mesh_state(N), d.nx, inputs);
+    detail::append_trailing_inputs(d, layout, inputs);
     nlp.add_instance(boundary, std::move(inputs), {}, d.boundary_bounds.lower,
                      d.boundary_bounds.upper);
   }
@@ -173,8 +185,9 @@ Nlp transcribe_radau(const Problem& problem, int intervals, const OcpGuess& gues
     range(layout.control(k), d.nu, inputs);
     for (int j = 1; j <= 3; ++j) range(layout.collocation_state(k, j), d.nx, inputs);
     range(layout.mesh_state(k + 1), d.nx, inputs);
-    std::vector<double> param{h};
-    const std::vector<double> data = problem.interval_data(k, k * h);
+    detail::append_trailing_inputs(d, layout, inputs);
+    std::vector<double> param{1.0 / N};
+    const std::vector<double> data = problem.interval_data(k, k * d.duration / N);
     GAITOPT_ASSERT(static_cast<int>(data.size()) == d.n_data, "interval data size");
     param.insert(param.end(), data.begin(), data.end());
     nlp.add_instance(interval, std::move(inputs), std::move(param), lower, upper);

@@ -58,7 +58,7 @@ class PendulumProblem {
   }
 
   template <class S>
-  void dynamics(const S* x, const S* u, const S*, S* xdot) const {
+  void dynamics(const S* x, const S* u, const S*, const S*, S* xdot) const {
     for (int i = 0; i < n_; ++i) {
       xdot[2 * i] = x[2 * i + 1];
       xdot[2 * i + 1] = u[n_ + i];
@@ -67,7 +67,7 @@ class PendulumProblem {
 
   /// (T − τ(q, q̇, q̈, p)) / s_T = 0 at the mesh point starting each interval.
   template <class S>
-  void path(const S* x, const S* u, const S* data, S* c) const {
+  void path(const S* x, const S* u, const S*, const S* data, S* c) const {
     std::vector<S> q(n_), qdot(n_), tau(n_);
     for (int i = 0; i < n_; ++i) {
       q[i] = x[2 * i];
@@ -78,7 +78,7 @@ class PendulumProblem {
   }
 
   template <class S>
-  S lagrange(const S*, const S* u, const S*) const {
+  S lagrange(const S*, const S* u, const S*, const S*) const {
     S torque_term(0.0), acceleration_term(0.0);
     for (int i = 0; i < n_; ++i) {
       const S t = u[i] / options_.torque_scale;
@@ -91,7 +91,7 @@ class PendulumProblem {
 
   /// Start and end upright at rest: X_0 = 0 and X_N = 0, in scaled units.
   template <class S>
-  void boundary(const S* x0, const S* xN, S* c) const {
+  void boundary(const S* x0, const S* xN, const S*, const S&, S* c) const {
     for (int i = 0; i < d_.nx; ++i) {
       c[i] = x0[i] / d_.x_scale[i];
       c[d_.nx + i] = xN[i] / d_.x_scale[i];
