@@ -31,6 +31,11 @@ find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(core)
 add_subdirectory(app)
 
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

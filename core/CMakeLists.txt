@@ -5,6 +5,7 @@ add_library(gaitopt_core STATIC
   ocp/radau.cpp
   ocp/radau_transcription.cpp
   problems/pendulum/pendulum_guess.cpp
+  problems/pendulum/pendulum_osim.cpp
   problems/pendulum/pendulum_problem.cpp
   solve/coloring.cpp
   solve/derivative_backend.cpp

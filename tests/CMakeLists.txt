@@ -10,6 +10,7 @@ function(gaitopt_test name source)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+gaitopt_test(scratch_test common/scratch_test.cpp)
 gaitopt_test(radau_test ocp/radau_test.cpp)
 gaitopt_test(kernel_structure_test ocp/kernel_structure_test.cpp)
 gaitopt_test(free_final_time_test ocp/free_final_time_test.cpp)

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <vector>
 
+#include "core/common/scratch.hpp"
+
 namespace gaitopt {
 
 struct PlanarLink {
@@ -34,7 +36,12 @@ void planar_chain_inverse_dynamics(const std::vector<PlanarLink>& links, const S
   using std::cos;
   using std::sin;
   const int n = static_cast<int>(links.size());
-  std::vector<S> ex(n), ey(n), alpha(n), ac_x(n), ac_y(n);
+  Scratch<S> scratch;
+  S* ex = scratch.take(n);
+  S* ey = scratch.take(n);
+  S* alpha = scratch.take(n);
+  S* ac_x = scratch.take(n);
+  S* ac_y = scratch.take(n);
 
   // Outward pass: absolute angle θ_i, rate ω_i, acceleration α_i and the COM acceleration
   // a_Ci_G = a_Ji_G + c_i (α_i n_i − ω_i² e_i), with a_J1_G = 0 (the base is fixed; its motion

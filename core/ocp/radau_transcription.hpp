@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/common/error.hpp"
+#include "core/common/scratch.hpp"
 #include "core/ocp/kernel.hpp"
 #include "core/ocp/nlp.hpp"
 #include "core/ocp/ocp.hpp"
@@ -45,9 +46,10 @@ class RadauLayout {
 /// Unscaling shared by the kernels: the trailing inputs [P (n_parameters), T (if free)].
 template <class S>
 struct TrailingInputs {
-  std::vector<S> p;
+  S* p;  ///< physical parameters (dim n_parameters), in the caller's scratch frame
   S final_time;
-  TrailingInputs(const OcpDescription& d, const S* in) : p(d.n_parameters) {
+  TrailingInputs(const OcpDescription& d, const S* in, Scratch<S>& scratch)
+      : p(scratch.take(d.n_parameters)) {
     for (int i = 0; i < d.n_parameters; ++i) p[i] = in[i] * d.p_scale[i];
     final_time = d.free_final_time ? in[d.n_parameters] * d.final_time_scale : S(d.duration);
   }
@@ -74,13 +76,17 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
     const int nx = d_.nx, nu = d_.nu;
     const RadauScheme& rs = radau3();
     // Physical values: X[r] for r = 0..3 (mesh start + collocation points), U, X_next.
-    std::vector<S> X(4 * nx), U(nu), X_next(nx), f(nx);
+    Scratch<S> scratch;
+    S* X = scratch.take(4 * nx);
+    S* U = scratch.take(nu);
+    S* X_next = scratch.take(nx);
+    S* f = scratch.take(nx);
     const S* in_x0 = in;
     const S* in_u = in + nx;
     const S* in_xc = in + nx + nu;  // X_{k,1..3}
     const S* in_xn = in + 4 * nx + nu;
-    const TrailingInputs<S> trailing(d_, in + 5 * nx + nu);
-    const S* p = trailing.p.data();
+    const TrailingInputs<S> trailing(d_, in + 5 * nx + nu, scratch);
+    const S* p = trailing.p;
     for (int i = 0; i < nx; ++i) {
       X[i] = in_x0[i] * d_.x_scale[i];
       for (int j = 1; j <= 3; ++j) X[j * nx + i] = in_xc[(j - 1) * nx + i] * d_.x_scale[i];
@@ -91,15 +97,15 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
     const S* data = param + 1;
 
     for (int j = 1; j <= 3; ++j) {
-      problem_.dynamics(&X[j * nx], U.data(), p, data, f.data());
+      problem_.dynamics(&X[j * nx], U, p, data, f);
       for (int i = 0; i < nx; ++i) {
         S slope = rs.C[0][j] * X[i];
         for (int b = 1; b < RadauScheme::kNodes; ++b) slope += rs.C[b][j] * X[b * nx + i];
         out[(j - 1) * nx + i] = (h * f[i] - slope) / d_.x_scale[i];
       }
-      *objective += rs.B[j] * h * problem_.lagrange(&X[j * nx], U.data(), p, data);
+      *objective += rs.B[j] * h * problem_.lagrange(&X[j * nx], U, p, data);
     }
-    problem_.path(X.data(), U.data(), p, data, out + 3 * nx);
+    problem_.path(X, U, p, data, out + 3 * nx);
     S* continuity = out + 3 * nx + d_.n_path;
     for (int i = 0; i < nx; ++i) {
       continuity[i] = d_.continuity_in_scaled_units ? in_xc[2 * nx + i] - in_xn[i]
@@ -127,13 +133,15 @@ class RadauBoundaryKernel : public KernelFor<RadauBoundaryKernel<Problem>> {
 
   template <class S>
   void compute(const S* in, const S*, S* out, S*) const {
-    std::vector<S> x0(d_.nx), xN(d_.nx);
+    Scratch<S> scratch;
+    S* x0 = scratch.take(d_.nx);
+    S* xN = scratch.take(d_.nx);
     for (int i = 0; i < d_.nx; ++i) {
       x0[i] = in[i] * d_.x_scale[i];
       xN[i] = in[d_.nx + i] * d_.x_scale[i];
     }
-    const TrailingInputs<S> trailing(d_, in + 2 * d_.nx);
-    problem_.boundary(x0.data(), xN.data(), trailing.p.data(), trailing.final_time, out);
+    const TrailingInputs<S> trailing(d_, in + 2 * d_.nx, scratch);
+    problem_.boundary(x0, xN, trailing.p, trailing.final_time, out);
   }
 
  private:

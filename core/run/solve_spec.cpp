@@ -4,7 +4,10 @@
 #include <filesystem>
 
 #include "core/ocp/radau_transcription.hpp"
+#include <fstream>
+
 #include "core/problems/pendulum/pendulum_guess.hpp"
+#include "core/problems/pendulum/pendulum_osim.hpp"
 #include "core/problems/pendulum/pendulum_problem.hpp"
 #include "core/report/trajectory_files.hpp"
 #include "core/solve/derivative_backend.hpp"
@@ -94,6 +97,10 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
                      extract_radau_trajectory(problem.description(), spec.intervals,
                                               record.result.x),
                      record);
+  std::ofstream((fs::path(output_dir) / "model.osim").string())
+      << pendulum_osim_xml(problem.name(), spec.pendulum);
+  record.files.push_back("model.osim — the pendulum as an OpenSim 4 model (open it, then load "
+                         "coordinates.mot)");
   record.files.push_back("metrics.json — machine-readable results (keys in docs/reports.md)");
   write_metrics_json((fs::path(output_dir) / "metrics.json").string(), record);
   write_summary_md((fs::path(output_dir) / "summary.md").string(), record);

@@ -59,6 +59,13 @@ TEST(Cli, SolveWritesTheReportAndExitsZero) {
   text << mot.rdbuf();
   EXPECT_THAT(text.str(), HasSubstr("inDegrees=yes"));
   EXPECT_THAT(text.str(), HasSubstr("endheader\ntime\tq1\tq2\n"));
+  // The OpenSim model beside it names the same coordinates.
+  std::ifstream osim(fs::path(out) / "model.osim");
+  std::stringstream model;
+  model << osim.rdbuf();
+  EXPECT_THAT(model.str(), HasSubstr("<Coordinate name=\"q1\">"));
+  EXPECT_THAT(model.str(), HasSubstr("<Coordinate name=\"q2\">"));
+  EXPECT_THAT(model.str(), HasSubstr("<mass>46</mass>"));
 }
 
 TEST(Cli, ProgressLinesUnlessQuiet) {

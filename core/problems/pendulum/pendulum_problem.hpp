@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/scratch.hpp"
 #include "core/dynamics/planar_chain.hpp"
 #include "core/ocp/ocp.hpp"
 
@@ -68,12 +69,15 @@ class PendulumProblem {
   /// (T − τ(q, q̇, q̈, p)) / s_T = 0 at the mesh point starting each interval.
   template <class S>
   void path(const S* x, const S* u, const S*, const S* data, S* c) const {
-    std::vector<S> q(n_), qdot(n_), tau(n_);
+    Scratch<S> scratch;
+    S* q = scratch.take(n_);
+    S* qdot = scratch.take(n_);
+    S* tau = scratch.take(n_);
     for (int i = 0; i < n_; ++i) {
       q[i] = x[2 * i];
       qdot[i] = x[2 * i + 1];
     }
-    inverse_dynamics(q.data(), qdot.data(), u + n_, data[0], tau.data());
+    inverse_dynamics(q, qdot, u + n_, data[0], tau);
     for (int i = 0; i < n_; ++i) c[i] = (u[i] - tau[i]) / options_.torque_scale;
   }
 
