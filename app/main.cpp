@@ -1,7 +1,10 @@
 // gaitopt command line: parse arguments, call core, map outcomes to exit codes.
 
+#include <csignal>
 #include <cstdio>
 #include <iostream>
+
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -10,6 +13,7 @@
 #include "core/common/error.hpp"
 #include "core/io/spec.hpp"
 #include "core/run/solve_spec.hpp"
+#include "core/solve/stop_request.hpp"
 
 namespace {
 
@@ -47,6 +51,15 @@ class ProgressPrinter {
   double last_ = 0;
 };
 
+// First Ctrl-C: finish the current iteration, stop, write the report. Second: quit now.
+extern "C" void on_interrupt(int signal_number) {
+  gaitopt::request_stop();
+  std::signal(signal_number, SIG_DFL);
+  const char msg[] = "\ngaitopt: interrupted; stopping after this iteration and writing the "
+                     "report (press Ctrl-C again to quit at once)\n";
+  [[maybe_unused]] auto n = write(2, msg, sizeof msg - 1);
+}
+
 int run_solve(const std::string& spec_file, const std::string& out_dir,
               const std::vector<std::string>& sets, bool quiet) {
   const gaitopt::Spec spec = gaitopt::load_spec(spec_file, sets);
@@ -58,6 +71,8 @@ int run_solve(const std::string& spec_file, const std::string& out_dir,
                  spec.solver.hessian.c_str());
   }
   ProgressPrinter printer(quiet);
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   const auto outcome = gaitopt::solve_spec(spec, dir, std::ref(printer));
   const auto& r = outcome.record.result;
   if (!r.callback_error.empty()) std::fprintf(stderr, "gaitopt: %s\n", r.callback_error.c_str());

@@ -166,8 +166,22 @@ void read_solver(MapReader& top, Spec& spec) {
   o.max_iter = s.integer("max_iter", 3000, 0, 100000000);
   o.mu_strategy = s.choice("mu_strategy", "adaptive", mu_strategy_names());
   o.print_level = s.integer("print_level", 5, 0, 12);
+  // Options with their own spec key, or that gaitopt manages, cannot be passed through.
+  const std::vector<std::pair<std::string, std::string>> reserved{
+      {"linear_solver", "solver.linear_solver"}, {"hessian_approximation", "solver.hessian"},
+      {"tol", "solver.tol"}, {"max_iter", "solver.max_iter"},
+      {"mu_strategy", "solver.mu_strategy"}, {"file_print_level", "solver.print_level"},
+      {"print_level", "solver.print_level (the console shows gaitopt's progress)"},
+      {"output_file", "gaitopt solve -o (the log is OUT_DIR/ipopt.log)"},
+      {"option_file_name", "solver.ipopt (gaitopt never reads ipopt.opt)"}};
   MapReader extra = s.map("ipopt");
   for (const auto& [name, text, where] : extra.scalar_entries()) {
+    for (const auto& [option, instead] : reserved) {
+      if (name == option) {
+        throw Error(fmt::format("{}: '{}' is set through {}, not solver.ipopt", where, name,
+                                instead));
+      }
+    }
     o.extra.push_back({name, text, where});
   }
   if (o.hessian == "exact" && spec.derivatives == "fd") {

@@ -10,6 +10,7 @@
 
 #include "core/common/cpu_timer.hpp"
 #include "core/common/error.hpp"
+#include "core/solve/stop_request.hpp"
 
 namespace gaitopt {
 namespace {
@@ -112,7 +113,7 @@ class GaitoptTnlp : public Ipopt::TNLP {
         return false;  // stop cleanly rather than unwind through IPOPT
       }
     }
-    return true;
+    return !stop_requested();
   }
 
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,

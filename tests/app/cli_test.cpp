@@ -88,6 +88,20 @@ TEST(Cli, NotConvergedExitsOneAndStillReports) {
   EXPECT_TRUE(fs::exists(fs::path(out) / "summary.md"));
 }
 
+TEST(Cli, InterruptStopsCleanlyAndWritesTheReport) {
+  // A 10-DOF solve takes seconds; SIGINT after a short while must end it with a report.
+  const std::string out = tmp("interrupted");
+  fs::remove_all(out);
+  const CliRun r = gaitopt("solve " + spec(10) + " -o " + out + " -q 2>&1 & pid=$!; sleep 1.5; "
+                           "kill -INT $pid; wait $pid");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("interrupted; stopping after this iteration"));
+  std::ifstream in(fs::path(out) / "metrics.json");
+  ASSERT_TRUE(in) << r.output;
+  const nlohmann::json m = nlohmann::json::parse(in);
+  EXPECT_EQ(m["solver"]["status"], "User_Requested_Stop");
+}
+
 TEST(Cli, BadInputExitsTwoWithTheLocation) {
   const CliRun r = gaitopt("solve " + spec(2) + " -q --set solver.linear_solver=foo");
   EXPECT_EQ(r.code, 2);

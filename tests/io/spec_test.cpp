@@ -120,6 +120,13 @@ TEST(SpecErrors, SetErrorsPointAtTheCommandLine) {
   EXPECT_THAT(error_of(f, {"model.dofs.x=1"}), HasSubstr("'model.dofs' is a single value"));
 }
 
+TEST(SpecErrors, ManagedIpoptOptionsHaveTheirOwnKeys) {
+  const std::string f = write_spec("reserved", kMinimal);
+  EXPECT_THAT(error_of(f, {"solver.ipopt.linear_solver=ma27"}),
+              HasSubstr("'linear_solver' is set through solver.linear_solver, not solver.ipopt"));
+  EXPECT_THAT(error_of(f, {"solver.ipopt.output_file=x.log"}), HasSubstr("gaitopt solve -o"));
+}
+
 TEST(SpecErrors, InvalidYamlReportsItsPosition) {
   const std::string f = write_spec("badyaml", "problem: pendulum\nmodel: [dofs: 2\n");
   EXPECT_THAT(error_of(f), MatchesRegex(".*badyaml\\.yaml:[0-9]+:[0-9]+: not valid YAML.*"));
