@@ -115,14 +115,15 @@ int main(int argc, char** argv) {
   solve->add_option("-o,--output", out_dir, "Report folder (default: the spec's output.dir)");
   solve->add_option("--set", sets,
                     "Override a spec key, e.g. --set solver.tol=1e-8 or "
-                    "--set initial_guess.number=3 (repeatable)");
+                    "--set initial_guess.number=3 (repeatable)")
+      ->allow_extra_args(false);
   solve->add_flag("-q,--quiet", quiet, "No progress lines, only the final result line");
   solve->footer(kExitCodes);
 
   CLI::App* validate =
       app.add_subcommand("validate", "Check a spec (and the solver it names) without solving");
   validate->add_option("SPEC", spec_file, "YAML problem spec")->required();
-  validate->add_option("--set", sets, "Override a spec key (as for solve)");
+  validate->add_option("--set", sets, "Override a spec key (as for solve)")->allow_extra_args(false);
 
   try {
     app.parse(argc, argv);

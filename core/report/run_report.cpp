@@ -74,9 +74,10 @@ void write_summary_md(const std::string& path, const RunRecord& r) {
          "| part | seconds | calls | share |\n|---|---:|---:|---:|\n";
   const double total = s.cpu_total > 0 ? s.cpu_total : 1.0;
   auto row = [&](const char* name, double sec, int calls) {
-    out << fmt::format("| {} | {:.4f} | {} | {:.1f} % |\n", name, sec, calls, 100 * sec / total);
+    out << fmt::format("| {} | {:.4f} | {} | {:.1f} % |\n", name, sec,
+                       calls < 0 ? "" : std::to_string(calls), 100 * sec / total);
   };
-  row("IPOPT (all but callbacks)", s.cpu_total - t.sum(), 0);
+  row("IPOPT and linear solver (all but callbacks)", s.cpu_total - t.sum(), -1);
   row("nlp_f (objective)", t.nlp_f, t.n_f);
   row("nlp_g (constraints)", t.nlp_g, t.n_g);
   row("grad_f (objective gradient)", t.grad_f, t.n_grad_f);

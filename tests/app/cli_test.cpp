@@ -68,6 +68,12 @@ TEST(Cli, SolveWritesTheReportAndExitsZero) {
   EXPECT_THAT(model.str(), HasSubstr("<mass>46</mass>"));
 }
 
+TEST(Cli, SetMayComeBeforeTheSpec) {
+  const CliRun r = gaitopt("validate --set transcription.intervals=7 --set solver.tol=1e-7 " + spec(2));
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("intervals: 7"));
+}
+
 TEST(Cli, ProgressLinesUnlessQuiet) {
   const CliRun r = gaitopt("solve " + spec(2) + " -o " + tmp("progress"));
   EXPECT_EQ(r.code, 0);
