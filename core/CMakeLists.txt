@@ -1,4 +1,12 @@
 add_library(gaitopt_core STATIC
+  ad/codegen.cpp
+  ad/compiler.cpp
+  ad/derivatives.cpp
+  ad/function.cpp
+  ad/graph.cpp
+  ad/op.cpp
+  ad/sym.cpp
+  common/coloring.cpp
   common/numeric_table.cpp
   ocp/kernel_structure.cpp
   ocp/nlp.cpp
@@ -7,9 +15,10 @@ add_library(gaitopt_core STATIC
   problems/pendulum/pendulum_guess.cpp
   problems/pendulum/pendulum_osim.cpp
   problems/pendulum/pendulum_problem.cpp
-  solve/coloring.cpp
   solve/derivative_backend.cpp
   solve/fd_backend.cpp
+  solve/graph_backends.cpp
+  solve/traced_kernel.cpp
   solve/ipopt_solver.cpp
   solve/nlp_evaluator.cpp
   solve/solver_options.cpp

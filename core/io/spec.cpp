@@ -219,7 +219,12 @@ Spec load_spec(const std::string& file, const std::vector<std::string>& override
     top.fail("problem", "required key missing; valid choices: pendulum");
   }
   spec.problem = top.choice("problem", "", {"pendulum"});
-  spec.derivatives = top.choice("derivatives", "fd", derivative_backend_names());
+  spec.derivatives = top.choice("derivatives", "codegen", derivative_backend_names());
+  MapReader cg = top.map("codegen");
+  spec.compiler = cg.string("compiler", "cc");
+  spec.compiler_flags = cg.string("flags", "-O1");
+  spec.cache_dir = cg.path("cache_dir", "");
+  cg.finish();
   read_pendulum(top, spec);
 
   MapReader t = top.map("transcription");
@@ -271,6 +276,10 @@ std::string effective_spec_yaml(const Spec& s) {
     << "scheme" << YAML::Value << s.scheme << YAML::Key << "intervals" << YAML::Value
     << s.intervals << YAML::EndMap;
   e << YAML::Key << "derivatives" << YAML::Value << s.derivatives;
+  e << YAML::Key << "codegen" << YAML::Value << YAML::BeginMap << YAML::Key << "compiler"
+    << YAML::Value << s.compiler << YAML::Key << "flags" << YAML::Value << s.compiler_flags
+    << YAML::Key << "cache_dir" << YAML::Value << (s.cache_dir.empty() ? "default" : s.cache_dir)
+    << YAML::EndMap;
   const SolverOptions& o = s.solver;
   e << YAML::Key << "solver" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "linear_solver" << YAML::Value << o.linear_solver;

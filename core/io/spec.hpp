@@ -25,7 +25,10 @@ struct Spec {
   std::string perturbation_file;
   std::string scheme = "radau3";
   int intervals = 25;
-  std::string derivatives = "fd";
+  std::string derivatives = "codegen";
+  std::string compiler = "cc";      ///< codegen.compiler
+  std::string compiler_flags = "-O1";  ///< codegen.flags
+  std::string cache_dir;            ///< codegen.cache_dir ("" = default)
   SolverOptions solver;
   GuessSpec guess;
   std::string output_dir;

@@ -13,6 +13,7 @@
 
 #include <string>
 
+#include "core/ad/sym.hpp"
 #include "core/ocp/dependency_scalar.hpp"
 
 namespace gaitopt {
@@ -30,6 +31,8 @@ class Kernel {
   virtual void eval(const double* in, const double* param, double* out,
                     double* objective) const = 0;
   virtual void eval(const Dep* in, const Dep* param, Dep* out, Dep* objective) const = 0;
+  virtual void eval(const ad::Sym* in, const ad::Sym* param, ad::Sym* out,
+                    ad::Sym* objective) const = 0;
 };
 
 /// Implements the virtual evaluation overloads of Kernel by forwarding to
@@ -42,6 +45,10 @@ class KernelFor : public Kernel {
     run(in, param, out, objective);
   }
   void eval(const Dep* in, const Dep* param, Dep* out, Dep* objective) const override {
+    run(in, param, out, objective);
+  }
+  void eval(const ad::Sym* in, const ad::Sym* param, ad::Sym* out,
+            ad::Sym* objective) const override {
     run(in, param, out, objective);
   }
 

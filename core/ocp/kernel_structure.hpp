@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "core/ocp/kernel.hpp"
-#include "core/ocp/sparsity.hpp"
+#include "core/common/sparsity.hpp"
 
 namespace gaitopt {
 

@@ -84,7 +84,7 @@ void write_summary_md(const std::string& path, const RunRecord& r) {
   row("jac_g (constraint Jacobian)", t.jac_g, t.n_jac_g);
   row("hess_l (Hessian of the Lagrangian)", t.hess_l, t.n_hess_l);
   out << fmt::format("| **total (solve)** | **{:.4f}** | | |\n", s.cpu_total);
-  out << fmt::format("\nDerivative set-up (structure, coloring; before the solve): {:.4f} s CPU. "
+  out << fmt::format("\nDerivative set-up (structure, tracing, code generation, compilation; before the solve): {:.4f} s wall. "
                      "Wall time of the solve: {:.3f} s.\n\n",
                      r.setup_seconds, s.wall_total);
 

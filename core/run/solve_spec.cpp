@@ -75,8 +75,14 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   const PendulumProblem problem(spec.pendulum);
   const OcpGuess guess = pendulum_guess(problem, pendulum_joint_guess(spec, record.notes));
   const Nlp nlp = transcribe_radau(problem, spec.intervals, guess);
-  auto backend = make_derivative_backend(spec.derivatives);
+  BackendOptions backend_options;
+  backend_options.exact_hessian = spec.solver.hessian == "exact";
+  backend_options.compiler = spec.compiler;
+  backend_options.flags = spec.compiler_flags;
+  backend_options.cache_dir = spec.cache_dir;
+  auto backend = make_derivative_backend(spec.derivatives, backend_options);
   NlpEvaluator evaluator(nlp, *backend);
+  for (const auto& note : backend->notes()) record.notes.push_back(note);
 
   std::error_code ec;
   fs::create_directories(output_dir, ec);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/ocp/kernel.hpp"
+#include "core/common/sparsity.hpp"
 #include "core/ocp/kernel_structure.hpp"
 
 namespace gaitopt {
@@ -25,6 +26,13 @@ class KernelDerivatives {
   virtual void jacobian(const double* in, const double* param, double* jac_nz) = 0;
   /// d objective / d in at the inputs KernelStructure::gradient_deps (same order).
   virtual void gradient(const double* in, const double* param, double* grad) = 0;
+
+  /// Lower triangle (row ≥ col) of the pattern of ∇²_in (σ·objective + λᵀ·out), or nullptr
+  /// when this backend has no second derivatives.
+  virtual const Sparsity* hessian_structure() const { return nullptr; }
+  /// Its nonzeros at (in, param) for weights σ and λ (dim n_out).
+  virtual void hessian(const double* in, const double* param, double sigma,
+                       const double* lambda, double* hess_nz);
 };
 
 class DerivativeBackend {
@@ -35,12 +43,25 @@ class DerivativeBackend {
   virtual bool provides_exact_hessian() const = 0;
   virtual std::unique_ptr<KernelDerivatives> prepare(const Kernel& kernel,
                                                      const KernelStructure& structure) = 0;
+  /// What preparing the kernels did (op counts, compile or cache), for the report.
+  const std::vector<std::string>& notes() const { return notes_; }
+
+ protected:
+  std::vector<std::string> notes_;
+};
+
+struct BackendOptions {
+  bool exact_hessian = false;    ///< prepare second derivatives (hessian: exact)
+  std::string compiler = "cc";   ///< codegen: C compiler
+  std::string flags = "-O1";     ///< codegen: its flags
+  std::string cache_dir;         ///< codegen: "" = the default cache folder
 };
 
 /// Backends this build knows, in the order shown to users.
 const std::vector<std::string>& derivative_backend_names();
 
 /// The backend called `name` (one of derivative_backend_names()).
-std::unique_ptr<DerivativeBackend> make_derivative_backend(const std::string& name);
+std::unique_ptr<DerivativeBackend> make_derivative_backend(const std::string& name,
+                                                           const BackendOptions& options = {});
 
 }  // namespace gaitopt

@@ -4,7 +4,7 @@
 #include <limits>
 #include <vector>
 
-#include "core/solve/coloring.hpp"
+#include "core/common/coloring.hpp"
 
 namespace gaitopt {
 

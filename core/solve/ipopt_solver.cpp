@@ -50,15 +50,17 @@ std::string status_name(Ipopt::ApplicationReturnStatus s) {
 // The TNLP adapter: forwards to NlpEvaluator; no exception ever crosses into IPOPT.
 class GaitoptTnlp : public Ipopt::TNLP {
  public:
-  GaitoptTnlp(NlpEvaluator& ev, const ProgressCallback& progress, SolveResult& result)
-      : ev_(ev), nlp_(ev.nlp()), progress_(progress), result_(result) {}
+  GaitoptTnlp(NlpEvaluator& ev, bool exact_hessian, const ProgressCallback& progress,
+              SolveResult& result)
+      : ev_(ev), nlp_(ev.nlp()), exact_hessian_(exact_hessian), progress_(progress),
+        result_(result) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
     n = nlp_.n_variables();
     m = nlp_.n_constraints();
     nnz_jac_g = ev_.jacobian_sparsity().nnz();
-    nnz_h_lag = 0;  // limited-memory only until a backend provides Hessians
+    nnz_h_lag = exact_hessian_ ? ev_.hessian_sparsity().nnz() : 0;
     index_style = C_STYLE;
     return true;
   }
@@ -97,6 +99,18 @@ class GaitoptTnlp : public Ipopt::TNLP {
       return true;
     }
     return guarded("constraint Jacobian", [&] { ev_.jac_g(x, values); });
+  }
+
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
+              Index, Index* rows, Index* cols, Number* values) override {
+    if (!exact_hessian_) return false;
+    if (values == nullptr) {
+      const Sparsity& s = ev_.hessian_sparsity();
+      std::copy(s.row.begin(), s.row.end(), rows);
+      std::copy(s.col.begin(), s.col.end(), cols);
+      return true;
+    }
+    return guarded("Hessian of the Lagrangian", [&] { ev_.hess_l(x, obj_factor, lambda, values); });
   }
 
   bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj_value,
@@ -143,6 +157,7 @@ class GaitoptTnlp : public Ipopt::TNLP {
 
   NlpEvaluator& ev_;
   const Nlp& nlp_;
+  bool exact_hessian_;
   const ProgressCallback& progress_;
   SolveResult& result_;
 };
@@ -227,7 +242,13 @@ SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
   if (app->Initialize(no_options_file) != Ipopt::Solve_Succeeded) {
     throw InternalError("IPOPT failed to initialize with validated options");
   }
-  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new GaitoptTnlp(ev, progress, result);
+  const bool exact = options.hessian == "exact";
+  if (exact && !ev.has_hessian()) {
+    throw Error(fmt::format("hessian: exact needs second derivatives, which derivatives: {} "
+                            "does not provide; use hessian: limited-memory",
+                            ev.backend_name()));
+  }
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new GaitoptTnlp(ev, exact, progress, result);
   ev.reset_times();
   const double cpu0 = process_cpu_seconds(), wall0 = wall_seconds();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);

@@ -10,7 +10,8 @@ namespace gaitopt {
 
 NlpEvaluator::NlpEvaluator(const Nlp& nlp, DerivativeBackend& backend)
     : nlp_(nlp), backend_name_(backend.name()) {
-  ScopedCpuTimer timer(setup_seconds_);
+  // Wall time: compiling generated code runs in a child process, invisible to CPU timers.
+  const double start = wall_seconds();
   structures_.reserve(nlp.kernels().size());
   std::size_t max_in = 0, max_out = 0, max_nnz = 0;
   for (const auto& kernel : nlp.kernels()) {
@@ -54,6 +55,45 @@ NlpEvaluator::NlpEvaluator(const Nlp& nlp, DerivativeBackend& backend)
     }
     jac_scatter_.push_back(std::move(scatter));
   }
+  build_hessian_structure();
+  setup_seconds_ = wall_seconds() - start;
+}
+
+void NlpEvaluator::build_hessian_structure() {
+  has_hessian_ = !derivs_.empty();
+  for (const auto& d : derivs_) has_hessian_ = has_hessian_ && d->hessian_structure() != nullptr;
+  if (!has_hessian_) return;
+  // Local lower-triangular patterns mapped to NLP variables; an entry that lands above the
+  // diagonal (inputs in another order than the variables) is mirrored below it.
+  const long long n = nlp_.n_variables();
+  auto key_of = [n](const KernelInstance& inst, const Sparsity& local, int k) {
+    const long long r = inst.inputs[local.row[k]], c = inst.inputs[local.col[k]];
+    return r >= c ? r * n + c : c * n + r;
+  };
+  std::vector<long long> keys;
+  for (const auto& inst : nlp_.instances()) {
+    const Sparsity& local = *derivs_[inst.kernel]->hessian_structure();
+    for (int k = 0; k < local.nnz(); ++k) keys.push_back(key_of(inst, local, k));
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  hessian_.n_rows = hessian_.n_cols = nlp_.n_variables();
+  for (long long key : keys) {
+    hessian_.row.push_back(static_cast<int>(key / n));
+    hessian_.col.push_back(static_cast<int>(key % n));
+  }
+  std::size_t max_nnz = block_.size();
+  for (const auto& inst : nlp_.instances()) {
+    const Sparsity& local = *derivs_[inst.kernel]->hessian_structure();
+    std::vector<int> scatter(local.nnz());
+    for (int k = 0; k < local.nnz(); ++k) {
+      const auto it = std::lower_bound(keys.begin(), keys.end(), key_of(inst, local, k));
+      scatter[k] = static_cast<int>(it - keys.begin());
+    }
+    max_nnz = std::max<std::size_t>(max_nnz, scatter.size());
+    hess_scatter_.push_back(std::move(scatter));
+  }
+  block_.resize(max_nnz);
 }
 
 const double* NlpEvaluator::gather(const KernelInstance& inst, const double* x) {
@@ -105,6 +145,21 @@ void NlpEvaluator::jac_g(const double* x, double* values) {
     const auto& inst = instances[i];
     derivs_[inst.kernel]->jacobian(gather(inst, x), inst.param.data(), block_.data());
     const auto& scatter = jac_scatter_[i];
+    for (std::size_t k = 0; k < scatter.size(); ++k) values[scatter[k]] += block_[k];
+  }
+}
+
+void NlpEvaluator::hess_l(const double* x, double sigma, const double* lambda, double* values) {
+  ScopedCpuTimer timer(times_.hess_l);
+  ++times_.n_hess_l;
+  GAITOPT_ASSERT(has_hessian_, "hess_l without second derivatives ({})", backend_name_);
+  std::fill(values, values + hessian_.nnz(), 0.0);
+  const auto& instances = nlp_.instances();
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    const auto& inst = instances[i];
+    derivs_[inst.kernel]->hessian(gather(inst, x), inst.param.data(), sigma,
+                                  lambda + inst.first_row, block_.data());
+    const auto& scatter = hess_scatter_[i];
     for (std::size_t k = 0; k < scatter.size(); ++k) values[scatter[k]] += block_[k];
   }
 }

@@ -8,7 +8,7 @@
 
 #include "core/ocp/kernel_structure.hpp"
 #include "core/ocp/nlp.hpp"
-#include "core/ocp/sparsity.hpp"
+#include "core/common/sparsity.hpp"
 #include "core/solve/derivative_backend.hpp"
 
 namespace gaitopt {
@@ -21,24 +21,31 @@ struct CallbackTimes {
 
 class NlpEvaluator {
  public:
-  /// Analyzes every kernel's structure and prepares the backend (timed as setup).
+  /// Analyzes every kernel's structure and prepares the backend (timed as setup, wall
+  /// clock: it includes compiling generated code).
   NlpEvaluator(const Nlp& nlp, DerivativeBackend& backend);
 
   const Nlp& nlp() const { return nlp_; }
   const std::string& backend_name() const { return backend_name_; }
   double setup_seconds() const { return setup_seconds_; }
   const Sparsity& jacobian_sparsity() const { return jacobian_; }
+  /// Lower triangle of the Hessian of the Lagrangian (empty without second derivatives).
+  const Sparsity& hessian_sparsity() const { return hessian_; }
+  bool has_hessian() const { return has_hessian_; }
 
   double f(const double* x);
   void g(const double* x, double* g);
   void grad_f(const double* x, double* grad);
   void jac_g(const double* x, double* values);
+  /// ∇²(σ f + λᵀ g) at x, lower triangle in hessian_sparsity() order.
+  void hess_l(const double* x, double sigma, const double* lambda, double* values);
 
   const CallbackTimes& times() const { return times_; }
   void reset_times() { times_ = {}; }
 
  private:
   const double* gather(const KernelInstance& inst, const double* x);
+  void build_hessian_structure();
 
   const Nlp& nlp_;
   std::string backend_name_;
@@ -46,6 +53,9 @@ class NlpEvaluator {
   std::vector<std::unique_ptr<KernelDerivatives>> derivs_;   // per kernel
   Sparsity jacobian_;                                        // of g, global
   std::vector<std::vector<int>> jac_scatter_;                // per instance: local nz → global
+  Sparsity hessian_;                                         // lower triangle, global
+  std::vector<std::vector<int>> hess_scatter_;               // per instance
+  bool has_hessian_ = false;
   std::vector<double> in_, out_, block_;                     // work memory
   double setup_seconds_ = 0;
   CallbackTimes times_;

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/ocp/kernel_structure.hpp"
-#include "core/solve/coloring.hpp"
+#include "core/common/coloring.hpp"
 #include "core/solve/fd_backend.hpp"
 #include "tests/test_support.hpp"
 

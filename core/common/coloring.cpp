@@ -1,4 +1,4 @@
-#include "core/solve/coloring.hpp"
+#include "core/common/coloring.hpp"
 
 #include <algorithm>
 #include <numeric>

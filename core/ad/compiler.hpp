@@ -1,0 +1,53 @@
+#pragma once
+// Compiling generated C at run time and loading it, with a cache keyed by the code's hash.
+//
+// Layout: <cache>/kernels/<hash>-<flags hash>/{kernel.c, kernel.so, compile.log}. Files are
+// written under temporary names and renamed, so parallel runs can share a cache. A cached
+// library whose embedded hash does not match (or that does not load) is rebuilt.
+
+#include <memory>
+#include <string>
+
+namespace gaitopt::ad {
+
+struct CompilerOptions {
+  std::string compiler = "cc";
+  std::string flags = "-O1";  ///< gcc -O1: the best compile/run trade-off measured here
+  std::string cache_dir;      ///< "" = default_cache_dir()
+};
+
+/// GAITOPT_CACHE_DIR, else $XDG_CACHE_HOME/gaitopt, else ~/.cache/gaitopt.
+std::string default_cache_dir();
+
+/// True when `compiler` runs (`compiler --version`).
+bool compiler_available(const std::string& compiler);
+
+class CompiledLibrary {
+ public:
+  CompiledLibrary(void* handle, std::string path, double compile_seconds, bool from_cache)
+      : handle_(handle), path_(std::move(path)), compile_seconds_(compile_seconds),
+        from_cache_(from_cache) {}
+  ~CompiledLibrary();
+  CompiledLibrary(const CompiledLibrary&) = delete;
+  CompiledLibrary& operator=(const CompiledLibrary&) = delete;
+
+  /// The address of an exported symbol; throws InternalError when absent.
+  void* symbol(const std::string& name) const;
+  const std::string& path() const { return path_; }
+  double compile_seconds() const { return compile_seconds_; }
+  bool from_cache() const { return from_cache_; }
+
+ private:
+  void* handle_;
+  std::string path_;
+  double compile_seconds_;
+  bool from_cache_;
+};
+
+/// Loads the library for `source` from the cache, compiling it first when absent or corrupt.
+/// `hash` identifies the source (its graph hash); throws gaitopt::Error when compiling fails.
+std::shared_ptr<CompiledLibrary> compile_and_load(const std::string& source,
+                                                  const std::string& hash,
+                                                  const CompilerOptions& options);
+
+}  // namespace gaitopt::ad
