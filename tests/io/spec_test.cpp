@@ -39,7 +39,7 @@ TEST(Spec, DefaultsFollowThePaper) {
   EXPECT_EQ(s.problem, "pendulum");
   EXPECT_EQ(s.pendulum.dofs, 3);
   EXPECT_EQ(s.intervals, 25);
-  EXPECT_EQ(s.derivatives, "fd");
+  EXPECT_EQ(s.derivatives, "codegen");
   EXPECT_EQ(s.solver.linear_solver, "mumps");
   EXPECT_EQ(s.solver.hessian, "limited-memory");
   EXPECT_DOUBLE_EQ(s.solver.tol, 1e-6);
@@ -106,7 +106,7 @@ TEST(SpecErrors, RequiredKeysAndProblemChoice) {
 }
 
 TEST(SpecErrors, ExactHessianNeedsSecondDerivatives) {
-  const std::string f = write_spec("exact", "problem: pendulum\nmodel:\n  dofs: 2\nsolver:\n  hessian: exact\n");
+  const std::string f = write_spec("exact", "problem: pendulum\nmodel:\n  dofs: 2\nderivatives: fd\nsolver:\n  hessian: exact\n");
   EXPECT_THAT(error_of(f), HasSubstr("solver.hessian: 'exact' needs second derivatives"));
 }
 
