@@ -15,6 +15,7 @@ add_library(gaitopt_core STATIC
   problems/pendulum/pendulum_guess.cpp
   problems/pendulum/pendulum_osim.cpp
   problems/pendulum/pendulum_problem.cpp
+  solve/adolc_backend.cpp
   solve/derivative_backend.cpp
   solve/fd_backend.cpp
   solve/graph_backends.cpp
@@ -33,3 +34,16 @@ target_compile_definitions(gaitopt_core PRIVATE GAITOPT_SOURCE_DIR="${PROJECT_SO
 target_link_libraries(gaitopt_core
   PUBLIC fmt::fmt yaml-cpp Eigen3::Eigen
   PRIVATE PkgConfig::IPOPT nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+
+# ADOL-C is optional: without it gaitopt builds and says `adolc` is unavailable. Link plain
+# -ladolc (its pkg-config file adds -lboost_system, which needs another package).
+find_path(ADOLC_INCLUDE_DIR adolc/adolc.h)
+find_library(ADOLC_LIBRARY adolc)
+if(ADOLC_INCLUDE_DIR AND ADOLC_LIBRARY)
+  message(STATUS "ADOL-C found: ${ADOLC_LIBRARY}")
+  target_compile_definitions(gaitopt_core PUBLIC GAITOPT_HAVE_ADOLC)
+  target_include_directories(gaitopt_core SYSTEM PUBLIC ${ADOLC_INCLUDE_DIR})
+  target_link_libraries(gaitopt_core PUBLIC ${ADOLC_LIBRARY})
+else()
+  message(STATUS "ADOL-C not found: the adolc backend is unavailable")
+endif()

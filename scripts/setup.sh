@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libsimbody-dev                       # the oracle for our multibody dynamics (tests)
   libsuitesparse-dev
+  libadolc-dev                         # the adolc derivative backend
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
 )
 

@@ -13,6 +13,10 @@
 
 #include <string>
 
+#ifdef GAITOPT_HAVE_ADOLC
+#include <adolc/adouble.h>
+#endif
+
 #include "core/ad/sym.hpp"
 #include "core/ocp/dependency_scalar.hpp"
 
@@ -33,6 +37,10 @@ class Kernel {
   virtual void eval(const Dep* in, const Dep* param, Dep* out, Dep* objective) const = 0;
   virtual void eval(const ad::Sym* in, const ad::Sym* param, ad::Sym* out,
                     ad::Sym* objective) const = 0;
+#ifdef GAITOPT_HAVE_ADOLC
+  virtual void eval(const adouble* in, const adouble* param, adouble* out,
+                    adouble* objective) const = 0;
+#endif
 };
 
 /// Implements the virtual evaluation overloads of Kernel by forwarding to
@@ -51,6 +59,12 @@ class KernelFor : public Kernel {
             ad::Sym* objective) const override {
     run(in, param, out, objective);
   }
+#ifdef GAITOPT_HAVE_ADOLC
+  void eval(const adouble* in, const adouble* param, adouble* out,
+            adouble* objective) const override {
+    run(in, param, out, objective);
+  }
+#endif
 
  private:
   template <class S>

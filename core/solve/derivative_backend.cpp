@@ -2,13 +2,18 @@
 
 #include "core/common/error.hpp"
 #include "core/ad/compiler.hpp"
+#include "core/solve/adolc_backend.hpp"
 #include "core/solve/fd_backend.hpp"
 #include "core/solve/graph_backends.hpp"
 
 namespace gaitopt {
 
 const std::vector<std::string>& derivative_backend_names() {
-  static const std::vector<std::string> names{"codegen", "vm", "fd"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n{"codegen", "vm", "fd"};
+    if (adolc_available()) n.insert(n.begin() + 2, "adolc");
+    return n;
+  }();
   return names;
 }
 
@@ -20,6 +25,7 @@ std::unique_ptr<DerivativeBackend> make_derivative_backend(const std::string& na
                                                            const BackendOptions& options) {
   if (name == "fd") return std::make_unique<FiniteDifferenceBackend>();
   if (name == "vm") return std::make_unique<VmBackend>(options);
+  if (name == "adolc") return make_adolc_backend(options);
   if (name == "codegen") {
     if (!ad::compiler_available(options.compiler)) {
       auto vm = std::make_unique<VmBackend>(options);

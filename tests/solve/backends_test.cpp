@@ -9,6 +9,7 @@
 #include "core/run/solve_spec.hpp"
 #include "tests/test_support.hpp"
 
+#include "core/solve/adolc_backend.hpp"
 #include "core/solve/derivative_backend.hpp"
 
 namespace gaitopt {
@@ -36,6 +37,15 @@ TEST_P(PendulumKernels, AgreeAcrossBackends) {
   auto vm = make_derivative_backend("vm", options_with_hessian());
   auto fd = make_derivative_backend("fd");
   auto dc = codegen->prepare(kernel, s), dv = vm->prepare(kernel, s), df = fd->prepare(kernel, s);
+  std::unique_ptr<DerivativeBackend> adolc;
+  std::unique_ptr<KernelDerivatives> da;
+  if (adolc_available()) {
+    adolc = make_derivative_backend("adolc", options_with_hessian());
+    da = adolc->prepare(kernel, s);
+    ASSERT_NE(da->hessian_structure(), nullptr);
+    EXPECT_EQ(da->hessian_structure()->row, dc->hessian_structure()->row) << "same Hessian pattern";
+    EXPECT_EQ(da->hessian_structure()->col, dc->hessian_structure()->col);
+  }
   ASSERT_NE(dc->hessian_structure(), nullptr);
   const Sparsity& hp = *dc->hessian_structure();
   EXPECT_EQ(hp.row, dv->hessian_structure()->row);
@@ -60,6 +70,15 @@ TEST_P(PendulumKernels, AgreeAcrossBackends) {
     dc->jacobian(x.data(), param, j1.data());
     dv->jacobian(x.data(), param, j2.data());
     df->jacobian(x.data(), param, j0.data());
+    if (da) {
+      std::vector<double> ga(no), ja(nj);
+      double fa;
+      da->values(x.data(), param, ga.data(), &fa);
+      EXPECT_LT(rel(fa, f0), 1e-13);
+      for (int i = 0; i < no; ++i) EXPECT_LT(rel(ga[i], g0[i]), 1e-13) << "adolc value " << i;
+      da->jacobian(x.data(), param, ja.data());
+      for (int k = 0; k < nj; ++k) EXPECT_LT(rel(ja[k], j2[k]), 1e-12) << "adolc jac " << k;
+    }
     for (int k = 0; k < nj; ++k) {
       EXPECT_LT(rel(j1[k], j2[k]), 1e-13) << k;
       EXPECT_LT(rel(j1[k], j0[k]), 1e-5) << "fd " << k;  // forward differences: O(sqrt(eps))
@@ -69,6 +88,11 @@ TEST_P(PendulumKernels, AgreeAcrossBackends) {
     dc->gradient(x.data(), param, gr1.data());
     dv->gradient(x.data(), param, gr2.data());
     df->gradient(x.data(), param, gr0.data());
+    if (da) {
+      std::vector<double> gra(ng);
+      da->gradient(x.data(), param, gra.data());
+      for (std::size_t k = 0; k < ng; ++k) EXPECT_LT(rel(gra[k], gr2[k]), 1e-12) << "adolc grad";
+    }
     for (std::size_t k = 0; k < ng; ++k) {
       EXPECT_LT(rel(gr1[k], gr2[k]), 1e-13);
       EXPECT_LT(rel(gr1[k], gr0[k]), 1e-5);
@@ -81,6 +105,11 @@ TEST_P(PendulumKernels, AgreeAcrossBackends) {
     std::vector<double> h1(hp.nnz()), h2(hp.nnz());
     dc->hessian(x.data(), param, sigma, lambda.data(), h1.data());
     dv->hessian(x.data(), param, sigma, lambda.data(), h2.data());
+    if (da) {
+      std::vector<double> ha(hp.nnz());
+      da->hessian(x.data(), param, sigma, lambda.data(), ha.data());
+      for (int k = 0; k < hp.nnz(); ++k) EXPECT_LT(rel(ha[k], h2[k]), 1e-12) << "adolc hess " << k;
+    }
     auto lagrangian_gradient = [&](const std::vector<double>& at) {
       std::vector<double> grad(ni, 0.0), jac(nj), gf(ng);
       dv->jacobian(at.data(), param, jac.data());
@@ -117,8 +146,10 @@ INSTANTIATE_TEST_SUITE_P(Sizes, PendulumKernels, ::testing::Values(2, 5));
 
 TEST(ExactHessian, ReachesThePapersOptimumInFewIterations) {
   const std::string file = testing::source_dir() + "/specs/pendulum/pendulum3.yaml";
-  for (const char* backend : {"codegen", "vm"}) {
-    const Spec spec = load_spec(file, {std::string("derivatives=") + backend, "solver.hessian=exact",
+  std::vector<std::string> backends{"codegen", "vm"};
+  if (adolc_available()) backends.push_back("adolc");
+  for (const std::string& backend : backends) {
+    const Spec spec = load_spec(file, {"derivatives=" + backend, "solver.hessian=exact",
                                        "codegen.cache_dir=" + options_with_hessian().cache_dir});
     const RunOutcome o =
         solve_spec(spec, (fs::temp_directory_path() / "gaitopt_exact" / backend).string(), {});
