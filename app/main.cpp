@@ -12,6 +12,7 @@
 #include "core/common/cpu_timer.hpp"
 #include "core/common/error.hpp"
 #include "core/io/spec.hpp"
+#include "core/run/check_derivatives.hpp"
 #include "core/run/solve_spec.hpp"
 #include "core/solve/stop_request.hpp"
 
@@ -82,6 +83,16 @@ int run_solve(const std::string& spec_file, const std::string& out_dir,
   return r.success ? kSolved : kNotConverged;
 }
 
+int run_check_derivatives(const std::string& spec_file, const std::vector<std::string>& sets,
+                          int points, unsigned seed) {
+  const gaitopt::Spec spec = gaitopt::load_spec(spec_file, sets);
+  const gaitopt::DerivativeCheck check = gaitopt::check_derivatives(spec, points, seed);
+  std::printf("%s: derivatives of %s against %s\n\n%s\n%s\n", spec_file.c_str(),
+              fmt::format("{}", fmt::join(check.backends, ", ")).c_str(), check.reference.c_str(),
+              check.table().c_str(), check.ok() ? "all within tolerance" : "OUT OF TOLERANCE");
+  return check.ok() ? kSolved : kNotConverged;
+}
+
 int run_validate(const std::string& spec_file, const std::vector<std::string>& sets) {
   const gaitopt::Spec spec = gaitopt::load_spec(spec_file, sets);
   gaitopt::check_solvable(spec);
@@ -125,6 +136,20 @@ int main(int argc, char** argv) {
   validate->add_option("SPEC", spec_file, "YAML problem spec")->required();
   validate->add_option("--set", sets, "Override a spec key (as for solve)")->allow_extra_args(false);
 
+  int points = 3;
+  unsigned seed = 1;
+  CLI::App* check = app.add_subcommand(
+      "check-derivatives",
+      "Compare every derivative backend with the interpreter (vm) on the spec's kernels: values, "
+      "gradient, Jacobian and Hessian at the initial guess and at random points within bounds; "
+      "exit 0 when all agree within tolerance (normwise relative 1e-9, fd 1e-5), 1 otherwise");
+  check->add_option("SPEC", spec_file, "YAML problem spec")->required();
+  check->add_option("--points", points, "Random points besides the initial guess")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  check->add_option("--seed", seed, "Seed of the random points")->capture_default_str();
+  check->add_option("--set", sets, "Override a spec key (as for solve)")->allow_extra_args(false);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -135,6 +160,7 @@ int main(int argc, char** argv) {
   try {
     if (solve->parsed()) return run_solve(spec_file, out_dir, sets, quiet);
     if (validate->parsed()) return run_validate(spec_file, sets);
+    if (check->parsed()) return run_check_derivatives(spec_file, sets, points, seed);
   } catch (const gaitopt::Error& e) {
     std::fprintf(stderr, "gaitopt: error: %s\n", e.what());
     return kBadInput;

@@ -12,6 +12,7 @@ struct Sparsity {
   std::vector<int> col;  ///< (dim nnz)
 
   int nnz() const { return static_cast<int>(row.size()); }
+  bool operator==(const Sparsity&) const = default;
 };
 
 }  // namespace gaitopt

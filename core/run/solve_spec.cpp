@@ -59,6 +59,23 @@ void write_trajectories(const std::string& dir, const OcpDescription& d, const T
 
 }  // namespace
 
+TranscribedProblem transcribe_spec(const Spec& spec) {
+  TranscribedProblem t;
+  t.problem = std::make_unique<PendulumProblem>(spec.pendulum);
+  const OcpGuess guess = pendulum_guess(*t.problem, pendulum_joint_guess(spec, t.notes));
+  t.nlp = transcribe_radau(*t.problem, spec.intervals, guess);
+  return t;
+}
+
+BackendOptions backend_options(const Spec& spec) {
+  BackendOptions o;
+  o.exact_hessian = spec.solver.hessian == "exact";
+  o.compiler = spec.compiler;
+  o.flags = spec.compiler_flags;
+  o.cache_dir = spec.cache_dir;
+  return o;
+}
+
 void check_solvable(const Spec& spec) {
   require_linear_solver_available(spec.solver.linear_solver,
                                   fmt::format("{}: solver.linear_solver", spec.file));
@@ -72,15 +89,11 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   RunRecord& record = outcome.record;
   outcome.output_dir = output_dir;
 
-  const PendulumProblem problem(spec.pendulum);
-  const OcpGuess guess = pendulum_guess(problem, pendulum_joint_guess(spec, record.notes));
-  const Nlp nlp = transcribe_radau(problem, spec.intervals, guess);
-  BackendOptions backend_options;
-  backend_options.exact_hessian = spec.solver.hessian == "exact";
-  backend_options.compiler = spec.compiler;
-  backend_options.flags = spec.compiler_flags;
-  backend_options.cache_dir = spec.cache_dir;
-  auto backend = make_derivative_backend(spec.derivatives, backend_options);
+  const TranscribedProblem transcribed = transcribe_spec(spec);
+  const PendulumProblem& problem = *transcribed.problem;
+  const Nlp& nlp = transcribed.nlp;
+  record.notes = transcribed.notes;
+  auto backend = make_derivative_backend(spec.derivatives, backend_options(spec));
   NlpEvaluator evaluator(nlp, *backend);
   for (const auto& note : backend->notes()) record.notes.push_back(note);
 

@@ -108,6 +108,16 @@ TEST(Cli, InterruptStopsCleanlyAndWritesTheReport) {
   EXPECT_EQ(m["solver"]["status"], "User_Requested_Stop");
 }
 
+TEST(Cli, CheckDerivativesPassesOnThePendulums) {
+  for (int n : {2, 5}) {
+    const CliRun r = gaitopt("check-derivatives " + spec(n) + " --points 2");
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("all within tolerance"));
+    EXPECT_THAT(r.output, HasSubstr("| pendulum" + std::to_string(n) + "_interval | hess_l | codegen |"));
+    EXPECT_THAT(r.output, HasSubstr("| pendulum" + std::to_string(n) + "_interval | jac_g | fd |"));
+  }
+}
+
 TEST(Cli, BadInputExitsTwoWithTheLocation) {
   const CliRun r = gaitopt("solve " + spec(2) + " -q --set solver.linear_solver=foo");
   EXPECT_EQ(r.code, 2);
