@@ -1,17 +1,22 @@
-// Cost of the pendulum interval kernel and of its FD derivatives, per call.
-// Reports only; run build/release/bench/kernel_bench.
+// Per-call cost of the pendulum interval kernel's values, Jacobian, gradient and Lagrangian
+// Hessian with every derivative backend, and the cold compile time of the codegen kernels.
+// Reports only. Run: build/release/bench/kernel_bench [--benchmark_filter=...]
 
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
 #include <random>
 
+#include "core/common/cpu_timer.hpp"
 #include "core/ocp/kernel_structure.hpp"
 #include "core/ocp/radau_transcription.hpp"
 #include "core/problems/pendulum/pendulum_problem.hpp"
-#include "core/solve/fd_backend.hpp"
+#include "core/solve/derivative_backend.hpp"
 
 namespace gaitopt {
 namespace {
+
+namespace fs = std::filesystem;
 
 PendulumOptions options(int n) {
   PendulumOptions o;
@@ -22,57 +27,95 @@ PendulumOptions options(int n) {
   return o;
 }
 
+std::string bench_cache() { return (fs::temp_directory_path() / "gaitopt_bench_cache").string(); }
+
 struct Fixture {
-  explicit Fixture(int n)
+  Fixture(int n, const std::string& backend_name)
       : problem(options(n)), kernel(problem), structure(analyze_structure(kernel)) {
+    BackendOptions o;
+    o.exact_hessian = backend_name != "fd";
+    o.cache_dir = bench_cache();
+    backend = make_derivative_backend(backend_name, o);
+    derivs = backend->prepare(kernel, structure);
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> d(-0.5, 0.5);
     in.resize(kernel.n_in());
     for (double& v : in) v = d(rng);
+    lambda.resize(kernel.n_out());
+    for (double& v : lambda) v = d(rng);
     out.resize(kernel.n_out());
     jac.resize(structure.jacobian.nnz());
     grad.resize(structure.gradient_deps.size());
+    if (derivs->hessian_structure()) hess.resize(derivs->hessian_structure()->nnz());
   }
   PendulumProblem problem;
   RadauIntervalKernel<PendulumProblem> kernel;
   KernelStructure structure;
-  std::vector<double> in, out, jac, grad;
+  std::unique_ptr<DerivativeBackend> backend;
+  std::unique_ptr<KernelDerivatives> derivs;
+  std::vector<double> in, lambda, out, jac, grad, hess;
   const double param[2] = {0.04, 0.1};
 };
 
-void BM_IntervalKernel(benchmark::State& state) {
-  Fixture f(static_cast<int>(state.range(0)));
+enum class Block { kValues, kJacobian, kGradient, kHessian };
+
+void run(benchmark::State& state, int n, std::string backend, Block block) {
+  Fixture f(n, backend);
   double objective = 0;
   for (auto _ : state) {
-    f.kernel.eval(f.in.data(), f.param, f.out.data(), &objective);
-    benchmark::DoNotOptimize(f.out.data());
+    switch (block) {
+      case Block::kValues: f.derivs->values(f.in.data(), f.param, f.out.data(), &objective); break;
+      case Block::kJacobian: f.derivs->jacobian(f.in.data(), f.param, f.jac.data()); break;
+      case Block::kGradient: f.derivs->gradient(f.in.data(), f.param, f.grad.data()); break;
+      case Block::kHessian:
+        f.derivs->hessian(f.in.data(), f.param, 1.0, f.lambda.data(), f.hess.data());
+        break;
+    }
+    benchmark::ClobberMemory();
   }
 }
-BENCHMARK(BM_IntervalKernel)->Arg(2)->Arg(5)->Arg(10);
 
-void BM_FdJacobian(benchmark::State& state) {
-  Fixture f(static_cast<int>(state.range(0)));
-  FiniteDifferenceBackend backend;
-  auto fd = backend.prepare(f.kernel, f.structure);
+// Trace, generate and compile one interval kernel with an empty cache; then load it warm.
+void compile(benchmark::State& state, int n, bool warm) {
+  const PendulumProblem problem(options(n));
+  const RadauIntervalKernel<PendulumProblem> kernel(problem);
+  const KernelStructure structure = analyze_structure(kernel);
+  BackendOptions o;
+  o.exact_hessian = true;
+  o.cache_dir = (fs::temp_directory_path() / "gaitopt_bench_compile").string();
   for (auto _ : state) {
-    fd->jacobian(f.in.data(), f.param, f.jac.data());
-    benchmark::DoNotOptimize(f.jac.data());
+    if (!warm) fs::remove_all(o.cache_dir);
+    const double t0 = wall_seconds();
+    auto backend = make_derivative_backend("codegen", o);
+    auto d = backend->prepare(kernel, structure);
+    state.SetIterationTime(wall_seconds() - t0);
   }
 }
-BENCHMARK(BM_FdJacobian)->Arg(2)->Arg(5)->Arg(10);
-
-void BM_FdGradient(benchmark::State& state) {
-  Fixture f(static_cast<int>(state.range(0)));
-  FiniteDifferenceBackend backend;
-  auto fd = backend.prepare(f.kernel, f.structure);
-  for (auto _ : state) {
-    fd->gradient(f.in.data(), f.param, f.grad.data());
-    benchmark::DoNotOptimize(f.grad.data());
-  }
-}
-BENCHMARK(BM_FdGradient)->Arg(2)->Arg(5)->Arg(10);
 
 }  // namespace
 }  // namespace gaitopt
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  using gaitopt::Block;
+  std::vector<std::string> backends = gaitopt::derivative_backend_names();
+  for (int n : {2, 5, 10}) {
+    for (const auto& b : backends) {
+      const std::string suffix = "/" + b + "/" + std::to_string(n);
+      benchmark::RegisterBenchmark(("values" + suffix).c_str(), gaitopt::run, n, b, Block::kValues);
+      benchmark::RegisterBenchmark(("jacobian" + suffix).c_str(), gaitopt::run, n, b, Block::kJacobian);
+      benchmark::RegisterBenchmark(("gradient" + suffix).c_str(), gaitopt::run, n, b, Block::kGradient);
+      if (b != "fd") {
+        benchmark::RegisterBenchmark(("hessian" + suffix).c_str(), gaitopt::run, n, b, Block::kHessian);
+      }
+    }
+    benchmark::RegisterBenchmark(("compile_cold/codegen/" + std::to_string(n)).c_str(),
+                                 gaitopt::compile, n, false)
+        ->UseManualTime()->Iterations(2)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("compile_warm/codegen/" + std::to_string(n)).c_str(),
+                                 gaitopt::compile, n, true)
+        ->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+}

@@ -48,3 +48,18 @@ if(ADOLC_INCLUDE_DIR AND ADOLC_LIBRARY)
 else()
   message(STATUS "ADOL-C not found: the adolc backend is unavailable")
 endif()
+
+# libtcc is optional: `codegen.compiler: libtcc` compiles kernels in memory in milliseconds.
+# Its runtime (libtcc1.a, float.h) comes with Debian's tcc package.
+find_path(LIBTCC_INCLUDE_DIR libtcc.h)
+find_library(LIBTCC_LIBRARY NAMES libtcc.a tcc)
+find_path(TCC_LIB_PATH libtcc1.a PATHS /usr/lib/x86_64-linux-gnu/tcc /usr/lib/tcc /usr/local/lib/tcc)
+if(LIBTCC_INCLUDE_DIR AND LIBTCC_LIBRARY AND TCC_LIB_PATH)
+  message(STATUS "libtcc found: ${LIBTCC_LIBRARY} (runtime ${TCC_LIB_PATH})")
+  target_compile_definitions(gaitopt_core PRIVATE GAITOPT_HAVE_LIBTCC
+                             GAITOPT_TCC_LIB_PATH="${TCC_LIB_PATH}")
+  target_include_directories(gaitopt_core SYSTEM PRIVATE ${LIBTCC_INCLUDE_DIR})
+  target_link_libraries(gaitopt_core PRIVATE ${LIBTCC_LIBRARY} ${CMAKE_DL_LIBS})
+else()
+  message(STATUS "libtcc not found: codegen.compiler: libtcc is unavailable")
+endif()

@@ -11,6 +11,7 @@ packages=(
   libsimbody-dev                       # the oracle for our multibody dynamics (tests)
   libsuitesparse-dev
   libadolc-dev                         # the adolc derivative backend
+  libtcc-dev tcc                       # codegen.compiler: libtcc (in-memory compilation)
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
 )
 

@@ -11,6 +11,10 @@
 #include "core/common/cpu_timer.hpp"
 #include "core/common/error.hpp"
 
+#ifdef GAITOPT_HAVE_LIBTCC
+#include <libtcc.h>
+#endif
+
 namespace gaitopt::ad {
 namespace fs = std::filesystem;
 
@@ -55,7 +59,67 @@ void* load_if_valid(const fs::path& so, const std::string& hash) {
   return h;
 }
 
+class DlLibrary : public CompiledLibrary {
+ public:
+  DlLibrary(void* handle, std::string path, double seconds, bool from_cache)
+      : CompiledLibrary(std::move(path), seconds, from_cache), handle_(handle) {}
+  ~DlLibrary() override { dlclose(handle_); }
+  void* symbol(const std::string& name) const override {
+    void* p = dlsym(handle_, name.c_str());
+    if (p == nullptr) throw InternalError(fmt::format("{}: no symbol {}", path(), name));
+    return p;
+  }
+
+ private:
+  void* handle_;
+};
+
+#ifdef GAITOPT_HAVE_LIBTCC
+class TccLibrary : public CompiledLibrary {
+ public:
+  TccLibrary(TCCState* state, double seconds)
+      : CompiledLibrary("(in memory, libtcc)", seconds, false), state_(state) {}
+  ~TccLibrary() override { tcc_delete(state_); }
+  void* symbol(const std::string& name) const override {
+    void* p = tcc_get_symbol(state_, name.c_str());
+    if (p == nullptr) throw InternalError(fmt::format("libtcc: no symbol {}", name));
+    return p;
+  }
+
+ private:
+  TCCState* state_;
+};
+
+void collect_tcc_error(void* opaque, const char* message) {
+  *static_cast<std::string*>(opaque) += std::string(message) + "\n";
+}
+
+std::shared_ptr<CompiledLibrary> compile_with_libtcc(const std::string& source) {
+  const double t0 = wall_seconds();
+  TCCState* s = tcc_new();
+  std::string errors;
+  tcc_set_error_func(s, &errors, collect_tcc_error);
+  tcc_set_lib_path(s, GAITOPT_TCC_LIB_PATH);
+  tcc_set_output_type(s, TCC_OUTPUT_MEMORY);
+  if (tcc_compile_string(s, source.c_str()) != 0 || tcc_add_library(s, "m") != 0 ||
+      tcc_relocate(s, TCC_RELOCATE_AUTO) < 0) {
+    tcc_delete(s);
+    throw Error(fmt::format("compiling a generated kernel with libtcc failed:\n{}",
+                            errors.substr(0, 2000)));
+  }
+  return std::make_shared<TccLibrary>(s, wall_seconds() - t0);
+}
+#endif
+
 }  // namespace
+
+bool libtcc_available() {
+#ifdef GAITOPT_HAVE_LIBTCC
+  return true;
+#else
+  return false;
+#endif
+}
 
 std::string default_cache_dir() {
   if (const char* d = std::getenv("GAITOPT_CACHE_DIR"); d && *d) return d;
@@ -67,29 +131,27 @@ std::string default_cache_dir() {
 }
 
 bool compiler_available(const std::string& compiler) {
+  if (compiler == kLibtcc) return libtcc_available();
   const std::string cmd = shell_quote(compiler) + " --version >/dev/null 2>&1";
   return std::system(cmd.c_str()) == 0;
-}
-
-CompiledLibrary::~CompiledLibrary() {
-  if (handle_ != nullptr) dlclose(handle_);
-}
-
-void* CompiledLibrary::symbol(const std::string& name) const {
-  void* p = dlsym(handle_, name.c_str());
-  if (p == nullptr) throw InternalError(fmt::format("{}: no symbol {}", path_, name));
-  return p;
 }
 
 std::shared_ptr<CompiledLibrary> compile_and_load(const std::string& source,
                                                   const std::string& hash,
                                                   const CompilerOptions& options) {
+  if (options.compiler == kLibtcc) {
+#ifdef GAITOPT_HAVE_LIBTCC
+    return compile_with_libtcc(source);
+#else
+    throw Error("codegen.compiler: libtcc is unavailable: gaitopt was built without libtcc-dev");
+#endif
+  }
   const std::string cache = options.cache_dir.empty() ? default_cache_dir() : options.cache_dir;
   const fs::path dir =
       fs::path(cache) / "kernels" / (hash + "-" + fnv_hex(options.compiler + " " + options.flags));
   const fs::path so = dir / "kernel.so";
   if (void* h = load_if_valid(so, hash)) {
-    return std::make_shared<CompiledLibrary>(h, so.string(), 0.0, true);
+    return std::make_shared<DlLibrary>(h, so.string(), 0.0, true);
   }
 
   std::error_code ec;
@@ -124,7 +186,7 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const std::string& source,
     throw Error(fmt::format("{}: compiled kernel does not load: {}", so.string(),
                             dlerror() ? dlerror() : "hash mismatch"));
   }
-  return std::make_shared<CompiledLibrary>(h, so.string(), seconds, false);
+  return std::make_shared<DlLibrary>(h, so.string(), seconds, false);
 }
 
 }  // namespace gaitopt::ad

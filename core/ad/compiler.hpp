@@ -22,30 +22,35 @@ std::string default_cache_dir();
 /// True when `compiler` runs (`compiler --version`).
 bool compiler_available(const std::string& compiler);
 
+/// Compiled code: a shared library from the cache, or code compiled in memory by libtcc.
 class CompiledLibrary {
  public:
-  CompiledLibrary(void* handle, std::string path, double compile_seconds, bool from_cache)
-      : handle_(handle), path_(std::move(path)), compile_seconds_(compile_seconds),
-        from_cache_(from_cache) {}
-  ~CompiledLibrary();
+  CompiledLibrary(std::string path, double compile_seconds, bool from_cache)
+      : path_(std::move(path)), compile_seconds_(compile_seconds), from_cache_(from_cache) {}
+  virtual ~CompiledLibrary() = default;
   CompiledLibrary(const CompiledLibrary&) = delete;
   CompiledLibrary& operator=(const CompiledLibrary&) = delete;
 
   /// The address of an exported symbol; throws InternalError when absent.
-  void* symbol(const std::string& name) const;
+  virtual void* symbol(const std::string& name) const = 0;
   const std::string& path() const { return path_; }
   double compile_seconds() const { return compile_seconds_; }
   bool from_cache() const { return from_cache_; }
 
  private:
-  void* handle_;
   std::string path_;
   double compile_seconds_;
   bool from_cache_;
 };
 
-/// Loads the library for `source` from the cache, compiling it first when absent or corrupt.
-/// `hash` identifies the source (its graph hash); throws gaitopt::Error when compiling fails.
+/// The compiler name that selects in-memory compilation with libtcc (no files, no cache).
+inline constexpr const char* kLibtcc = "libtcc";
+/// True when gaitopt was built with libtcc.
+bool libtcc_available();
+
+/// Loads the library for `source` from the cache, compiling it first when absent or corrupt
+/// (or compiles it in memory when options.compiler is kLibtcc). `hash` identifies the source
+/// (its graph hash); throws gaitopt::Error when compiling fails.
 std::shared_ptr<CompiledLibrary> compile_and_load(const std::string& source,
                                                   const std::string& hash,
                                                   const CompilerOptions& options);

@@ -142,9 +142,11 @@ std::unique_ptr<KernelDerivatives> CodegenBackend::prepare(const Kernel& kernel,
       "{}; C generated in {:.3f} s ({} lines); {}", describe(kernel, t), generate_seconds,
       std::count(source.begin(), source.end(), '\n'),
       library->from_cache() ? "loaded from the cache " + library->path()
-                            : fmt::format("compiled ({} {}) in {:.2f} s into {}", compiler.compiler,
-                                          compiler.flags, library->compile_seconds(),
-                                          library->path())));
+                            : fmt::format("compiled ({}) in {:.2f} s into {}",
+                                          compiler.compiler == ad::kLibtcc
+                                              ? std::string("libtcc, in memory")
+                                              : compiler.compiler + " " + compiler.flags,
+                                          library->compile_seconds(), library->path())));
   return std::make_unique<CompiledKernel>(kernel, std::move(t), std::move(library));
 }
 

@@ -113,6 +113,16 @@ TEST(Codegen, CacheReusesAndRebuildsCorruptEntries) {
   compare_with_vm(*s.f, *rebuilt);
 }
 
+TEST(Codegen, LibtccCompilesInMemory) {
+  if (!libtcc_available()) GTEST_SKIP() << "gaitopt was built without libtcc";
+  const Sample s("tcc_sample");
+  CompilerOptions opt;
+  opt.compiler = kLibtcc;
+  const auto lib = compile_and_load(generate_c("tcc test", "h4", {s.f.get()}), "h4", opt);
+  EXPECT_FALSE(lib->from_cache());
+  compare_with_vm(*s.f, *lib);
+}
+
 TEST(Codegen, CompileErrorsAreReported) {
   CompilerOptions opt;
   opt.cache_dir = fresh_cache("error").string();
