@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <random>
 
+#include "core/ad/compiler.hpp"
 #include "core/common/cpu_timer.hpp"
 #include "core/ocp/kernel_structure.hpp"
 #include "core/ocp/radau_transcription.hpp"
@@ -35,7 +36,9 @@ struct Fixture {
     BackendOptions o;
     o.exact_hessian = backend_name != "fd";
     o.cache_dir = bench_cache();
-    backend = make_derivative_backend(backend_name, o);
+    const bool tcc = backend_name == "codegen-libtcc";
+    if (tcc) o.compiler = ad::kLibtcc;
+    backend = make_derivative_backend(tcc ? "codegen" : backend_name, o);
     derivs = backend->prepare(kernel, structure);
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> d(-0.5, 0.5);
@@ -76,13 +79,14 @@ void run(benchmark::State& state, int n, std::string backend, Block block) {
 }
 
 // Trace, generate and compile one interval kernel with an empty cache; then load it warm.
-void compile(benchmark::State& state, int n, bool warm) {
+void compile(benchmark::State& state, int n, bool warm, bool tcc) {
   const PendulumProblem problem(options(n));
   const RadauIntervalKernel<PendulumProblem> kernel(problem);
   const KernelStructure structure = analyze_structure(kernel);
   BackendOptions o;
   o.exact_hessian = true;
   o.cache_dir = (fs::temp_directory_path() / "gaitopt_bench_compile").string();
+  if (tcc) o.compiler = ad::kLibtcc;
   for (auto _ : state) {
     if (!warm) fs::remove_all(o.cache_dir);
     const double t0 = wall_seconds();
@@ -98,6 +102,7 @@ void compile(benchmark::State& state, int n, bool warm) {
 int main(int argc, char** argv) {
   using gaitopt::Block;
   std::vector<std::string> backends = gaitopt::derivative_backend_names();
+  if (gaitopt::ad::libtcc_available()) backends.push_back("codegen-libtcc");
   for (int n : {2, 5, 10}) {
     for (const auto& b : backends) {
       const std::string suffix = "/" + b + "/" + std::to_string(n);
@@ -109,11 +114,16 @@ int main(int argc, char** argv) {
       }
     }
     benchmark::RegisterBenchmark(("compile_cold/codegen/" + std::to_string(n)).c_str(),
-                                 gaitopt::compile, n, false)
+                                 gaitopt::compile, n, false, false)
         ->UseManualTime()->Iterations(2)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("compile_warm/codegen/" + std::to_string(n)).c_str(),
-                                 gaitopt::compile, n, true)
+                                 gaitopt::compile, n, true, false)
         ->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
+    if (gaitopt::ad::libtcc_available()) {
+      benchmark::RegisterBenchmark(("compile/codegen-libtcc/" + std::to_string(n)).c_str(),
+                                   gaitopt::compile, n, false, true)
+          ->UseManualTime()->Iterations(3)->Unit(benchmark::kMillisecond);
+    }
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

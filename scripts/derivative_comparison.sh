@@ -7,6 +7,7 @@
 # optimum (FORMULATION.md §4.4: final cost > 1.01 × the setting's lowest; failed runs).
 #
 # Usage: scripts/derivative_comparison.sh [GUESSES] [SIZES]   (defaults 1-10 and 2-10)
+#        TABLE_ONLY=1 scripts/derivative_comparison.sh ...    (re-tabulate existing runs)
 # The first codegen run of each size compiles its kernels; later runs load them from the cache
 # (setup time is reported apart from the solve and is not in the ratios).
 set -euo pipefail
@@ -21,6 +22,7 @@ mkdir -p "$out"
 settings="fd:limited-memory adolc:limited-memory codegen:limited-memory codegen:exact"
 
 for n in $(expand "$sizes"); do
+  [ "${TABLE_ONLY:-0}" = 1 ] && break
   for g in $(expand "$guesses"); do
     for s in $settings; do
       d=${s%%:*} h=${s#*:}
@@ -34,6 +36,7 @@ done
 
 python3 - "$out" "$(expand "$sizes")" "$(expand "$guesses")" <<'PY' | tee "$out/table.md"
 import json, os, statistics, sys, platform, subprocess
+warnings = []
 out, sizes, guesses = sys.argv[1], sys.argv[2].split(), sys.argv[3].split()
 settings = ["fd_limited-memory", "adolc_limited-memory", "codegen_limited-memory", "codegen_exact"]
 
@@ -52,7 +55,8 @@ cpu = subprocess.run(["sh", "-c", "grep -m1 'model name' /proc/cpuinfo | cut -d:
                      capture_output=True, text=True).stdout.strip()
 print(f"Machine: {cpu}, {os.cpu_count()} cores (one used per solve), {platform.system()}.")
 print("IPOPT 3.11.9 + MUMPS, reference BLAS, tol 1e-6, mu adaptive. Ratios per guess, then mean ± SD"
-      " over guesses; excluded: failed runs and runs > 1.01 × the setting's lowest cost (§4.4).\n")
+      " over guesses. Excluded (§4.4): failed runs; for fd/adolc/codegen with L-BFGS, runs > 1.01 ×"
+      " the setting's lowest cost; for exact/L-BFGS, guesses where the two optima differ by > 1 %.\n")
 print("Columns: CPU = total solve CPU time; eval = CPU time inside the callbacks (nlp_f + nlp_g +"
       " grad_f + jac_g [+ hess_l]), i.e. the part the derivative backend decides.\n")
 print("| n | FD/codegen CPU | ADOL-C/codegen CPU | exact/L-BFGS CPU | FD/codegen eval | ADOL-C/codegen eval |"
@@ -62,13 +66,27 @@ print("|---|---|---|---|---|---|---|---|---|---|---|---|")
 for n in sizes:
     runs = {s: {g: load(n, g, s) for g in guesses} for s in settings}
     excluded = 0
-    for s in settings:
+    lbfgs = ["fd_limited-memory", "adolc_limited-memory", "codegen_limited-memory"]
+    lowest = {}
+    for s in lbfgs:
         costs = [m["solver"]["objective"] for m in runs[s].values() if m]
         if not costs: continue
-        best = min(costs)
+        lowest[s] = min(costs)
         for g, m in runs[s].items():
-            if m is None or m["solver"]["objective"] > 1.01 * best:
+            if m is None or m["solver"]["objective"] > 1.01 * lowest[s]:
                 runs[s][g] = None; excluded += 1
+    if lowest and max(lowest.values()) > 1.01 * min(lowest.values()):
+        warnings.append(f"n = {n}: the lowest costs of the L-BFGS settings differ by more than 1 %: {lowest}")
+    hessian_pairs = {}
+    for g in guesses:
+        a, e = runs["codegen_limited-memory"][g], runs["codegen_exact"][g]
+        ok = a and e and abs(a["solver"]["objective"] - e["solver"]["objective"]) <= 0.01 * a["solver"]["objective"]
+        hessian_pairs[g] = ok
+        if not ok:
+            excluded += 1
+            if e and a:
+                warnings.append(f"n = {n}, guess {g}: exact Hessian reached J = {e['solver']['objective']:.6g},"
+                                f" L-BFGS {a['solver']['objective']:.6g} (pair excluded)")
     def evals(m):
         t = m["timing_s"]
         return t["nlp_f"] + t["nlp_g"] + t["grad_f"] + t["jac_g"] + t["hess_l"]
@@ -76,6 +94,7 @@ for n in sizes:
         r = []
         for g in guesses:
             x, y = runs[a][g], runs[b][g]
+            if a == "codegen_exact" and not hessian_pairs[g]: x = None
             if x and y:
                 if key == "cpu": r.append(x["timing_s"]["total"] / y["timing_s"]["total"])
                 elif key == "eval": r.append(evals(x) / evals(y))
@@ -98,4 +117,7 @@ for n in sizes:
           f" {statistics.median(cg):.3f} (median) |"
           f" {statistics.mean(share):.1f} % |" if share else " n/a |", end="")
     print(f" {excluded} |")
+if warnings:
+    print("\nNotes:")
+    for w in warnings: print(f"- {w}")
 PY

@@ -1,5 +1,5 @@
 # The default spec: the seed paper's 3-DOF pendulum (a copy of specs/pendulum/pendulum3.yaml with its
-# own output folder). It solves in about a second with finite differences.
+# own output folder). It solves in about a second.
 #
 # 3-DOF inverted pendulum balancing a base-of-support perturbation: example 1 of
 # Falisse et al. 2019 (PLoS ONE 14(10): e0217730), exactly as the paper's code states it.
@@ -25,7 +25,7 @@ ocp:
 transcription:
   scheme: radau3
   intervals: 25
-derivatives: fd
+derivatives: codegen             # fd, adolc, vm: the paper compared them (scripts/derivative_comparison.sh)
 solver:
   linear_solver: mumps
   hessian: limited-memory

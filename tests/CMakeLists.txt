@@ -7,7 +7,9 @@ function(gaitopt_test name source)
                                         nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
   target_compile_definitions(${name} PRIVATE GAITOPT_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              GAITOPT_BINARY="$<TARGET_FILE:gaitopt>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # Compiled kernels go to a cache inside the build tree, not the user's.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "GAITOPT_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache")
 endfunction()
 
 gaitopt_test(scratch_test common/scratch_test.cpp)

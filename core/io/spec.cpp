@@ -10,6 +10,7 @@
 
 #include "core/common/numeric_table.hpp"
 #include "core/io/yaml_reader.hpp"
+#include "core/solve/adolc_backend.hpp"
 #include "core/solve/derivative_backend.hpp"
 
 #ifndef GAITOPT_SOURCE_DIR
@@ -219,6 +220,11 @@ Spec load_spec(const std::string& file, const std::vector<std::string>& override
     top.fail("problem", "required key missing; valid choices: pendulum");
   }
   spec.problem = top.choice("problem", "", {"pendulum"});
+  if (top.string("derivatives", "") == "adolc" && !adolc_available()) {
+    top.fail("derivatives", fmt::format("adolc is unavailable: gaitopt was built without ADOL-C "
+                                        "(install libadolc-dev and rebuild); available: {}",
+                                        fmt::join(derivative_backend_names(), ", ")));
+  }
   spec.derivatives = top.choice("derivatives", "codegen", derivative_backend_names());
   MapReader cg = top.map("codegen");
   spec.compiler = cg.string("compiler", "cc");

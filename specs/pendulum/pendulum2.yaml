@@ -22,7 +22,7 @@ ocp:
 transcription:
   scheme: radau3
   intervals: 25
-derivatives: fd
+derivatives: codegen             # fd, adolc, vm: the paper compared them (scripts/derivative_comparison.sh)
 solver:
   linear_solver: mumps
   hessian: limited-memory

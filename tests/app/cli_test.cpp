@@ -118,6 +118,34 @@ TEST(Cli, CheckDerivativesPassesOnThePendulums) {
   }
 }
 
+TEST(Cli, CodegenWithoutACompilerFallsBackToTheVm) {
+  const std::string out = tmp("nocompiler");
+  const CliRun r = gaitopt("solve " + spec(2) + " -o " + out +
+                           " -q --set codegen.compiler=/no/such/cc");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("C compiler '/no/such/cc' not found; derivatives: codegen falls back to vm"));
+  std::ifstream in(fs::path(out) / "metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(in);
+  EXPECT_EQ(m["derivatives"]["backend"], "vm");
+}
+
+TEST(Cli, WarmCacheSkipsCompilation) {
+  const std::string cache = tmp("warm_cache");
+  fs::remove_all(cache);
+  const std::string cmd = "solve " + spec(2) + " -q --set codegen.cache_dir=" + cache + " -o ";
+  ASSERT_EQ(gaitopt(cmd + tmp("cold")).code, 0);
+  ASSERT_EQ(gaitopt(cmd + tmp("warm")).code, 0);
+  auto summary = [](const std::string& dir) {
+    std::ifstream in(fs::path(dir) / "summary.md");
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  EXPECT_THAT(summary(tmp("cold")), HasSubstr("compiled (cc -O1)"));
+  EXPECT_THAT(summary(tmp("warm")), HasSubstr("loaded from the cache"));
+  EXPECT_THAT(summary(tmp("warm")), ::testing::Not(HasSubstr("compiled (cc")));
+}
+
 TEST(Cli, BadInputExitsTwoWithTheLocation) {
   const CliRun r = gaitopt("solve " + spec(2) + " -q --set solver.linear_solver=foo");
   EXPECT_EQ(r.code, 2);

@@ -61,7 +61,7 @@ TEST_P(PaperOptimum, FromGuessOne) {
   EXPECT_EQ(m["problem"]["equality_constraints"], row.equalities);
   EXPECT_EQ(m["solver"]["status"], "Solve_Succeeded");
   EXPECT_EQ(m["solver"]["success"], true);
-  EXPECT_EQ(m["derivatives"]["backend"], "fd");
+  EXPECT_EQ(m["derivatives"]["backend"], "codegen");
   for (const char* key : {"total", "ipopt_other", "nlp_f", "nlp_g", "grad_f", "jac_g", "hess_l", "setup"}) {
     EXPECT_TRUE(m["timing_s"].contains(key)) << key;
   }
