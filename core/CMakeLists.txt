@@ -23,6 +23,7 @@ add_library(gaitopt_core STATIC
   solve/ipopt_solver.cpp
   solve/nlp_evaluator.cpp
   solve/solver_options.cpp
+  dynamics/multibody_model.cpp
   io/spec.cpp
   io/yaml_reader.cpp
   report/run_report.cpp

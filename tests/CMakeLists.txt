@@ -29,9 +29,15 @@ add_dependencies(cli_test gaitopt)
 
 # Simbody is the oracle. Debian's Simbody 3.7 was built without NDEBUG and its State layout
 # depends on it, so code including its headers must not define NDEBUG (simbody#701).
+gaitopt_test(inverse_dynamics_trace_test dynamics/inverse_dynamics_trace_test.cpp)
 gaitopt_test(planar_chain_simbody_test dynamics/planar_chain_simbody_test.cpp)
 target_link_libraries(planar_chain_simbody_test PRIVATE SimTKsimbody SimTKmath SimTKcommon)
 target_compile_options(planar_chain_simbody_test PRIVATE -UNDEBUG)
 # Simbody 3.7's headers do not compile as C++20 (ambiguous rewritten operator== in
 # ContactGeometry.h), so the oracle is compiled as C++17; the code it tests is plain C++17.
 set_target_properties(planar_chain_simbody_test PROPERTIES CXX_STANDARD 17)
+
+gaitopt_test(inverse_dynamics_simbody_test dynamics/inverse_dynamics_simbody_test.cpp)
+target_link_libraries(inverse_dynamics_simbody_test PRIVATE SimTKsimbody SimTKmath SimTKcommon)
+target_compile_options(inverse_dynamics_simbody_test PRIVATE -UNDEBUG)
+set_target_properties(inverse_dynamics_simbody_test PROPERTIES CXX_STANDARD 17)
