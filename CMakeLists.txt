@@ -27,6 +27,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(pugixml REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(app)

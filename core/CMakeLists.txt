@@ -24,6 +24,7 @@ add_library(gaitopt_core STATIC
   solve/nlp_evaluator.cpp
   solve/solver_options.cpp
   dynamics/multibody_model.cpp
+  io/osim_import.cpp
   io/spec.cpp
   io/yaml_reader.cpp
   report/run_report.cpp
@@ -35,7 +36,7 @@ target_include_directories(gaitopt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(gaitopt_core PRIVATE GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(gaitopt_core
   PUBLIC fmt::fmt yaml-cpp Eigen3::Eigen
-  PRIVATE PkgConfig::IPOPT nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::IPOPT nlohmann_json::nlohmann_json pugixml::pugixml ${CMAKE_DL_LIBS})
 
 # ADOL-C is optional: without it gaitopt builds and says `adolc` is unavailable. Link plain
 # -ladolc (its pkg-config file adds -lboost_system, which needs another package).

@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config            # build tools
   coinor-libipopt-dev                  # IPOPT 3.11 with MUMPS (pulls reference BLAS/LAPACK)
-  libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+  libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libpugixml-dev
   libsimbody-dev                       # the oracle for our multibody dynamics (tests)
   libsuitesparse-dev
   libadolc-dev                         # the adolc derivative backend

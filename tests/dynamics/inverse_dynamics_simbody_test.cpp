@@ -9,7 +9,11 @@
 #include <map>
 #include <random>
 
+#include <cstdlib>
+#include <filesystem>
+
 #include "core/dynamics/inverse_dynamics.hpp"
+#include "core/io/osim_import.hpp"
 
 namespace gaitopt {
 namespace {
@@ -64,7 +68,8 @@ class SimbodyOracle {
       std::vector<const SimTK::Function*> functions;
       std::vector<std::vector<int>> indices;
       std::vector<SimTK::Vec3> axes;
-      for (const auto& ax : j.axes) {
+      for (int k = 0; k < 6; ++k) {
+        const TransformAxis& ax = j.axes[k];
         const AxisFunction& f = ax.function;
         axes.push_back(v3(ax.axis));
         // A locked coordinate stays a mobility, held at its default with zero rate (as OpenSim
@@ -85,6 +90,24 @@ class SimbodyOracle {
         } else {
           functions.push_back(new PolynomialOf1(f.coefficients));
         }
+      }
+      // Simbody wants independent rotation axes even where a rotation is unused: complete
+      // unused (zero) axes to a basis with the used ones.
+      for (int k = 0; k < 3; ++k) {
+        if (axes[k].norm() > 0.5) continue;
+        for (const SimTK::Vec3& e : {SimTK::Vec3(1, 0, 0), SimTK::Vec3(0, 1, 0), SimTK::Vec3(0, 0, 1)}) {
+          SimTK::Vec3 c = e;
+          for (int o = 0; o < 3; ++o) {
+            if (o != k && axes[o].norm() > 0.5) c -= (~c * axes[o].normalize()) * axes[o].normalize();
+          }
+          if (c.norm() > 0.5) {
+            axes[k] = c.normalize();
+            break;
+          }
+        }
+      }
+      for (int k = 3; k < 6; ++k) {
+        if (axes[k].norm() < 0.5) axes[k] = SimTK::Vec3(k == 3, k == 4, k == 5);
       }
       if (local.empty()) {
         for (auto* f : functions) delete f;
@@ -327,6 +350,27 @@ TEST(InverseDynamicsVsSimbody, FeatureByFeature) {
     locked.coordinates[which].locked = true;
     locked.coordinates[which].default_value = 0.3;
     compare(locked, rng, false, "locked coordinate " + std::to_string(which));
+  }
+}
+
+TEST(InverseDynamicsVsSimbody, ImportedOpenSimModels) {
+  const char* env = std::getenv("GAITOPT_SHARED_DATA");
+  const std::string shared = env ? env : std::string(GAITOPT_TEST_SOURCE_DIR) + "/../shared/data";
+  std::mt19937 rng(11);
+  for (const char* file : {"2D_gait.osim", "subject1_3d.osim", "Falisse_et_al_2022.osim"}) {
+    const std::string path = shared + "/models/" + file;
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared model not found: " << path;
+    MultibodyModel m = import_osim(path).model;
+    // Simbody refuses inertias that violate the triangle inequality (one toes body of the
+    // 2022 model does; the importer warns). Both sides get the same repaired inertia.
+    for (Body& b : m.bodies) {
+      double* d[3] = {&b.inertia.m[0][0], &b.inertia.m[1][1], &b.inertia.m[2][2]};
+      for (int k = 0; k < 3; ++k) {
+        const double others = *d[(k + 1) % 3] + *d[(k + 2) % 3];
+        if (*d[k] > others) *d[k] = others;
+      }
+    }
+    compare(m, rng, true, file);
   }
 }
 

@@ -1,0 +1,339 @@
+#include "core/io/osim_import.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <pugixml.hpp>
+
+#include "core/common/error.hpp"
+
+namespace gaitopt {
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(const std::string& path) : path_(path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(fmt::format("{}: cannot open the model file", path));
+    std::stringstream s;
+    s << in.rdbuf();
+    text_ = s.str();
+    const pugi::xml_parse_result r = doc_.load_buffer(text_.data(), text_.size());
+    if (!r) {
+      throw Error(fmt::format("{}:{}: not valid XML: {}", path, line_of(r.offset), r.description()));
+    }
+  }
+
+  const pugi::xml_document& doc() const { return doc_; }
+  int line(const pugi::xml_node& n) const { return line_of(n.offset_debug()); }
+
+  [[noreturn]] void fail(const pugi::xml_node& n, const std::string& what) const {
+    throw Error(fmt::format("{}:{}: {} '{}': {}", path_, line(n), n.name(),
+                            n.attribute("name").as_string(), what));
+  }
+
+  std::vector<double> numbers(const pugi::xml_node& owner, const char* child, std::size_t count) const {
+    const pugi::xml_node n = owner.child(child);
+    std::vector<double> v;
+    std::stringstream s(n.child_value());
+    for (double x; s >> x;) v.push_back(x);
+    if (count > 0 && v.size() != count) {
+      fail(owner, fmt::format("<{}> should hold {} numbers, has {}", child, count, v.size()));
+    }
+    return v;
+  }
+  Vec3<double> vec3(const pugi::xml_node& owner, const char* child, Vec3<double> fallback = {0, 0, 0}) const {
+    if (!owner.child(child)) return fallback;
+    const auto v = numbers(owner, child, 3);
+    return {v[0], v[1], v[2]};
+  }
+
+ private:
+  int line_of(std::ptrdiff_t offset) const {
+    if (offset < 0) return 0;
+    return 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + std::min<std::ptrdiff_t>(offset, text_.size()), '\n'));
+  }
+  std::string path_, text_;
+  pugi::xml_document doc_;
+};
+
+std::string trimmed(const char* s) {
+  std::string t(s);
+  const auto b = t.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  return t.substr(b, t.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+bool as_bool(const pugi::xml_node& n, const char* child) {
+  const std::string v = trimmed(n.child_value(child));
+  return v == "true" || v == "1";
+}
+
+struct JointSpec {
+  pugi::xml_node node;
+  std::string type, name, parent, child;
+  Transform X_PF, X_BM;
+  std::vector<pugi::xml_node> coordinates;
+};
+
+class Importer {
+ public:
+  explicit Importer(const std::string& path) : r_(path), path_(path) {}
+
+  OsimImport run() {
+    const pugi::xml_node model = r_.doc().child("OpenSimDocument").child("Model");
+    if (!model) throw Error(fmt::format("{}: no <OpenSimDocument><Model> element", path_));
+    out_.model.name = model.attribute("name").as_string();
+    out_.model.gravity = r_.vec3(model, "gravity", {0, -9.81, 0});
+    const bool v4 = static_cast<bool>(model.child("JointSet"));
+    out_.format = v4 ? "4.x" : "3.x";
+    std::vector<JointSpec> joints;
+    for (const auto& body : model.child("BodySet").child("objects").children("Body")) {
+      read_body(body, v4);
+      if (!v4) {
+        for (const auto& j : body.child("Joint").children()) joints.push_back(joint_3x(j, body));
+      }
+    }
+    if (v4) {
+      for (const auto& j : model.child("JointSet").child("objects").children()) joints.push_back(joint_4x(j));
+    }
+    order_and_add(joints);
+    report_unsupported(model);
+    return std::move(out_);
+  }
+
+ private:
+  void read_body(const pugi::xml_node& b, bool v4) {
+    Body body;
+    body.name = b.attribute("name").as_string();
+    body.mass = std::stod(trimmed(b.child_value("mass")).empty() ? "0" : trimmed(b.child_value("mass")));
+    body.com = r_.vec3(b, "mass_center");
+    double I[6] = {0, 0, 0, 0, 0, 0};  // xx yy zz xy xz yz
+    if (v4) {
+      const auto v = r_.numbers(b, "inertia", 6);
+      std::copy(v.begin(), v.end(), I);
+    } else {
+      const char* names[6] = {"inertia_xx", "inertia_yy", "inertia_zz", "inertia_xy", "inertia_xz", "inertia_yz"};
+      for (int k = 0; k < 6; ++k) I[k] = b.child(names[k]) ? std::stod(trimmed(b.child_value(names[k]))) : 0.0;
+    }
+    body.inertia.m[0][0] = I[0];
+    body.inertia.m[1][1] = I[1];
+    body.inertia.m[2][2] = I[2];
+    body.inertia.m[0][1] = body.inertia.m[1][0] = I[3];
+    body.inertia.m[0][2] = body.inertia.m[2][0] = I[4];
+    body.inertia.m[1][2] = body.inertia.m[2][1] = I[5];
+    for (int k = 0; k < 3; ++k) {
+      if (I[k] > I[(k + 1) % 3] + I[(k + 2) % 3] * (1 + 1e-9)) {
+        out_.messages.push_back({ImportMessage::Severity::kWarning, body.name, "Body", r_.line(b),
+                                 fmt::format("principal moments ({}, {}, {}) violate the triangle "
+                                             "inequality (physically impossible); kept as given",
+                                             I[0], I[1], I[2])});
+        break;
+      }
+    }
+    out_.model.bodies.push_back(body);
+  }
+
+  JointSpec joint_3x(const pugi::xml_node& j, const pugi::xml_node& body) {
+    JointSpec s{j, j.name(), j.attribute("name").as_string(), trimmed(j.child_value("parent_body")),
+                body.attribute("name").as_string(), {}, {}, {}};
+    s.X_PF = {body_fixed_xyz(r_.vec3(j, "orientation_in_parent")), r_.vec3(j, "location_in_parent")};
+    s.X_BM = {body_fixed_xyz(r_.vec3(j, "orientation")), r_.vec3(j, "location")};
+    for (const auto& c : j.child("CoordinateSet").child("objects").children("Coordinate")) s.coordinates.push_back(c);
+    return s;
+  }
+
+  // A 4.x socket names a frame of the joint (PhysicalOffsetFrame) or a body/ground path.
+  std::pair<std::string, Transform> frame(const pugi::xml_node& j, const char* socket) {
+    const std::string target = trimmed(j.child_value(socket));
+    for (const auto& f : j.child("frames").children("PhysicalOffsetFrame")) {
+      if (f.attribute("name").as_string() != target) continue;
+      return {body_of(trimmed(f.child_value("socket_parent"))),
+              {body_fixed_xyz(r_.vec3(f, "orientation")), r_.vec3(f, "translation")}};
+    }
+    return {body_of(target), {}};
+  }
+  static std::string body_of(const std::string& path) {
+    const auto slash = path.find_last_of('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+  }
+
+  JointSpec joint_4x(const pugi::xml_node& j) {
+    JointSpec s{j, j.name(), j.attribute("name").as_string(), "", "", {}, {}, {}};
+    auto [parent, X_PF] = frame(j, "socket_parent_frame");
+    auto [child, X_BM] = frame(j, "socket_child_frame");
+    s.parent = parent;
+    s.child = child;
+    s.X_PF = X_PF;
+    s.X_BM = X_BM;
+    for (const auto& c : j.child("coordinates").children("Coordinate")) s.coordinates.push_back(c);
+    return s;
+  }
+
+  int add_coordinate(const pugi::xml_node& c) {
+    Coordinate co;
+    co.name = c.attribute("name").as_string();
+    if (c.child("default_value")) co.default_value = std::stod(trimmed(c.child_value("default_value")));
+    if (c.child("range")) {
+      const auto v = r_.numbers(c, "range", 2);
+      co.range_min = v[0];
+      co.range_max = v[1];
+    }
+    co.locked = as_bool(c, "locked");
+    out_.model.coordinates.push_back(co);
+    coordinate_index_[co.name] = static_cast<int>(out_.model.coordinates.size()) - 1;
+    return coordinate_index_[co.name];
+  }
+
+  // OpenSim's axis functions in gaitopt's three kinds (a MultiplierFunction scales its inner one).
+  AxisFunction function_of(const pugi::xml_node& axis, int coordinate) {
+    pugi::xml_node f = axis.child("function");
+    if (f && !f.attribute("name")) f = f.first_child();  // 3.x wraps the function
+    if (!f) f = axis.find_child([](const pugi::xml_node& n) { return std::string(n.attribute("name").as_string()) == "function"; });
+    return parse_function(f, axis, coordinate, 1.0);
+  }
+  AxisFunction parse_function(const pugi::xml_node& f, const pugi::xml_node& axis, int coordinate, double scale) {
+    const std::string type = f.name();
+    if (type.empty()) return {AxisFunction::Kind::kConstant, -1, {0.0}};
+    if (type == "Constant") {
+      return {AxisFunction::Kind::kConstant, -1, {scale * std::stod(trimmed(f.child_value("value")))}};
+    }
+    if (type == "MultiplierFunction") {
+      pugi::xml_node inner = f.child("function");
+      if (inner && !inner.attribute("name")) inner = inner.first_child();
+      const double s = f.child("scale") ? std::stod(trimmed(f.child_value("scale"))) : 1.0;
+      return parse_function(inner, axis, coordinate, scale * s);
+    }
+    if (coordinate < 0) r_.fail(axis, fmt::format("a {} needs a coordinate", type));
+    if (type == "LinearFunction") {
+      const auto c = r_.numbers(f, "coefficients", 2);
+      return {AxisFunction::Kind::kLinear, coordinate, {scale * c[0], scale * c[1]}};
+    }
+    if (type == "PolynomialFunction") {
+      auto c = r_.numbers(f, "coefficients", 0);  // OpenSim: highest power first
+      std::reverse(c.begin(), c.end());
+      for (double& x : c) x *= scale;
+      return {AxisFunction::Kind::kPolynomial, coordinate, c};
+    }
+    r_.fail(axis, fmt::format("transform axis function {} (line {}) is not supported in joints "
+                              "(supported: LinearFunction, Constant, MultiplierFunction, "
+                              "PolynomialFunction)", type, r_.line(f)));
+  }
+
+  Joint build_joint(const JointSpec& s) {
+    Joint j;
+    j.name = s.name;
+    j.X_PF = s.X_PF;
+    j.X_BM = s.X_BM;
+    for (auto& ax : j.axes) ax.function = {AxisFunction::Kind::kConstant, -1, {0.0}};
+    std::vector<int> coords;
+    for (const auto& c : s.coordinates) coords.push_back(add_coordinate(c));
+    auto need = [&](std::size_t n) {
+      if (coords.size() != n) r_.fail(s.node, fmt::format("a {} has {} coordinates, found {}", s.type, n, coords.size()));
+    };
+    const Vec3<double> X{1, 0, 0}, Y{0, 1, 0}, Z{0, 0, 1};
+    auto linear = [](int c) { return AxisFunction{AxisFunction::Kind::kLinear, c, {1.0, 0.0}}; };
+    if (s.type == "CustomJoint") {
+      const char* names[6] = {"rotation1", "rotation2", "rotation3", "translation1", "translation2", "translation3"};
+      for (const auto& ax : s.node.child("SpatialTransform").children("TransformAxis")) {
+        const std::string name = ax.attribute("name").as_string();
+        const int k = static_cast<int>(std::find(names, names + 6, name) - names);
+        if (k == 6) r_.fail(ax, "unknown transform axis (expected rotation1..3, translation1..3)");
+        const std::string cname = trimmed(ax.child_value("coordinates"));
+        int ci = -1;
+        if (!cname.empty()) {
+          if (cname.find(' ') != std::string::npos) r_.fail(ax, "axes driven by several coordinates are not supported");
+          if (!coordinate_index_.count(cname)) r_.fail(ax, fmt::format("coordinate '{}' is not one of the joint's", cname));
+          ci = coordinate_index_[cname];
+        }
+        // OpenSim normalizes axes; files carry them rounded (e.g. the ankle's to 8 digits).
+        Vec3<double> a = r_.vec3(ax, "axis");
+        const double norm = std::sqrt(dot(a, a));
+        if (norm > 0) a = Vec3<double>{a.x / norm, a.y / norm, a.z / norm};
+        j.axes[k].axis = a;
+        j.axes[k].function = function_of(ax, ci);
+        if (k >= 3 && ci >= 0) out_.model.coordinates[ci].rotational = false;
+      }
+    } else if (s.type == "PinJoint") {
+      need(1);
+      j.axes[0] = {Z, linear(coords[0])};
+    } else if (s.type == "PlanarJoint") {
+      need(3);
+      j.axes[0] = {Z, linear(coords[0])};
+      j.axes[3] = {X, linear(coords[1])};
+      j.axes[4] = {Y, linear(coords[2])};
+      out_.model.coordinates[coords[1]].rotational = out_.model.coordinates[coords[2]].rotational = false;
+    } else if (s.type == "WeldJoint") {
+      need(0);
+    } else if (s.type == "FreeJoint") {
+      need(6);
+      const Vec3<double> axes[6] = {X, Y, Z, X, Y, Z};
+      for (int k = 0; k < 6; ++k) j.axes[k] = {axes[k], linear(coords[k])};
+      for (int k = 3; k < 6; ++k) out_.model.coordinates[coords[k]].rotational = false;
+      out_.messages.push_back({ImportMessage::Severity::kWarning, s.name, s.type, r_.line(s.node),
+                               "imported as body-fixed X-Y-Z rotations and ground translations "
+                               "with speeds = coordinate rates (OpenSim's FreeJoint speeds differ)"});
+    } else {
+      r_.fail(s.node, fmt::format("joint type {} is not supported (supported: CustomJoint, PinJoint, "
+                                  "PlanarJoint, WeldJoint, FreeJoint)", s.type));
+    }
+    return j;
+  }
+
+  // Joints in an order where every parent comes before its children.
+  void order_and_add(const std::vector<JointSpec>& joints) {
+    std::set<std::string> placed{"ground"};
+    std::vector<bool> done(joints.size(), false);
+    for (bool progress = true; progress;) {
+      progress = false;
+      for (std::size_t i = 0; i < joints.size(); ++i) {
+        if (done[i] || !placed.count(joints[i].parent)) continue;
+        Joint j = build_joint(joints[i]);
+        j.parent = joints[i].parent == "ground" ? -1 : out_.model.body_index(joints[i].parent);
+        j.child = out_.model.body_index(joints[i].child);
+        if (j.child < 0) r_.fail(joints[i].node, fmt::format("child body '{}' not found", joints[i].child));
+        out_.model.joints.push_back(j);
+        placed.insert(joints[i].child);
+        done[i] = progress = true;
+      }
+    }
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      if (!done[i]) r_.fail(joints[i].node, fmt::format("parent '{}' is not connected to ground", joints[i].parent));
+    }
+    for (const Body& b : out_.model.bodies) {
+      if (!placed.count(b.name)) throw Error(fmt::format("{}: body '{}' has no joint", path_, b.name));
+    }
+  }
+
+  // Muscles, forces, contact geometry and the like are not imported yet: one message per type.
+  void report_unsupported(const pugi::xml_node& model) {
+    for (const char* set : {"components", "ForceSet", "ContactGeometrySet", "ConstraintSet", "MarkerSet", "ProbeSet"}) {
+      std::map<std::string, std::pair<int, int>> by_type;  // type → (count, first line)
+      // 4.x models may list components directly under <components>; sets hold <objects>.
+      const pugi::xml_node list = std::string(set) == "components" ? model.child(set) : model.child(set).child("objects");
+      for (const auto& c : list.children()) {
+        auto& e = by_type[c.name()];
+        if (e.first++ == 0) e.second = r_.line(c);
+      }
+      for (const auto& [type, e] : by_type) {
+        out_.messages.push_back({ImportMessage::Severity::kWarning, set, type, e.second,
+                                 fmt::format("{} component(s) not imported (only the skeleton is)", e.first)});
+      }
+    }
+  }
+
+  Reader r_;
+  std::string path_;
+  OsimImport out_;
+  std::map<std::string, int> coordinate_index_;
+};
+
+}  // namespace
+
+OsimImport import_osim(const std::string& path) { return Importer(path).run(); }
+
+}  // namespace gaitopt
