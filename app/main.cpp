@@ -2,6 +2,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include <unistd.h>
@@ -12,6 +13,8 @@
 #include "core/common/cpu_timer.hpp"
 #include "core/common/error.hpp"
 #include "core/io/spec.hpp"
+#include "core/io/model_file.hpp"
+#include "core/io/osim_import.hpp"
 #include "core/run/check_derivatives.hpp"
 #include "core/run/solve_spec.hpp"
 #include "core/solve/stop_request.hpp"
@@ -93,6 +96,22 @@ int run_check_derivatives(const std::string& spec_file, const std::vector<std::s
   return check.ok() ? kSolved : kNotConverged;
 }
 
+int run_import_osim(const std::string& osim, const std::string& out) {
+  const gaitopt::OsimImport imp = gaitopt::import_osim(osim);
+  for (const auto& m : imp.messages) {
+    const std::string who = m.component.empty() ? m.type : m.type + " '" + m.component + "'";
+    std::fprintf(stderr, "%s:%d: %s: %s: %s\n", osim.c_str(), m.line,
+                 m.severity == gaitopt::ImportMessage::Severity::kError ? "error" : "warning",
+                 who.c_str(), m.what.c_str());
+  }
+  gaitopt::write_model_yaml(imp.model, out, std::filesystem::path(osim).filename().string());
+  std::printf("%s (OpenSim %s): %zu bodies, %zu joints, %zu coordinates (%zu degrees of freedom) "
+              "-> %s\n",
+              osim.c_str(), imp.format.c_str(), imp.model.bodies.size(), imp.model.joints.size(),
+              imp.model.coordinates.size(), imp.model.dofs().size(), out.c_str());
+  return 0;
+}
+
 int run_validate(const std::string& spec_file, const std::vector<std::string>& sets) {
   const gaitopt::Spec spec = gaitopt::load_spec(spec_file, sets);
   gaitopt::check_solvable(spec);
@@ -150,6 +169,14 @@ int main(int argc, char** argv) {
   check->add_option("--seed", seed, "Seed of the random points")->capture_default_str();
   check->add_option("--set", sets, "Override a spec key (as for solve)")->allow_extra_args(false);
 
+  std::string osim_file, model_out;
+  CLI::App* import = app.add_subcommand(
+      "import-osim",
+      "Convert an OpenSim model (.osim, 3.x or 4.x) into gaitopt's model YAML (docs/models.md). "
+      "Imports bodies, joints and coordinates; lists every component it did not import");
+  import->add_option("MODEL", osim_file, "OpenSim model file")->required()->check(CLI::ExistingFile);
+  import->add_option("-o,--output", model_out, "Model YAML to write")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -161,6 +188,7 @@ int main(int argc, char** argv) {
     if (solve->parsed()) return run_solve(spec_file, out_dir, sets, quiet);
     if (validate->parsed()) return run_validate(spec_file, sets);
     if (check->parsed()) return run_check_derivatives(spec_file, sets, points, seed);
+    if (import->parsed()) return run_import_osim(osim_file, model_out);
   } catch (const gaitopt::Error& e) {
     std::fprintf(stderr, "gaitopt: error: %s\n", e.what());
     return kBadInput;

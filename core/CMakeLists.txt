@@ -24,6 +24,7 @@ add_library(gaitopt_core STATIC
   solve/nlp_evaluator.cpp
   solve/solver_options.cpp
   dynamics/multibody_model.cpp
+  io/model_file.cpp
   io/osim_import.cpp
   io/spec.cpp
   io/yaml_reader.cpp

@@ -93,6 +93,7 @@ class Importer {
     out_.format = v4 ? "4.x" : "3.x";
     std::vector<JointSpec> joints;
     for (const auto& body : model.child("BodySet").child("objects").children("Body")) {
+      if (std::string(body.attribute("name").as_string()) == "ground") continue;  // 3.x lists it
       read_body(body, v4);
       if (!v4) {
         for (const auto& j : body.child("Joint").children()) joints.push_back(joint_3x(j, body));
@@ -320,8 +321,9 @@ class Importer {
         if (e.first++ == 0) e.second = r_.line(c);
       }
       for (const auto& [type, e] : by_type) {
-        out_.messages.push_back({ImportMessage::Severity::kWarning, set, type, e.second,
-                                 fmt::format("{} component(s) not imported (only the skeleton is)", e.first)});
+        out_.messages.push_back({ImportMessage::Severity::kWarning, "", type, e.second,
+                                 fmt::format("{} component(s) in <{}> not imported yet (this version imports the "
+                                             "skeleton: bodies, joints, coordinates)", e.first, set)});
       }
     }
   }

@@ -177,6 +177,28 @@ std::string MapReader::existing_file(const std::string& key, const std::string& 
   return p;
 }
 
+std::vector<double> MapReader::numbers(const std::string& key, std::size_t count) {
+  read_.insert(key);
+  const std::string expected =
+      count > 0 ? fmt::format("a list of {} numbers", count) : std::string("a list of numbers");
+  if (!has(key)) fail(key, "required key missing: expected " + expected);
+  YAML::Node n = node_[key];
+  if (!n.IsSequence() || (count > 0 && n.size() != count)) {
+    fail(key, fmt::format("expected {}, got {}", expected, n.IsSequence() ? fmt::format("{} values", n.size()) : describe(n)));
+  }
+  std::vector<double> out;
+  for (const auto& item : n) {
+    const std::string text = item.IsScalar() ? item.Scalar() : "";
+    double v = 0;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (!item.IsScalar() || r.ec != std::errc() || r.ptr != text.data() + text.size()) {
+      fail(key, fmt::format("expected {}, got '{}'", expected, text));
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
 MapReader MapReader::map(const std::string& key) {
   read_.insert(key);
   return MapReader(has(key) ? node_[key] : YAML::Node(), path_of(key), source_);

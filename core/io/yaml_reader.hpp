@@ -44,6 +44,9 @@ class MapReader {
   /// A path resolved like existing_file, not required to exist.
   std::string path(const std::string& key, const std::string& fallback);
 
+  /// A list of numbers at key (required); `count` 0 accepts any length.
+  std::vector<double> numbers(const std::string& key, std::size_t count);
+
   /// The nested map at key (an empty map when absent).
   MapReader map(const std::string& key);
   /// The sequence of maps at key (empty when absent).

@@ -146,6 +146,18 @@ TEST(Cli, WarmCacheSkipsCompilation) {
   EXPECT_THAT(summary(tmp("warm")), ::testing::Not(HasSubstr("compiled (cc")));
 }
 
+TEST(Cli, ImportOsimWritesTheModelAndListsWhatItSkipped) {
+  const std::string osim = testing::shared_data() + "/models/2D_gait.osim";
+  if (!fs::exists(osim)) GTEST_SKIP() << "shared model not found";
+  const std::string out = tmp("gait2d.yaml");
+  const CliRun r = gaitopt("import-osim " + osim + " -o " + out);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("12 bodies, 12 joints, 10 coordinates (10 degrees of freedom)"));
+  EXPECT_THAT(r.output, ::testing::MatchesRegex("(.|\n)*2D_gait.osim:[0-9]+: warning: DeGrooteFregly2016Muscle: 18 component(.|\n)*"));
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_EQ(gaitopt("import-osim /no/such.osim -o " + out).code, 2);
+}
+
 TEST(Cli, BadInputExitsTwoWithTheLocation) {
   const CliRun r = gaitopt("solve " + spec(2) + " -q --set solver.linear_solver=foo");
   EXPECT_EQ(r.code, 2);

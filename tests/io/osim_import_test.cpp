@@ -61,6 +61,8 @@ TEST(OsimImport, Subject3dHas29DegreesOfFreedom) {
   EXPECT_EQ(imp.format, "3.x");
   EXPECT_EQ(imp.model.coordinates.size(), 37u);
   EXPECT_EQ(imp.model.dofs().size(), 29u);
+  EXPECT_EQ(imp.model.bodies.size(), 20u);  // ground is not a body
+  EXPECT_EQ(imp.model.body_index("ground"), -1);
   EXPECT_NEAR(total_mass(imp.model), 62.0, 1e-3);
   const Joint& ankle_l = joint(imp.model, "ankle_l");
   EXPECT_NEAR(ankle_l.axes[0].axis.x, 0.10501355, 1e-8);  // FORMULATION §3.1
@@ -91,6 +93,83 @@ TEST(OsimImport, ErrorsNameFileLineAndComponent) {
   }
   std::ofstream(dir / "broken.osim") << "<OpenSimDocument><Model>\n<oops></Model>";
   EXPECT_THROW(import_osim((dir / "broken.osim").string()), Error);
+}
+
+}  // namespace
+}  // namespace gaitopt
+
+#include "core/io/model_file.hpp"
+
+namespace gaitopt {
+namespace {
+
+void expect_same(const MultibodyModel& a, const MultibodyModel& b) {
+  ASSERT_EQ(a.bodies.size(), b.bodies.size());
+  ASSERT_EQ(a.joints.size(), b.joints.size());
+  ASSERT_EQ(a.coordinates.size(), b.coordinates.size());
+  for (std::size_t i = 0; i < a.bodies.size(); ++i) {
+    EXPECT_EQ(a.bodies[i].name, b.bodies[i].name);
+    EXPECT_EQ(a.bodies[i].mass, b.bodies[i].mass);
+    EXPECT_EQ(a.bodies[i].com.y, b.bodies[i].com.y);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(a.bodies[i].inertia.m[r][c], b.bodies[i].inertia.m[r][c]);
+  }
+  for (std::size_t i = 0; i < a.coordinates.size(); ++i) {
+    EXPECT_EQ(a.coordinates[i].name, b.coordinates[i].name);
+    EXPECT_EQ(a.coordinates[i].locked, b.coordinates[i].locked);
+    EXPECT_EQ(a.coordinates[i].range_max, b.coordinates[i].range_max);
+    EXPECT_EQ(a.coordinates[i].default_value, b.coordinates[i].default_value);
+  }
+  for (std::size_t i = 0; i < a.joints.size(); ++i) {
+    const Joint &x = a.joints[i], &y = b.joints[i];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.parent, y.parent);
+    EXPECT_EQ(x.child, y.child);
+    for (int r = 0; r < 3; ++r) {
+      EXPECT_EQ(x.X_PF.p[r], y.X_PF.p[r]);
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(x.X_BM.R.m[r][c], y.X_BM.R.m[r][c]);
+    }
+    for (int k = 0; k < 6; ++k) {
+      EXPECT_EQ(x.axes[k].function.kind, y.axes[k].function.kind) << x.name << " axis " << k;
+      EXPECT_EQ(x.axes[k].function.coordinate, y.axes[k].function.coordinate);
+      if (x.axes[k].function.kind != AxisFunction::Kind::kConstant || x.axes[k].function.coefficients[0] != 0) {
+        EXPECT_EQ(x.axes[k].function.coefficients, y.axes[k].function.coefficients);
+        EXPECT_EQ(x.axes[k].axis.z, y.axes[k].axis.z);
+      }
+    }
+  }
+}
+
+TEST(ModelFile, RoundTripIsExact) {
+  for (const char* file : {"2D_gait.osim", "subject1_3d.osim"}) {
+    if (!std::filesystem::exists(model_path(file))) GTEST_SKIP() << "shared model not found";
+    const MultibodyModel m = import_osim(model_path(file)).model;
+    const auto out = (std::filesystem::temp_directory_path() / "gaitopt_model_roundtrip.yaml").string();
+    write_model_yaml(m, out, file);
+    expect_same(m, read_model_yaml(out));
+  }
+}
+
+TEST(ModelFile, ShippedModelsMatchAFreshImport) {
+  for (const auto& [file, shipped] : {std::pair{"2D_gait.osim", "gait2d.yaml"}, std::pair{"subject1_3d.osim", "subject1_3d.yaml"}}) {
+    if (!std::filesystem::exists(model_path(file))) GTEST_SKIP() << "shared model not found";
+    expect_same(import_osim(model_path(file)).model,
+                read_model_yaml(testing::source_dir() + "/data/models/" + shipped));
+  }
+}
+
+TEST(ModelFile, ErrorsNameTheKey) {
+  const auto dir = std::filesystem::temp_directory_path() / "gaitopt_model_errors";
+  std::filesystem::create_directories(dir);
+  const auto f = (dir / "m.yaml").string();
+  std::ofstream(f) << "name: m\ngravity: [0, -9.81, 0]\nbodies:\n  - {name: a, mass: 1, com: [0, 0], inertia: [1, 1, 1, 0, 0, 0]}\n";
+  try {
+    read_model_yaml(f);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("m.yaml:4:"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("bodies[0].com: expected a list of 3 numbers, got 2 values"));
+  }
 }
 
 }  // namespace
