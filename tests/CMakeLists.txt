@@ -31,6 +31,7 @@ add_dependencies(cli_test gaitopt)
 # Simbody is the oracle. Debian's Simbody 3.7 was built without NDEBUG and its State layout
 # depends on it, so code including its headers must not define NDEBUG (simbody#701).
 gaitopt_test(inverse_dynamics_trace_test dynamics/inverse_dynamics_trace_test.cpp)
+gaitopt_test(smooth_contact_test dynamics/smooth_contact_test.cpp)
 gaitopt_test(planar_chain_simbody_test dynamics/planar_chain_simbody_test.cpp)
 target_link_libraries(planar_chain_simbody_test PRIVATE SimTKsimbody SimTKmath SimTKcommon)
 target_compile_options(planar_chain_simbody_test PRIVATE -UNDEBUG)
@@ -42,3 +43,8 @@ gaitopt_test(inverse_dynamics_simbody_test dynamics/inverse_dynamics_simbody_tes
 target_link_libraries(inverse_dynamics_simbody_test PRIVATE SimTKsimbody SimTKmath SimTKcommon)
 target_compile_options(inverse_dynamics_simbody_test PRIVATE -UNDEBUG)
 set_target_properties(inverse_dynamics_simbody_test PROPERTIES CXX_STANDARD 17)
+
+gaitopt_test(smooth_contact_simbody_test dynamics/smooth_contact_simbody_test.cpp)
+target_link_libraries(smooth_contact_simbody_test PRIVATE SimTKsimbody SimTKmath SimTKcommon)
+target_compile_options(smooth_contact_simbody_test PRIVATE -UNDEBUG)
+set_target_properties(smooth_contact_simbody_test PROPERTIES CXX_STANDARD 17)
