@@ -31,6 +31,7 @@ add_dependencies(cli_test gaitopt)
 # Simbody is the oracle. Debian's Simbody 3.7 was built without NDEBUG and its State layout
 # depends on it, so code including its headers must not define NDEBUG (simbody#701).
 gaitopt_test(inverse_dynamics_trace_test dynamics/inverse_dynamics_trace_test.cpp)
+gaitopt_test(degroote2016_test muscle/degroote2016_test.cpp)
 gaitopt_test(smooth_contact_test dynamics/smooth_contact_test.cpp)
 gaitopt_test(planar_chain_simbody_test dynamics/planar_chain_simbody_test.cpp)
 target_link_libraries(planar_chain_simbody_test PRIVATE SimTKsimbody SimTKmath SimTKcommon)
