@@ -8,6 +8,7 @@ add_library(gaitopt_core STATIC
   ad/sym.cpp
   common/coloring.cpp
   common/numeric_table.cpp
+  common/spline.cpp
   ocp/kernel_structure.cpp
   ocp/nlp.cpp
   ocp/radau.cpp

@@ -13,6 +13,7 @@ function(gaitopt_test name source)
 endfunction()
 
 gaitopt_test(scratch_test common/scratch_test.cpp)
+gaitopt_test(spline_test common/spline_test.cpp)
 gaitopt_test(sym_test ad/sym_test.cpp)
 gaitopt_test(codegen_test ad/codegen_test.cpp)
 gaitopt_test(radau_test ocp/radau_test.cpp)

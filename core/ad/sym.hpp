@@ -87,6 +87,11 @@ inline Sym cmp_le(const Sym& a, const Sym& b) { return a <= b; }
 inline Sym cmp_ge(const Sym& a, const Sym& b) { return a >= b; }
 inline Sym cmp_eq(const Sym& a, const Sym& b) { return a == b; }
 
+/// x < t ? a : b, recorded as a node (see core/common/select.hpp).
+inline Sym select_less(const Sym& x, const Sym& t, const Sym& a, const Sym& b) {
+  return if_else(x < t, a, b);
+}
+
 /// ∂ op(x, y, z) / ∂ operand k, as a Sym, from the operands and the result r (ops.def).
 Sym partial(Op op, int k, const Sym& x, const Sym& y, const Sym& z, const Sym& r);
 

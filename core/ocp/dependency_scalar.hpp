@@ -77,5 +77,7 @@ inline Dep pow(const Dep& a, const Dep& b) { return merge(a, b); }
 inline Dep atan2(const Dep& a, const Dep& b) { return merge(a, b); }
 inline Dep fmin(const Dep& a, const Dep& b) { return merge(a, b); }
 inline Dep fmax(const Dep& a, const Dep& b) { return merge(a, b); }
+/// Either branch may be taken: the result depends on both (the condition has zero derivative).
+inline Dep select_less(const Dep&, const Dep&, const Dep& a, const Dep& b) { return merge(a, b); }
 
 }  // namespace gaitopt

@@ -15,6 +15,13 @@
 
 #ifdef GAITOPT_HAVE_ADOLC
 #include <adolc/adouble.h>
+
+/// x < t ? a : b taped as a condassign (see core/common/select.hpp); found by ADL.
+inline adouble select_less(const adouble& x, const adouble& t, const adouble& a, const adouble& b) {
+  adouble r;
+  condassign(r, adouble(t - x), a, b);  // r = (t − x > 0) ? a : b
+  return r;
+}
 #endif
 
 #include "core/ad/sym.hpp"
