@@ -105,10 +105,10 @@ int run_import_osim(const std::string& osim, const std::string& out) {
                  who.c_str(), m.what.c_str());
   }
   gaitopt::write_model_yaml(imp.model, out, std::filesystem::path(osim).filename().string());
-  std::printf("%s (OpenSim %s): %zu bodies, %zu joints, %zu coordinates (%zu degrees of freedom) "
-              "-> %s\n",
+  std::printf("%s (OpenSim %s): %zu bodies, %zu joints, %zu coordinates (%zu degrees of freedom), "
+              "%zu muscles -> %s (skeleton; muscles are not written to the YAML yet)\n",
               osim.c_str(), imp.format.c_str(), imp.model.bodies.size(), imp.model.joints.size(),
-              imp.model.coordinates.size(), imp.model.dofs().size(), out.c_str());
+              imp.model.coordinates.size(), imp.model.dofs().size(), imp.muscles.size(), out.c_str());
   return 0;
 }
 

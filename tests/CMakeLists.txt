@@ -33,6 +33,7 @@ add_dependencies(cli_test gaitopt)
 # depends on it, so code including its headers must not define NDEBUG (simbody#701).
 gaitopt_test(inverse_dynamics_trace_test dynamics/inverse_dynamics_trace_test.cpp)
 gaitopt_test(degroote2016_test muscle/degroote2016_test.cpp)
+gaitopt_test(geometry_path_test muscle/geometry_path_test.cpp)
 gaitopt_test(smooth_contact_test dynamics/smooth_contact_test.cpp)
 gaitopt_test(planar_chain_simbody_test dynamics/planar_chain_simbody_test.cpp)
 target_link_libraries(planar_chain_simbody_test PRIVATE SimTKsimbody SimTKmath SimTKcommon)

@@ -28,22 +28,23 @@ struct PointForce {
 
 namespace detail {
 
-template <class S>
-Taylor2<S> axis_value(const AxisFunction& f, const std::vector<Taylor2<S>>& c) {
+/// An axis function's value for coordinates c (any scalar: double, Sym, Taylor2, …).
+template <class T>
+T axis_value(const AxisFunction& f, const std::vector<T>& c) {
   switch (f.kind) {
     case AxisFunction::Kind::kConstant:
-      return Taylor2<S>(f.coefficients.empty() ? 0.0 : f.coefficients[0]);
+      return T(f.coefficients.empty() ? 0.0 : f.coefficients[0]);
     case AxisFunction::Kind::kLinear:
-      return f.coefficients[0] * c[f.coordinate] + Taylor2<S>(f.coefficients[1]);
+      return T(f.coefficients[0]) * c[f.coordinate] + T(f.coefficients[1]);
     case AxisFunction::Kind::kPolynomial: {
-      Taylor2<S> r(0.0);
+      T r(0.0);
       for (auto it = f.coefficients.rbegin(); it != f.coefficients.rend(); ++it) {
-        r = r * c[f.coordinate] + Taylor2<S>(*it);
+        r = r * c[f.coordinate] + T(*it);
       }
       return r;
     }
   }
-  return Taylor2<S>(0.0);
+  return T(0.0);
 }
 
 template <class T>
@@ -56,11 +57,9 @@ Mat3<T> constant_mat(const Mat3<double>& m) {
   return r;
 }
 
-/// X_FM(q) of a joint as Taylor2 series.
-template <class S>
-void joint_transform(const Joint& j, const std::vector<Taylor2<S>>& c, Mat3<Taylor2<S>>& R_FM,
-                     Vec3<Taylor2<S>>& p_FM) {
-  using T = Taylor2<S>;
+/// X_FM(q) of a joint for coordinates c of any scalar type (Taylor2 gives its rates too).
+template <class T>
+void joint_transform(const Joint& j, const std::vector<T>& c, Mat3<T>& R_FM, Vec3<T>& p_FM) {
   R_FM = Mat3<T>::identity();
   for (int k = 0; k < 3; ++k) {
     if (j.axes[k].function.kind == AxisFunction::Kind::kConstant &&
@@ -91,6 +90,29 @@ Vec3<S> part(const Vec3<Taylor2<S>>& a, int which) {
 }
 
 }  // namespace detail
+
+/// Poses (R_GB, p_GB) of every body for the values of all coordinates (locked ones included).
+template <class S>
+void body_poses(const MultibodyModel& m, const std::vector<S>& coordinates, std::vector<Mat3<S>>& R_GB,
+                std::vector<Vec3<S>>& p_GB) {
+  using detail::constant_mat;
+  using detail::constant_vec;
+  R_GB.assign(m.bodies.size(), Mat3<S>::identity());
+  p_GB.assign(m.bodies.size(), Vec3<S>());
+  for (const Joint& j : m.joints) {
+    const Mat3<S> R_GP = j.parent < 0 ? Mat3<S>::identity() : R_GB[j.parent];
+    const Vec3<S> p_GP = j.parent < 0 ? Vec3<S>() : p_GB[j.parent];
+    Mat3<S> R_FM;
+    Vec3<S> p_FM;
+    detail::joint_transform(j, coordinates, R_FM, p_FM);
+    const Mat3<S> R_GF = R_GP * constant_mat<S>(j.X_PF.R);
+    const Vec3<S> p_GF = p_GP + R_GP * constant_vec<S>(j.X_PF.p);
+    const Mat3<S> R_GM = R_GF * R_FM;
+    const Mat3<double> R_MB = transpose(j.X_BM.R);
+    R_GB[j.child] = R_GM * constant_mat<S>(R_MB);
+    p_GB[j.child] = p_GF + R_GF * p_FM + R_GM * constant_vec<S>(-(R_MB * j.X_BM.p));
+  }
+}
 
 /// τ (dim model.dofs().size()) from q, q̇, q̈ (same dimension, dofs order) and external forces.
 template <class S>

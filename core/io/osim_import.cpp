@@ -103,6 +103,7 @@ class Importer {
       for (const auto& j : model.child("JointSet").child("objects").children()) joints.push_back(joint_4x(j));
     }
     order_and_add(joints);
+    read_muscles(model);
     report_unsupported(model);
     return std::move(out_);
   }
@@ -310,20 +311,145 @@ class Importer {
     }
   }
 
-  // Muscles, forces, contact geometry and the like are not imported yet: one message per type.
+  // A coordinate named by a 3.x name or a 4.x socket path (/jointset/knee_r/knee_angle_r).
+  int coordinate_named(const pugi::xml_node& where, const std::string& path) {
+    const std::string name = body_of(path);
+    const auto it = coordinate_index_.find(name);
+    if (it == coordinate_index_.end()) r_.fail(where, fmt::format("unknown coordinate '{}'", path));
+    return it->second;
+  }
+  int body_named(const pugi::xml_node& where, const std::string& path) {
+    const std::string name = body_of(path);
+    if (name == "ground") return -1;
+    const int b = out_.model.body_index(name);
+    if (b < 0) r_.fail(where, fmt::format("unknown body '{}'", path));
+    return b;
+  }
+
+  CoordinateFunction path_function(const pugi::xml_node& holder, int coordinate) {
+    pugi::xml_node f = holder.first_child();
+    CoordinateFunction cf;
+    cf.coordinate = coordinate;
+    while (std::string(f.name()) == "MultiplierFunction") {
+      cf.scale *= f.child("scale") ? std::stod(trimmed(f.child_value("scale"))) : 1.0;
+      f = f.child("function").first_child();
+    }
+    const std::string type = f.name();
+    if (type == "Constant") {
+      cf.kind = CoordinateFunction::Kind::kConstant;
+      cf.constant = std::stod(trimmed(f.child_value("value")));
+    } else if (type == "LinearFunction") {
+      const auto c = r_.numbers(f, "coefficients", 2);
+      cf.kind = CoordinateFunction::Kind::kLinear;
+      cf.slope = c[0];
+      cf.intercept = c[1];
+    } else if (type == "SimmSpline" || type == "NaturalCubicSpline") {
+      cf.kind = CoordinateFunction::Kind::kSpline;
+      try {
+        cf.spline = SimmSpline(r_.numbers(f, "x", 0), r_.numbers(f, "y", 0));
+      } catch (const Error& e) {
+        r_.fail(f, e.what());
+      }
+      if (type == "NaturalCubicSpline") {
+        out_.messages.push_back({ImportMessage::Severity::kWarning, "", type, r_.line(f),
+                                 "evaluated as a SimmSpline (different end conditions)"});
+      }
+    } else {
+      r_.fail(holder, fmt::format("path point function {} is not supported (supported: "
+                                  "Constant, LinearFunction, SimmSpline, MultiplierFunction)", type));
+    }
+    if (cf.kind != CoordinateFunction::Kind::kConstant && coordinate < 0) {
+      r_.fail(holder, "a moving path point function needs a coordinate");
+    }
+    return cf;
+  }
+
+  PathPoint path_point(const pugi::xml_node& p) {
+    PathPoint pp;
+    pp.name = p.attribute("name").as_string();
+    const std::string body = p.child("socket_parent_frame") ? trimmed(p.child_value("socket_parent_frame"))
+                                                            : trimmed(p.child_value("body"));
+    pp.body = body_named(p, body);
+    pp.location = r_.vec3(p, "location");
+    const std::string type = p.name();
+    if (type == "ConditionalPathPoint") {
+      pp.kind = PathPoint::Kind::kConditional;
+      const std::string c = p.child("socket_coordinate") ? trimmed(p.child_value("socket_coordinate"))
+                                                         : trimmed(p.child_value("coordinate"));
+      pp.coordinate = coordinate_named(p, c);
+      const auto range = r_.numbers(p, "range", 2);
+      pp.range_min = range[0];
+      pp.range_max = range[1];
+    } else if (type == "MovingPathPoint") {
+      pp.kind = PathPoint::Kind::kMoving;
+      const char* axes[3] = {"x", "y", "z"};
+      for (int k = 0; k < 3; ++k) {
+        const std::string loc = std::string(axes[k]) + "_location";
+        const std::string socket = "socket_" + std::string(axes[k]) + "_coordinate";
+        const std::string v3 = std::string(axes[k]) + "_coordinate";
+        const std::string c = p.child(socket.c_str()) ? trimmed(p.child_value(socket.c_str())) : trimmed(p.child_value(v3.c_str()));
+        const int ci = c.empty() ? -1 : coordinate_named(p, c);
+        if (p.child(loc.c_str())) {
+          pp.moving[k] = path_function(p.child(loc.c_str()), ci);
+        } else {
+          pp.moving[k].constant = pp.location[k];  // an axis without a function stays put
+        }
+      }
+    } else if (type != "PathPoint") {
+      r_.fail(p, fmt::format("path point type {} is not supported (supported: PathPoint, "
+                             "ConditionalPathPoint, MovingPathPoint)", type));
+    }
+    return pp;
+  }
+
+  void read_muscles(const pugi::xml_node& model) {
+    std::vector<pugi::xml_node> candidates;
+    for (const auto& c : model.child("components").children()) candidates.push_back(c);
+    for (const auto& c : model.child("ForceSet").child("objects").children()) candidates.push_back(c);
+    for (const auto& m : candidates) {
+      const std::string type = m.name();
+      if (type.size() < 6 || type.compare(type.size() - 6, 6, "Muscle") != 0) continue;
+      Muscle mu;
+      mu.name = m.attribute("name").as_string();
+      mu.type = type;
+      auto number = [&](const char* key, double fallback) {
+        return m.child(key) ? std::stod(trimmed(m.child_value(key))) : fallback;
+      };
+      MuscleParameters& p = mu.parameters;
+      p.max_isometric_force = number("max_isometric_force", 0);
+      p.optimal_fiber_length = number("optimal_fiber_length", 0);
+      p.tendon_slack_length = number("tendon_slack_length", 0);
+      p.pennation_angle = number("pennation_angle_at_optimal", 0);
+      // OpenSim states it in optimal fiber lengths per second.
+      p.max_contraction_velocity = number("max_contraction_velocity", 10) * p.optimal_fiber_length;
+      for (const auto& pt : m.child("GeometryPath").child("PathPointSet").child("objects").children()) {
+        mu.path.push_back(path_point(pt));
+      }
+      if (mu.path.size() < 2) r_.fail(m, "a muscle path needs at least two points");
+      if (m.child("GeometryPath").child("PathWrapSet").child("objects").first_child()) {
+        out_.messages.push_back({ImportMessage::Severity::kWarning, mu.name, type, r_.line(m),
+                                 "its wrap objects are not supported and are ignored"});
+      }
+      imported_.insert(m.internal_object());
+      out_.muscles.push_back(std::move(mu));
+    }
+  }
+
+  // Components not imported: one message per type.
   void report_unsupported(const pugi::xml_node& model) {
     for (const char* set : {"components", "ForceSet", "ContactGeometrySet", "ConstraintSet", "MarkerSet", "ProbeSet"}) {
       std::map<std::string, std::pair<int, int>> by_type;  // type → (count, first line)
       // 4.x models may list components directly under <components>; sets hold <objects>.
       const pugi::xml_node list = std::string(set) == "components" ? model.child(set) : model.child(set).child("objects");
       for (const auto& c : list.children()) {
+        if (imported_.count(c.internal_object())) continue;
         auto& e = by_type[c.name()];
         if (e.first++ == 0) e.second = r_.line(c);
       }
       for (const auto& [type, e] : by_type) {
         out_.messages.push_back({ImportMessage::Severity::kWarning, "", type, e.second,
-                                 fmt::format("{} component(s) in <{}> not imported yet (this version imports the "
-                                             "skeleton: bodies, joints, coordinates)", e.first, set)});
+                                 fmt::format("{} component(s) in <{}> not imported yet (this version imports "
+                                             "bodies, joints, coordinates and muscles)", e.first, set)});
       }
     }
   }
@@ -332,6 +458,7 @@ class Importer {
   std::string path_;
   OsimImport out_;
   std::map<std::string, int> coordinate_index_;
+  std::set<const void*> imported_;  // components already imported (muscles)
 };
 
 }  // namespace

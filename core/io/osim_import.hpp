@@ -4,13 +4,17 @@
 //
 // Imported: bodies (mass, COM, inertia), joints CustomJoint (SpatialTransform with
 // LinearFunction, Constant, MultiplierFunction and PolynomialFunction axes), PinJoint,
-// PlanarJoint, WeldJoint, FreeJoint, and their coordinates (default value, range, locked).
+// PlanarJoint, WeldJoint, FreeJoint, and their coordinates (default value, range, locked);
+// muscles of any *Muscle class (max isometric force, optimal fiber length, tendon slack
+// length, pennation, max contraction velocity) with their PathPoint, ConditionalPathPoint
+// and MovingPathPoint paths.
 // Everything else is reported as a message naming the component, its type and its line.
 
 #include <string>
 #include <vector>
 
 #include "core/dynamics/multibody_model.hpp"
+#include "core/muscle/geometry_path.hpp"
 
 namespace gaitopt {
 
@@ -24,6 +28,7 @@ struct ImportMessage {
 
 struct OsimImport {
   MultibodyModel model;
+  std::vector<Muscle> muscles;  ///< Hill-type muscles of any OpenSim class, with their paths
   std::string format;  ///< "4.x" or "3.x"
   std::vector<ImportMessage> messages;
 };

@@ -49,10 +49,16 @@ TEST(OsimImport, Gait2dMatchesTheFormulation) {
   const Joint& pelvis = joint(m, "groundPelvis");
   EXPECT_EQ(pelvis.parent, -1);
   EXPECT_FALSE(m.coordinates[pelvis.axes[3].function.coordinate].rotational);  // pelvis_tx
-  // The muscles and contacts are reported, not silently dropped.
-  bool muscles = false;
-  for (const auto& msg : imp.messages) muscles |= msg.type == "DeGrooteFregly2016Muscle";
-  EXPECT_TRUE(muscles);
+  // Muscles are imported (FORMULATION §2.5 parameters); contacts are reported, not dropped.
+  ASSERT_EQ(imp.muscles.size(), 18u);
+  const auto soleus = std::find_if(imp.muscles.begin(), imp.muscles.end(), [](const Muscle& mu) { return mu.name == "soleus_r"; });
+  ASSERT_NE(soleus, imp.muscles.end());
+  EXPECT_NEAR(soleus->parameters.max_isometric_force, 5137, 1e-9);
+  EXPECT_NEAR(soleus->parameters.tendon_slack_length, 0.24085275562, 1e-6);
+  EXPECT_NEAR(soleus->parameters.max_contraction_velocity, 10 * soleus->parameters.optimal_fiber_length, 1e-12);
+  bool contacts = false;
+  for (const auto& msg : imp.messages) contacts |= msg.type == "SmoothSphereHalfSpaceForce";
+  EXPECT_TRUE(contacts);
 }
 
 TEST(OsimImport, Subject3dHas29DegreesOfFreedom) {
