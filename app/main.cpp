@@ -3,6 +3,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include <unistd.h>
@@ -15,6 +16,7 @@
 #include "core/io/spec.hpp"
 #include "core/io/model_file.hpp"
 #include "core/io/osim_import.hpp"
+#include "core/io/surrogate_file.hpp"
 #include "core/run/check_derivatives.hpp"
 #include "core/run/solve_spec.hpp"
 #include "core/solve/stop_request.hpp"
@@ -112,6 +114,37 @@ int run_import_osim(const std::string& osim, const std::string& out) {
   return 0;
 }
 
+int run_fit_surrogates(const std::string& osim, const std::string& out, int samples) {
+  const gaitopt::OsimImport imp = gaitopt::import_osim(osim);
+  // Candidates: every coordinate but those of the floating base (the joint on ground).
+  std::vector<int> candidates;
+  for (std::size_t i = 0; i < imp.model.coordinates.size(); ++i) {
+    bool base = false;
+    for (const auto& j : imp.model.joints) {
+      if (j.parent >= 0) continue;
+      for (const auto& ax : j.axes) base |= ax.function.coordinate == static_cast<int>(i);
+    }
+    if (!base && !imp.model.coordinates[i].locked) candidates.push_back(static_cast<int>(i));
+  }
+  gaitopt::SurrogateFitOptions options;
+  options.samples = samples;
+  std::vector<gaitopt::MuscleSurrogate> fits;
+  int within = 0;
+  for (const auto& mu : imp.muscles) {
+    fits.push_back(gaitopt::fit_surrogate(imp.model, mu, candidates, options));
+    bool ok = fits.back().rms_length <= options.tolerance;
+    for (double r : fits.back().rms_moment_arm) ok = ok && r <= options.tolerance;
+    within += ok;
+  }
+  const std::string origin = std::filesystem::path(osim).filename().string();
+  gaitopt::write_surrogates_yaml(out, origin, imp.model, fits);
+  const std::string report = gaitopt::surrogate_fit_report(imp.model, fits);
+  std::ofstream(out + ".md") << "# Surrogate fit of " << origin << "\n\n" << report;
+  std::printf("%s%s: %d of %zu muscles within %.0f mm RMS -> %s (report %s.md)\n", report.c_str(),
+              origin.c_str(), within, fits.size(), 1e3 * options.tolerance, out.c_str(), out.c_str());
+  return within == static_cast<int>(fits.size()) ? 0 : 1;
+}
+
 int run_validate(const std::string& spec_file, const std::vector<std::string>& sets) {
   const gaitopt::Spec spec = gaitopt::load_spec(spec_file, sets);
   gaitopt::check_solvable(spec);
@@ -177,6 +210,18 @@ int main(int argc, char** argv) {
   import->add_option("MODEL", osim_file, "OpenSim model file")->required()->check(CLI::ExistingFile);
   import->add_option("-o,--output", model_out, "Model YAML to write")->required();
 
+  std::string surrogate_out = "surrogates.yaml";
+  int fit_samples = 1500;
+  CLI::App* fit = app.add_subcommand(
+      "fit-surrogates",
+      "Fit polynomial muscle-path surrogates (FORMULATION §2.7) to an OpenSim model's muscle "
+      "geometry: per muscle, the coordinates it spans, order raised from 3 to 9 until the RMS "
+      "errors of length and every moment arm are within 3 mm; writes coefficients and a report. "
+      "Exit 1 when some muscle stays above 3 mm");
+  fit->add_option("MODEL", osim_file, "OpenSim model file")->required()->check(CLI::ExistingFile);
+  fit->add_option("-o,--output", surrogate_out, "Coefficient file (YAML)")->capture_default_str();
+  fit->add_option("--samples", fit_samples, "Samples per muscle")->check(CLI::Range(50, 1000000))->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -189,6 +234,7 @@ int main(int argc, char** argv) {
     if (validate->parsed()) return run_validate(spec_file, sets);
     if (check->parsed()) return run_check_derivatives(spec_file, sets, points, seed);
     if (import->parsed()) return run_import_osim(osim_file, model_out);
+    if (fit->parsed()) return run_fit_surrogates(osim_file, surrogate_out, fit_samples);
   } catch (const gaitopt::Error& e) {
     std::fprintf(stderr, "gaitopt: error: %s\n", e.what());
     return kBadInput;

@@ -9,6 +9,7 @@ add_library(gaitopt_core STATIC
   common/coloring.cpp
   common/numeric_table.cpp
   common/spline.cpp
+  muscle/surrogate.cpp
   ocp/kernel_structure.cpp
   ocp/nlp.cpp
   ocp/radau.cpp
@@ -28,6 +29,7 @@ add_library(gaitopt_core STATIC
   io/model_file.cpp
   io/osim_import.cpp
   io/spec.cpp
+  io/surrogate_file.cpp
   io/yaml_reader.cpp
   report/run_report.cpp
   report/trajectory_files.cpp

@@ -1,0 +1,55 @@
+#include "core/io/surrogate_file.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "core/common/error.hpp"
+
+namespace gaitopt {
+
+void write_surrogates_yaml(const std::string& path, const std::string& origin,
+                           const MultibodyModel& model, const std::vector<MuscleSurrogate>& fits) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap << YAML::Key << "muscles" << YAML::Value << YAML::BeginSeq;
+  for (const auto& s : fits) {
+    e << YAML::BeginMap << YAML::Key << "muscle" << YAML::Value << s.muscle;
+    e << YAML::Key << "coordinates" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (int c : s.coordinates) e << model.coordinates[c].name;
+    e << YAML::EndSeq << YAML::Key << "order" << YAML::Value << s.order;
+    e << YAML::Key << "coefficients" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (double c : s.coefficients) e << c;
+    e << YAML::EndSeq << YAML::Key << "rms_length" << YAML::Value << s.rms_length;
+    e << YAML::Key << "rms_moment_arm" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (double r : s.rms_moment_arm) e << r;
+    e << YAML::EndSeq << YAML::EndMap;
+  }
+  e << YAML::EndSeq << YAML::EndMap;
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  std::ofstream out(path);
+  if (!out) throw Error(fmt::format("{}: cannot write the surrogate file", path));
+  out << fmt::format("# gaitopt muscle-path surrogates (FORMULATION §2.7 basis: total degree ≤ order,\n"
+                     "# nested-loop order over the listed coordinates), fitted by gaitopt fit-surrogates "
+                     "from {}\n{}\n", origin, e.c_str());
+}
+
+std::string surrogate_fit_report(const MultibodyModel& model, const std::vector<MuscleSurrogate>& fits) {
+  std::string r = "| muscle | coordinates | order | terms | RMS l_MT [mm] | max l_MT [mm] | worst RMS moment arm [mm] | worst max moment arm [mm] |\n"
+                  "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& s : fits) {
+    std::string names;
+    for (int c : s.coordinates) names += (names.empty() ? "" : ", ") + model.coordinates[c].name;
+    double rms = 0, mx = 0;
+    for (double v : s.rms_moment_arm) rms = std::max(rms, v);
+    for (double v : s.max_moment_arm) mx = std::max(mx, v);
+    r += fmt::format("| {} | {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n", s.muscle, names, s.order,
+                     s.coefficients.size(), 1e3 * s.rms_length, 1e3 * s.max_length, 1e3 * rms, 1e3 * mx);
+  }
+  return r;
+}
+
+}  // namespace gaitopt

@@ -1,0 +1,15 @@
+#pragma once
+// Surrogate coefficient files (YAML) and their fit report (Markdown).
+
+#include <string>
+#include <vector>
+
+#include "core/muscle/surrogate.hpp"
+
+namespace gaitopt {
+
+void write_surrogates_yaml(const std::string& path, const std::string& origin,
+                           const MultibodyModel& model, const std::vector<MuscleSurrogate>& fits);
+std::string surrogate_fit_report(const MultibodyModel& model, const std::vector<MuscleSurrogate>& fits);
+
+}  // namespace gaitopt

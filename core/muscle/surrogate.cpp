@@ -1,0 +1,166 @@
+#include "core/muscle/surrogate.hpp"
+
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <random>
+
+#include <Eigen/Dense>
+
+#include "core/ad/derivatives.hpp"
+#include "core/ad/function.hpp"
+#include "core/ad/sym.hpp"
+
+namespace gaitopt {
+
+std::vector<std::vector<int>> polynomial_exponents(int n, int p) {
+  std::vector<std::vector<int>> out;
+  std::vector<int> e(n, 0);
+  std::function<void(int, int)> loop = [&](int i, int left) {
+    if (i == n) {
+      out.push_back(e);
+      return;
+    }
+    for (int v = 0; v <= left; ++v) {
+      e[i] = v;
+      loop(i + 1, left - v);
+    }
+    e[i] = 0;
+  };
+  loop(0, p);
+  return out;
+}
+
+namespace {
+
+// l_MT and its gradient over all coordinates, traced once and run by the vm.
+struct LengthAndGradient {
+  std::unique_ptr<ad::Graph> graph;
+  std::unique_ptr<ad::Function> f;
+  std::vector<double> work;
+  LengthAndGradient(const MultibodyModel& m, const Muscle& mu) : graph(std::make_unique<ad::Graph>()) {
+    ad::GraphScope scope(*graph);
+    std::vector<ad::Sym> c;
+    std::vector<int> in;
+    for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
+      in.push_back(graph->input(static_cast<int>(i)));
+      c.push_back(ad::Sym::from_id(in.back()));
+    }
+    const int l = muscle_tendon_length(m, mu, c).id();
+    std::vector<int> out{l};
+    const std::vector<int> g = ad::gradient(*graph, l, in);
+    out.insert(out.end(), g.begin(), g.end());
+    f = std::make_unique<ad::Function>(mu.name + "_path", *graph, in, out);
+    work.resize(f->n_work());
+  }
+  // out[0] = l_MT, out[1 + i] = ∂l/∂q_i
+  void operator()(const std::vector<double>& q, std::vector<double>& out) {
+    out.resize(f->n_out());
+    f->eval(q.data(), out.data(), work.data());
+  }
+};
+
+}  // namespace
+
+MuscleSurrogate fit_surrogate(const MultibodyModel& m, const Muscle& mu,
+                              const std::vector<int>& candidates, const SurrogateFitOptions& o) {
+  LengthAndGradient path(m, mu);
+  std::vector<double> defaults;
+  for (const auto& c : m.coordinates) defaults.push_back(c.default_value);
+  std::mt19937 rng(o.seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto sample = [&](const std::vector<int>& coords) {
+    std::vector<double> q = defaults;
+    for (int c : coords) {
+      const Coordinate& co = m.coordinates[c];
+      q[c] = co.range_min + (co.range_max - co.range_min) * u(rng);
+    }
+    return q;
+  };
+
+  // Spanned coordinates: a moment arm above the threshold somewhere in the candidates' ranges.
+  MuscleSurrogate s;
+  s.muscle = mu.name;
+  std::vector<double> out;
+  std::vector<double> largest(m.coordinates.size(), 0.0);
+  for (int k = 0; k < 200; ++k) {
+    path(sample(candidates), out);
+    for (int c : candidates) largest[c] = std::max(largest[c], std::abs(out[1 + c]));
+  }
+  for (int c : candidates) {
+    if (largest[c] > o.spanning_threshold) s.coordinates.push_back(c);
+  }
+  const int n = static_cast<int>(s.coordinates.size());
+
+  // Samples over the spanned coordinates.
+  std::vector<std::vector<double>> qs;
+  std::vector<double> lengths;
+  std::vector<std::vector<double>> arms;  // per sample, per spanned coordinate
+  for (int k = 0; k < o.samples; ++k) {
+    const std::vector<double> q = sample(s.coordinates);
+    path(q, out);
+    std::vector<double> qi, ai;
+    for (int c : s.coordinates) {
+      qi.push_back(q[c]);
+      ai.push_back(-out[1 + c]);
+    }
+    qs.push_back(qi);
+    lengths.push_back(out[0]);
+    arms.push_back(ai);
+  }
+
+  for (int p = o.min_order; p <= o.max_order; ++p) {
+    MuscleSurrogate t = s;
+    t.order = p;
+    t.exponents = polynomial_exponents(n, p);
+    const int nb = static_cast<int>(t.exponents.size());
+    const int rows = o.samples * (1 + n);
+    Eigen::MatrixXd A(rows, nb);
+    Eigen::VectorXd b(rows);
+    for (int k = 0; k < o.samples; ++k) {
+      for (int j = 0; j < nb; ++j) {
+        // Basis value and its negated partial derivatives (the moment-arm rows).
+        double value = 1.0;
+        for (int i = 0; i < n; ++i) value *= std::pow(qs[k][i], t.exponents[j][i]);
+        A(k * (1 + n), j) = value;
+        for (int i = 0; i < n; ++i) {
+          const int e = t.exponents[j][i];
+          double d = 0;
+          if (e > 0) {
+            d = e;
+            for (int r = 0; r < n; ++r) d *= std::pow(qs[k][r], t.exponents[j][r] - (r == i ? 1 : 0));
+          }
+          A(k * (1 + n) + 1 + i, j) = -d;
+        }
+      }
+      b(k * (1 + n)) = lengths[k];
+      for (int i = 0; i < n; ++i) b(k * (1 + n) + 1 + i) = arms[k][i];
+    }
+    const Eigen::VectorXd c = A.colPivHouseholderQr().solve(b);
+    t.coefficients.assign(c.data(), c.data() + nb);
+    // Errors on the samples.
+    double sl = 0, ml = 0;
+    std::vector<double> sa(n, 0.0), ma(n, 0.0);
+    for (int k = 0; k < o.samples; ++k) {
+      const double el = t.length(qs[k].data()) - lengths[k];
+      sl += el * el;
+      ml = std::max(ml, std::abs(el));
+      for (int i = 0; i < n; ++i) {
+        const double ea = t.moment_arm(qs[k].data(), i) - arms[k][i];
+        sa[i] += ea * ea;
+        ma[i] = std::max(ma[i], std::abs(ea));
+      }
+    }
+    t.rms_length = std::sqrt(sl / o.samples);
+    t.max_length = ml;
+    t.rms_moment_arm.clear();
+    for (int i = 0; i < n; ++i) t.rms_moment_arm.push_back(std::sqrt(sa[i] / o.samples));
+    t.max_moment_arm = ma;
+    bool ok = t.rms_length <= o.tolerance;
+    for (double r : t.rms_moment_arm) ok = ok && r <= o.tolerance;
+    if (ok || p == o.max_order) return t;
+  }
+  return s;
+}
+
+}  // namespace gaitopt
