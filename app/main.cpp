@@ -1,5 +1,7 @@
 // gaitopt command line: parse arguments, call core, map outcomes to exit codes.
 
+#include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +17,7 @@
 #include "core/common/error.hpp"
 #include "core/io/spec.hpp"
 #include "core/io/model_file.hpp"
+#include "core/io/motion_file.hpp"
 #include "core/io/osim_import.hpp"
 #include "core/io/surrogate_file.hpp"
 #include "core/run/check_derivatives.hpp"
@@ -114,7 +117,8 @@ int run_import_osim(const std::string& osim, const std::string& out) {
   return 0;
 }
 
-int run_fit_surrogates(const std::string& osim, const std::string& out, int samples) {
+int run_fit_surrogates(const std::string& osim, const std::string& out, int samples,
+                       const std::string& ranges_file, double margin_deg) {
   const gaitopt::OsimImport imp = gaitopt::import_osim(osim);
   // Candidates: every coordinate but those of the floating base (the joint on ground).
   std::vector<int> candidates;
@@ -128,6 +132,24 @@ int run_fit_surrogates(const std::string& osim, const std::string& out, int samp
   }
   gaitopt::SurrogateFitOptions options;
   options.samples = samples;
+  if (!ranges_file.empty()) {
+    // Sample where the motion goes: each coordinate's range in the file, widened by a margin,
+    // within the model's range.
+    const gaitopt::MotionTable motion = gaitopt::read_motion_table(ranges_file);
+    for (std::size_t i = 0; i < imp.model.coordinates.size(); ++i) {
+      const auto& co = imp.model.coordinates[i];
+      const int col = motion.column(co.name);
+      if (col < 0 || motion.rows.empty()) continue;
+      const double to_model = co.rotational && motion.in_degrees ? M_PI / 180 : 1.0;
+      double lo = 1e300, hi = -1e300;
+      for (const auto& row : motion.rows) {
+        lo = std::min(lo, row[col] * to_model);
+        hi = std::max(hi, row[col] * to_model);
+      }
+      const double margin = co.rotational ? margin_deg * M_PI / 180 : 0.05;
+      options.ranges[static_cast<int>(i)] = {std::max(co.range_min, lo - margin), std::min(co.range_max, hi + margin)};
+    }
+  }
   std::vector<gaitopt::MuscleSurrogate> fits;
   int within = 0;
   for (const auto& mu : imp.muscles) {
@@ -221,6 +243,13 @@ int main(int argc, char** argv) {
   fit->add_option("MODEL", osim_file, "OpenSim model file")->required()->check(CLI::ExistingFile);
   fit->add_option("-o,--output", surrogate_out, "Coefficient file (YAML)")->capture_default_str();
   fit->add_option("--samples", fit_samples, "Samples per muscle")->check(CLI::Range(50, 1000000))->capture_default_str();
+  std::string ranges_file;
+  double margin_deg = 10;
+  fit->add_option("--ranges", ranges_file,
+                  "Sample each coordinate over its range in this motion (.mot/.sto or CSV with a "
+                  "header of coordinate names) widened by --margin, instead of its full range")
+      ->check(CLI::ExistingFile);
+  fit->add_option("--margin", margin_deg, "Margin around --ranges [deg]")->capture_default_str();
 
   try {
     app.parse(argc, argv);
@@ -234,7 +263,7 @@ int main(int argc, char** argv) {
     if (validate->parsed()) return run_validate(spec_file, sets);
     if (check->parsed()) return run_check_derivatives(spec_file, sets, points, seed);
     if (import->parsed()) return run_import_osim(osim_file, model_out);
-    if (fit->parsed()) return run_fit_surrogates(osim_file, surrogate_out, fit_samples);
+    if (fit->parsed()) return run_fit_surrogates(osim_file, surrogate_out, fit_samples, ranges_file, margin_deg);
   } catch (const gaitopt::Error& e) {
     std::fprintf(stderr, "gaitopt: error: %s\n", e.what());
     return kBadInput;

@@ -27,6 +27,7 @@ add_library(gaitopt_core STATIC
   solve/solver_options.cpp
   dynamics/multibody_model.cpp
   io/model_file.cpp
+  io/motion_file.cpp
   io/osim_import.cpp
   io/spec.cpp
   io/surrogate_file.cpp

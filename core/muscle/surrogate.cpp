@@ -73,7 +73,10 @@ MuscleSurrogate fit_surrogate(const MultibodyModel& m, const Muscle& mu,
     std::vector<double> q = defaults;
     for (int c : coords) {
       const Coordinate& co = m.coordinates[c];
-      q[c] = co.range_min + (co.range_max - co.range_min) * u(rng);
+      const auto it = o.ranges.find(c);
+      const double lo = it == o.ranges.end() ? co.range_min : it->second.first;
+      const double hi = it == o.ranges.end() ? co.range_max : it->second.second;
+      q[c] = lo + (hi - lo) * u(rng);
     }
     return q;
   };

@@ -5,6 +5,7 @@
 // the exact derivatives −∂l_MT/∂q_i of the same polynomial. Fitting raises p from 3 to at most
 // 9 until the RMS errors of the length and of every moment arm are ≤ 3 mm.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,8 @@ struct SurrogateFitOptions {
   int min_order = 3, max_order = 9;
   double tolerance = 0.003;         ///< RMS target for length and moment arms [m]
   double spanning_threshold = 1e-4; ///< a coordinate is spanned when |moment arm| exceeds it [m]
+  /// Sampling ranges per coordinate (index → [lo, hi]); coordinates absent use the model's.
+  std::map<int, std::pair<double, double>> ranges;
 };
 
 /// Fits one muscle: finds the coordinates it spans (moment arms above the threshold at some

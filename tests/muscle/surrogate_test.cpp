@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
+#include "core/common/error.hpp"
+
 #include "core/io/osim_import.hpp"
 #include "core/muscle/surrogate.hpp"
 #include "tests/test_support.hpp"
@@ -55,6 +59,60 @@ TEST(Surrogate, EveryMuscleOfThe2dSubjectWithin3mm) {
     for (double r : s.rms_moment_arm) EXPECT_LE(r, 0.003) << mu.name;
     EXPECT_LE(s.coordinates.size(), 2u) << mu.name;  // the 2D muscles span one or two joints
     RecordProperty(mu.name + "_order", s.order);
+  }
+}
+
+}  // namespace
+}  // namespace gaitopt
+
+#include "core/io/motion_file.hpp"
+
+namespace gaitopt {
+namespace {
+
+TEST(MotionTable, ReadsOpenSimMotionsAndCsv) {
+  const std::string mot = testing::shared_data() + "/experimental/subject1/IK_gait_1.mot";
+  if (!std::filesystem::exists(mot)) GTEST_SKIP() << "shared data not found";
+  const MotionTable t = read_motion_table(mot);
+  EXPECT_TRUE(t.in_degrees);
+  EXPECT_EQ(t.columns.front(), "time");
+  EXPECT_GE(t.column("hip_flexion_r"), 1);
+  EXPECT_EQ(t.rows.size(), 146u);
+  const auto dir = std::filesystem::temp_directory_path() / "gaitopt_motion_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "q.csv") << "knee_angle_r,ankle_angle_r\n-0.5,0.1\n-0.6,0.2\n";
+  const MotionTable c = read_motion_table((dir / "q.csv").string());
+  EXPECT_FALSE(c.in_degrees);
+  EXPECT_EQ(c.rows[1][1], 0.2);
+  std::ofstream(dir / "bad.csv") << "a,b\n1,x\n";
+  EXPECT_THROW(read_motion_table((dir / "bad.csv").string()), Error);
+}
+
+TEST(Surrogate, HipMusclesOfThe3dSubjectWithin3mmOverGaitRanges) {
+  const std::string osim = testing::shared_data() + "/models/subject1_3d.osim";
+  const std::string mot = testing::shared_data() + "/experimental/subject1/IK_gait_1.mot";
+  if (!std::filesystem::exists(osim) || !std::filesystem::exists(mot)) GTEST_SKIP() << "shared data not found";
+  const OsimImport imp = import_osim(osim);
+  const MotionTable t = read_motion_table(mot);
+  SurrogateFitOptions o;
+  o.samples = 800;
+  std::vector<int> candidates;
+  for (std::size_t i = 0; i < imp.model.coordinates.size(); ++i) {
+    const Coordinate& co = imp.model.coordinates[i];
+    if (co.locked || co.name.rfind("pelvis", 0) == 0) continue;
+    candidates.push_back(static_cast<int>(i));
+    const int col = t.column(co.name);
+    if (col < 0) continue;
+    double lo = 1e9, hi = -1e9;
+    for (const auto& row : t.rows) lo = std::min(lo, row[col] * M_PI / 180), hi = std::max(hi, row[col] * M_PI / 180);
+    o.ranges[static_cast<int>(i)] = {lo - 10 * M_PI / 180, hi + 10 * M_PI / 180};
+  }
+  for (const Muscle& mu : imp.muscles) {
+    if (mu.name.rfind("glut_m", 0) != 0 || mu.name.back() != 'r') continue;  // the hardest: 3-DOF hip
+    const MuscleSurrogate s = fit_surrogate(imp.model, mu, candidates, o);
+    EXPECT_EQ(s.coordinates.size(), 3u) << mu.name;
+    EXPECT_LE(s.rms_length, 0.003) << mu.name;
+    for (double r : s.rms_moment_arm) EXPECT_LE(r, 0.003) << mu.name;
   }
 }
 

@@ -1,0 +1,76 @@
+#include "core/io/motion_file.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include "core/common/error.hpp"
+
+namespace gaitopt {
+
+int MotionTable::column(const std::string& name) const {
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+}
+
+MotionTable read_motion_table(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(fmt::format("{}: cannot open the file (does it exist?)", path));
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) {
+    if (!l.empty() && l.back() == '\r') l.pop_back();
+    lines.push_back(l);
+  }
+  MotionTable t;
+  t.file = path;
+  std::size_t first = 0;
+  char separator = ',';
+  const auto end = std::find_if(lines.begin(), lines.end(), [](const std::string& l) { return l.rfind("endheader", 0) == 0; });
+  if (end != lines.end()) {  // OpenSim storage
+    for (auto it = lines.begin(); it != end; ++it) {
+      if (it->rfind("inDegrees", 0) == 0) t.in_degrees = it->find("yes") != std::string::npos;
+    }
+    first = static_cast<std::size_t>(end - lines.begin()) + 1;
+    separator = '\t';
+  }
+  while (first < lines.size() && lines[first].find_first_not_of(" \t") == std::string::npos) ++first;
+  if (first >= lines.size()) throw Error(fmt::format("{}: no column header found", path));
+  auto split = [&](const std::string& line) {
+    std::vector<std::string> cells;
+    if (separator == ',') {
+      std::stringstream s(line);
+      for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+    } else {
+      std::stringstream s(line);
+      for (std::string c; s >> c;) cells.push_back(c);
+    }
+    for (auto& c : cells) {
+      const auto b = c.find_first_not_of(" \t"), e = c.find_last_not_of(" \t");
+      c = b == std::string::npos ? "" : c.substr(b, e - b + 1);
+    }
+    return cells;
+  };
+  t.columns = split(lines[first]);
+  for (std::size_t i = first + 1; i < lines.size(); ++i) {
+    if (lines[i].find_first_not_of(" \t") == std::string::npos) continue;
+    const auto cells = split(lines[i]);
+    if (cells.size() != t.columns.size()) {
+      throw Error(fmt::format("{}:{}: expected {} values like the header, found {}", path, i + 1,
+                              t.columns.size(), cells.size()));
+    }
+    std::vector<double> row;
+    for (const auto& c : cells) {
+      double v = 0;
+      const auto r = std::from_chars(c.data(), c.data() + c.size(), v);
+      if (r.ec != std::errc() || r.ptr != c.data() + c.size()) {
+        throw Error(fmt::format("{}:{}: expected a number, found '{}'", path, i + 1, c));
+      }
+      row.push_back(v);
+    }
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+}  // namespace gaitopt
