@@ -21,6 +21,7 @@
 #include "core/io/osim_import.hpp"
 #include "core/io/surrogate_file.hpp"
 #include "core/run/check_derivatives.hpp"
+#include "core/run/eval_paths.hpp"
 #include "core/run/solve_spec.hpp"
 #include "core/solve/stop_request.hpp"
 
@@ -167,6 +168,20 @@ int run_fit_surrogates(const std::string& osim, const std::string& out, int samp
   return within == static_cast<int>(fits.size()) ? 0 : 1;
 }
 
+int run_eval_paths(const std::string& osim, const std::string& coordinates,
+                   const std::string& surrogate_file, const std::string& out) {
+  const gaitopt::OsimImport imp = gaitopt::import_osim(osim);
+  const gaitopt::MotionTable input = gaitopt::read_motion_table(coordinates);
+  std::vector<gaitopt::MuscleSurrogate> surrogates;
+  if (!surrogate_file.empty()) surrogates = gaitopt::read_surrogates_yaml(surrogate_file, imp.model);
+  const gaitopt::PathTable t =
+      gaitopt::evaluate_paths(imp, input, surrogate_file.empty() ? nullptr : &surrogates);
+  gaitopt::write_path_table_csv(out, t);
+  std::printf("%s: %zu rows x %zu columns (%s) -> %s\n", coordinates.c_str(), t.rows.size(),
+              t.columns.size(), surrogate_file.empty() ? "path geometry" : "surrogates", out.c_str());
+  return 0;
+}
+
 int run_validate(const std::string& spec_file, const std::vector<std::string>& sets) {
   const gaitopt::Spec spec = gaitopt::load_spec(spec_file, sets);
   gaitopt::check_solvable(spec);
@@ -251,6 +266,19 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   fit->add_option("--margin", margin_deg, "Margin around --ranges [deg]")->capture_default_str();
 
+  std::string coordinates_file, path_out, surrogate_in;
+  CLI::App* eval_paths = app.add_subcommand(
+      "eval-paths",
+      "Muscle-tendon lengths and moment arms at given coordinates, from the path geometry or a "
+      "surrogate file: columns lmt_<muscle> and ma_<muscle>_<coordinate> [m], one row per input row");
+  eval_paths->add_option("MODEL", osim_file, "OpenSim model file")->required()->check(CLI::ExistingFile);
+  eval_paths->add_option("--coordinates", coordinates_file,
+                         "CSV with a header of coordinate names (radians; others at their "
+                         "defaults) or an OpenSim .mot/.sto")
+      ->required()->check(CLI::ExistingFile);
+  eval_paths->add_option("--surrogate", surrogate_in, "Surrogate file from fit-surrogates")->check(CLI::ExistingFile);
+  eval_paths->add_option("-o,--output", path_out, "CSV to write")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -263,6 +291,7 @@ int main(int argc, char** argv) {
     if (validate->parsed()) return run_validate(spec_file, sets);
     if (check->parsed()) return run_check_derivatives(spec_file, sets, points, seed);
     if (import->parsed()) return run_import_osim(osim_file, model_out);
+    if (eval_paths->parsed()) return run_eval_paths(osim_file, coordinates_file, surrogate_in, path_out);
     if (fit->parsed()) return run_fit_surrogates(osim_file, surrogate_out, fit_samples, ranges_file, margin_deg);
   } catch (const gaitopt::Error& e) {
     std::fprintf(stderr, "gaitopt: error: %s\n", e.what());

@@ -35,6 +35,7 @@ add_library(gaitopt_core STATIC
   report/run_report.cpp
   report/trajectory_files.cpp
   run/check_derivatives.cpp
+  run/eval_paths.cpp
   run/solve_spec.cpp
 )
 target_include_directories(gaitopt_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,12 +1,14 @@
 #include "core/io/surrogate_file.hpp"
 
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include "core/common/error.hpp"
+#include "core/io/yaml_reader.hpp"
 
 namespace gaitopt {
 
@@ -35,6 +37,40 @@ void write_surrogates_yaml(const std::string& path, const std::string& origin,
   out << fmt::format("# gaitopt muscle-path surrogates (FORMULATION §2.7 basis: total degree ≤ order,\n"
                      "# nested-loop order over the listed coordinates), fitted by gaitopt fit-surrogates "
                      "from {}\n{}\n", origin, e.c_str());
+}
+
+std::vector<MuscleSurrogate> read_surrogates_yaml(const std::string& path, const MultibodyModel& model) {
+  if (!std::filesystem::is_regular_file(path)) throw Error(fmt::format("{}: surrogate file not found", path));
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    throw Error(fmt::format("{}:{}:{}: not valid YAML: {}", path, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+  auto source = std::make_shared<SpecSource>();
+  source->file = path;
+  MapReader top(root, "", source);
+  std::vector<std::string> names;
+  for (const auto& c : model.coordinates) names.push_back(c.name);
+  std::vector<MuscleSurrogate> out;
+  for (MapReader m : top.list_of_maps("muscles")) {
+    MuscleSurrogate s;
+    s.muscle = m.string("muscle", "");
+    for (const auto& c : m.strings("coordinates")) {
+      const auto it = std::find(names.begin(), names.end(), c);
+      if (it == names.end()) m.fail("coordinates", fmt::format("'{}' is not a coordinate of the model", c));
+      s.coordinates.push_back(static_cast<int>(it - names.begin()));
+    }
+    s.order = m.integer("order", 3, 0, 20);
+    s.exponents = polynomial_exponents(static_cast<int>(s.coordinates.size()), s.order);
+    s.coefficients = m.numbers("coefficients", s.exponents.size());
+    s.rms_length = m.number("rms_length", 0, 0, 1e9);
+    if (m.has("rms_moment_arm")) s.rms_moment_arm = m.numbers("rms_moment_arm", s.coordinates.size());
+    m.finish();
+    out.push_back(std::move(s));
+  }
+  top.finish();
+  return out;
 }
 
 std::string surrogate_fit_report(const MultibodyModel& model, const std::vector<MuscleSurrogate>& fits) {

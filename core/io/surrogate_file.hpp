@@ -10,6 +10,8 @@ namespace gaitopt {
 
 void write_surrogates_yaml(const std::string& path, const std::string& origin,
                            const MultibodyModel& model, const std::vector<MuscleSurrogate>& fits);
+/// Reads a file written by write_surrogates_yaml; coordinate names must exist in `model`.
+std::vector<MuscleSurrogate> read_surrogates_yaml(const std::string& path, const MultibodyModel& model);
 std::string surrogate_fit_report(const MultibodyModel& model, const std::vector<MuscleSurrogate>& fits);
 
 }  // namespace gaitopt

@@ -177,6 +177,19 @@ std::string MapReader::existing_file(const std::string& key, const std::string& 
   return p;
 }
 
+std::vector<std::string> MapReader::strings(const std::string& key) {
+  read_.insert(key);
+  if (!has(key)) fail(key, "required key missing: expected a list of names");
+  YAML::Node n = node_[key];
+  if (!n.IsSequence()) fail(key, fmt::format("expected a list of names, got {}", describe(n)));
+  std::vector<std::string> out;
+  for (const auto& item : n) {
+    if (!item.IsScalar()) fail(key, "expected a list of names");
+    out.push_back(item.Scalar());
+  }
+  return out;
+}
+
 std::vector<double> MapReader::numbers(const std::string& key, std::size_t count) {
   read_.insert(key);
   const std::string expected =

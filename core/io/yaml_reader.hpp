@@ -44,6 +44,8 @@ class MapReader {
   /// A path resolved like existing_file, not required to exist.
   std::string path(const std::string& key, const std::string& fallback);
 
+  /// A list of strings at key (required).
+  std::vector<std::string> strings(const std::string& key);
   /// A list of numbers at key (required); `count` 0 accepts any length.
   std::vector<double> numbers(const std::string& key, std::size_t count);
 

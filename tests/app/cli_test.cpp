@@ -158,6 +158,40 @@ TEST(Cli, ImportOsimWritesTheModelAndListsWhatItSkipped) {
   EXPECT_EQ(gaitopt("import-osim /no/such.osim -o " + out).code, 2);
 }
 
+TEST(Cli, EvalPathsFromGeometryAndSurrogatesAgree) {
+  const std::string osim = testing::shared_data() + "/models/2D_gait.osim";
+  if (!fs::exists(osim)) GTEST_SKIP() << "shared model not found";
+  const std::string q = tmp("q.csv");
+  fs::create_directories(fs::path(q).parent_path());
+  std::ofstream(q) << "hip_flexion_r,knee_angle_r,ankle_angle_r,hip_flexion_l\n0.3,-0.5,0.1,-0.2\n-0.2,-1.0,-0.2,0.6\n";
+  const std::string geo = tmp("paths_geometry.csv"), sur = tmp("paths_surrogate.csv");
+  ASSERT_EQ(gaitopt("eval-paths " + osim + " --coordinates " + q + " -o " + geo).code, 0);
+  const CliRun r = gaitopt("eval-paths " + osim + " --coordinates " + q + " --surrogate " +
+                           testing::source_dir() + "/data/surrogates/gait2d.yaml -o " + sur);
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto read = [](const std::string& f) {
+    std::ifstream in(f);
+    std::string header, line;
+    std::getline(in, header);
+    std::vector<std::vector<double>> rows;
+    while (std::getline(in, line)) {
+      std::vector<double> row;
+      std::stringstream s(line);
+      for (std::string c; std::getline(s, c, ',');) row.push_back(std::stod(c));
+      rows.push_back(row);
+    }
+    return std::pair{header, rows};
+  };
+  const auto [hg, rg] = read(geo);
+  const auto [hs, rs] = read(sur);
+  EXPECT_EQ(hg, hs) << "the same columns from geometry and surrogate";
+  EXPECT_THAT(hg, HasSubstr("lmt_soleus_r,ma_soleus_r_ankle_angle_r"));
+  ASSERT_EQ(rg.size(), 2u);
+  for (std::size_t r2 = 0; r2 < rg.size(); ++r2) {
+    for (std::size_t c = 0; c < rg[r2].size(); ++c) EXPECT_NEAR(rg[r2][c], rs[r2][c], 0.012) << c;
+  }
+}
+
 TEST(Cli, BadInputExitsTwoWithTheLocation) {
   const CliRun r = gaitopt("solve " + spec(2) + " -q --set solver.linear_solver=foo");
   EXPECT_EQ(r.code, 2);
