@@ -110,9 +110,9 @@ int run_import_osim(const std::string& osim, const std::string& out) {
                  m.severity == gaitopt::ImportMessage::Severity::kError ? "error" : "warning",
                  who.c_str(), m.what.c_str());
   }
-  gaitopt::write_model_yaml(imp.model, out, std::filesystem::path(osim).filename().string());
+  gaitopt::write_model_yaml(imp.model, imp.muscles, out, std::filesystem::path(osim).filename().string());
   std::printf("%s (OpenSim %s): %zu bodies, %zu joints, %zu coordinates (%zu degrees of freedom), "
-              "%zu muscles -> %s (skeleton; muscles are not written to the YAML yet)\n",
+              "%zu muscles -> %s\n",
               osim.c_str(), imp.format.c_str(), imp.model.bodies.size(), imp.model.joints.size(),
               imp.model.coordinates.size(), imp.model.dofs().size(), imp.muscles.size(), out.c_str());
   return 0;
@@ -120,7 +120,7 @@ int run_import_osim(const std::string& osim, const std::string& out) {
 
 int run_fit_surrogates(const std::string& osim, const std::string& out, int samples,
                        const std::string& ranges_file, double margin_deg) {
-  const gaitopt::OsimImport imp = gaitopt::import_osim(osim);
+  const gaitopt::ModelFile imp = gaitopt::load_model(osim);
   // Candidates: every coordinate but those of the floating base (the joint on ground).
   std::vector<int> candidates;
   for (std::size_t i = 0; i < imp.model.coordinates.size(); ++i) {
@@ -170,7 +170,7 @@ int run_fit_surrogates(const std::string& osim, const std::string& out, int samp
 
 int run_eval_paths(const std::string& osim, const std::string& coordinates,
                    const std::string& surrogate_file, const std::string& out) {
-  const gaitopt::OsimImport imp = gaitopt::import_osim(osim);
+  const gaitopt::ModelFile imp = gaitopt::load_model(osim);
   const gaitopt::MotionTable input = gaitopt::read_motion_table(coordinates);
   std::vector<gaitopt::MuscleSurrogate> surrogates;
   if (!surrogate_file.empty()) surrogates = gaitopt::read_surrogates_yaml(surrogate_file, imp.model);
@@ -255,7 +255,7 @@ int main(int argc, char** argv) {
       "geometry: per muscle, the coordinates it spans, order raised from 3 to 9 until the RMS "
       "errors of length and every moment arm are within 3 mm; writes coefficients and a report. "
       "Exit 1 when some muscle stays above 3 mm");
-  fit->add_option("MODEL", osim_file, "OpenSim model file")->required()->check(CLI::ExistingFile);
+  fit->add_option("MODEL", osim_file, "gaitopt model YAML or OpenSim .osim")->required()->check(CLI::ExistingFile);
   fit->add_option("-o,--output", surrogate_out, "Coefficient file (YAML)")->capture_default_str();
   fit->add_option("--samples", fit_samples, "Samples per muscle")->check(CLI::Range(50, 1000000))->capture_default_str();
   std::string ranges_file;
@@ -271,7 +271,7 @@ int main(int argc, char** argv) {
       "eval-paths",
       "Muscle-tendon lengths and moment arms at given coordinates, from the path geometry or a "
       "surrogate file: columns lmt_<muscle> and ma_<muscle>_<coordinate> [m], one row per input row");
-  eval_paths->add_option("MODEL", osim_file, "OpenSim model file")->required()->check(CLI::ExistingFile);
+  eval_paths->add_option("MODEL", osim_file, "gaitopt model YAML or OpenSim .osim")->required()->check(CLI::ExistingFile);
   eval_paths->add_option("--coordinates", coordinates_file,
                          "CSV with a header of coordinate names (radians; others at their "
                          "defaults) or an OpenSim .mot/.sto")

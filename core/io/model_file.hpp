@@ -5,14 +5,27 @@
 #include <string>
 
 #include "core/dynamics/multibody_model.hpp"
+#include "core/muscle/geometry_path.hpp"
 
 namespace gaitopt {
 
-/// Writes `model` as YAML; `origin` goes into the header comment (e.g. the source .osim).
-void write_model_yaml(const MultibodyModel& model, const std::string& path, const std::string& origin);
-std::string model_yaml(const MultibodyModel& model, const std::string& origin);
+/// A model with its muscles.
+struct ModelFile {
+  MultibodyModel model;
+  std::vector<Muscle> muscles;
+};
+
+/// Writes the model (and muscles) as YAML; `origin` goes into the header comment.
+void write_model_yaml(const MultibodyModel& model, const std::vector<Muscle>& muscles,
+                      const std::string& path, const std::string& origin);
+std::string model_yaml(const MultibodyModel& model, const std::vector<Muscle>& muscles,
+                       const std::string& origin);
 
 /// Reads a model file; throws gaitopt::Error with file, line, key path and expectation.
-MultibodyModel read_model_yaml(const std::string& path);
+ModelFile read_model_file(const std::string& path);
+inline MultibodyModel read_model_yaml(const std::string& path) { return read_model_file(path).model; }
+
+/// A model from gaitopt's YAML or, for a .osim file, imported from OpenSim.
+ModelFile load_model(const std::string& path);
 
 }  // namespace gaitopt

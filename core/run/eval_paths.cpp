@@ -10,7 +10,7 @@
 
 namespace gaitopt {
 
-PathTable evaluate_paths(const OsimImport& imp, const MotionTable& input,
+PathTable evaluate_paths(const ModelFile& imp, const MotionTable& input,
                          const std::vector<MuscleSurrogate>* surrogates) {
   const MultibodyModel& m = imp.model;
   const int nc = static_cast<int>(m.coordinates.size());

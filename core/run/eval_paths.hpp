@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/io/motion_file.hpp"
-#include "core/io/osim_import.hpp"
+#include "core/io/model_file.hpp"
 #include "core/muscle/surrogate.hpp"
 
 namespace gaitopt {
@@ -20,7 +20,7 @@ struct PathTable {
 /// are converted from degrees when the file says inDegrees=yes. Moment-arm columns: the
 /// surrogate's coordinates, or (geometry) every non-base coordinate with a nonzero moment arm
 /// in some row. With surrogates, every muscle must have one.
-PathTable evaluate_paths(const OsimImport& model, const MotionTable& input,
+PathTable evaluate_paths(const ModelFile& model, const MotionTable& input,
                          const std::vector<MuscleSurrogate>* surrogates);
 
 void write_path_table_csv(const std::string& path, const PathTable& table);

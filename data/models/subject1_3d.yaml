@@ -218,3 +218,1756 @@ joints:
     axes:
       - {slot: rotation1, axis: [0, 0, 1], function: linear, coordinate: wrist_flex_l, coefficients: [1, 0]}
       - {slot: rotation2, axis: [-1, 0, 0], function: linear, coordinate: wrist_dev_l, coefficients: [1, 0]}
+muscles:
+  - name: glut_med1_r
+    type: Thelen2003Muscle
+    max_isometric_force: 819
+    optimal_fiber_length: 0.052077646629175398
+    tendon_slack_length: 0.075926288543470694
+    pennation_angle: 0.13962633999999999
+    max_contraction_velocity: 0.520776466291754
+    path:
+      - name: glut_med1_r-P1
+        body: pelvis
+        location: [-0.039402199999999998, 0.029358499999999999, 0.11920699999999999]
+      - name: glut_med1_r-P2
+        body: femur_r
+        location: [-0.021859799999999999, -0.011732100000000001, 0.055652399999999998]
+  - name: glut_med2_r
+    type: Thelen2003Muscle
+    max_isometric_force: 573
+    optimal_fiber_length: 0.082399928367526298
+    tendon_slack_length: 0.051682795307442499
+    pennation_angle: 0
+    max_contraction_velocity: 0.82399928367526298
+    path:
+      - name: glut_med2_r-P1
+        body: pelvis
+        location: [-0.082570699999999997, 0.042975399999999997, 0.075527300000000006]
+      - name: glut_med2_r-P2
+        body: femur_r
+        location: [-0.025870799999999999, -0.0058159199999999996, 0.052844700000000001]
+  - name: glut_med3_r
+    type: Thelen2003Muscle
+    max_isometric_force: 653
+    optimal_fiber_length: 0.063219029374734503
+    tendon_slack_length: 0.051867005524162901
+    pennation_angle: 0.33161256
+    max_contraction_velocity: 0.63219029374734503
+    path:
+      - name: glut_med3_r-P1
+        body: pelvis
+        location: [-0.11811000000000001, 0.0101403, 0.063892599999999994]
+      - name: glut_med3_r-P2
+        body: femur_r
+        location: [-0.0309848, -0.0047128999999999999, 0.051942200000000001]
+  - name: glut_min1_r
+    type: Thelen2003Muscle
+    max_isometric_force: 270
+    optimal_fiber_length: 0.066574387225416795
+    tendon_slack_length: 0.015664561700098101
+    pennation_angle: 0.17453293
+    max_contraction_velocity: 0.66574387225416798
+    path:
+      - name: glut_min1_r-P1
+        body: pelvis
+        location: [-0.045100000000000001, -0.0077259199999999998, 0.10412100000000001]
+      - name: glut_min1_r-P2
+        body: femur_r
+        location: [-0.0072197600000000004, -0.0104285, 0.056153700000000001]
+  - name: glut_min2_r
+    type: Thelen2003Muscle
+    max_isometric_force: 285
+    optimal_fiber_length: 0.054942120831094399
+    tendon_slack_length: 0.025508841814436699
+    pennation_angle: 0
+    max_contraction_velocity: 0.54942120831094399
+    path:
+      - name: glut_min2_r-P1
+        body: pelvis
+        location: [-0.0611313, -0.0062773100000000004, 0.097712199999999999]
+      - name: glut_min2_r-P2
+        body: femur_r
+        location: [-0.0096263500000000005, -0.0104285, 0.056153700000000001]
+  - name: glut_min3_r
+    type: Thelen2003Muscle
+    max_isometric_force: 323
+    optimal_fiber_length: 0.037351294669030602
+    tendon_slack_length: 0.050129369161067402
+    pennation_angle: 0.01745329
+    max_contraction_velocity: 0.37351294669030599
+    path:
+      - name: glut_min3_r-P1
+        body: pelvis
+        location: [-0.080542699999999995, -0.0060841599999999999, 0.084401299999999999]
+      - name: glut_min3_r-P2
+        body: femur_r
+        location: [-0.0135371, -0.0083227800000000001, 0.055150999999999999]
+  - name: semimem_r
+    type: Thelen2003Muscle
+    max_isometric_force: 1288
+    optimal_fiber_length: 0.080092576548954103
+    tendon_slack_length: 0.359415437263432
+    pennation_angle: 0.26179939000000002
+    max_contraction_velocity: 0.80092576548954098
+    path:
+      - name: semimem_r-P1
+        body: pelvis
+        location: [-0.115116, -0.094130699999999998, 0.070508600000000005]
+      - name: semimem_r-P2
+        body: tibia_r
+        location: [-0.0336423, -0.034019300000000002, -0.018280899999999999]
+        conditional: {coordinate: knee_angle_r, range: [-0.55850500000000003, 0.17453299999999999]}
+      - name: semimem_r-P3
+        body: tibia_r
+        location: [-0.026101800000000001, -0.046122799999999999, -0.018918899999999999]
+  - name: semiten_r
+    type: Thelen2003Muscle
+    max_isometric_force: 410
+    optimal_fiber_length: 0.200513601757488
+    tendon_slack_length: 0.25488171765690598
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 2.00513601757488
+    path:
+      - name: semiten_r-P1
+        body: pelvis
+        location: [-0.122021, -0.106115, 0.059544300000000001]
+      - name: semiten_r-P2
+        body: tibia_r
+        location: [-0.040631800000000003, -0.027638900000000001, -0.022012500000000001]
+        conditional: {coordinate: knee_angle_r, range: [-0.33161299999999999, 0.17453299999999999]}
+      - name: semiten_r-P3
+        body: tibia_r
+        location: [-0.032114799999999999, -0.051062799999999998, -0.022118800000000001]
+      - name: semiten_r-P4
+        body: tibia_r
+        location: [-0.010924100000000001, -0.072118199999999993, -0.023684899999999998]
+      - name: semiten_r-P5
+        body: tibia_r
+        location: [0.0026101800000000001, -0.092419600000000005, -0.018657900000000002]
+  - name: bifemlh_r
+    type: Thelen2003Muscle
+    max_isometric_force: 896
+    optimal_fiber_length: 0.10905928770854099
+    tendon_slack_length: 0.32617731920169202
+    pennation_angle: 0
+    max_contraction_velocity: 1.0905928770854099
+    path:
+      - name: bifemlh_r-P1
+        body: pelvis
+        location: [-0.121645, -0.099055900000000002, 0.068467600000000003]
+      - name: bifemlh_r-P2
+        body: tibia_r
+        location: [-0.029098599999999999, -0.034802399999999997, 0.028450900000000001]
+      - name: bifemlh_r-P3
+        body: tibia_r
+        location: [-0.022621499999999999, -0.054427000000000003, 0.033158899999999998]
+  - name: bifemsh_r
+    type: Thelen2003Muscle
+    max_isometric_force: 804
+    optimal_fiber_length: 0.171872304562285
+    tendon_slack_length: 0.088419856104296701
+    pennation_angle: 0.40142572999999998
+    max_contraction_velocity: 1.7187230456228499
+    path:
+      - name: bifemsh_r-P1
+        body: femur_r
+        location: [0.0050137300000000001, -0.21167900000000001, 0.023464200000000001]
+      - name: bifemsh_r-P2
+        body: tibia_r
+        location: [-0.029098599999999999, -0.034802399999999997, 0.028450900000000001]
+      - name: bifemsh_r-P3
+        body: tibia_r
+        location: [-0.022621499999999999, -0.054427000000000003, 0.033158899999999998]
+  - name: sar_r
+    type: Thelen2003Muscle
+    max_isometric_force: 156
+    optimal_fiber_length: 0.51580045149539899
+    tendon_slack_length: 0.099192394518345897
+    pennation_angle: 0
+    max_contraction_velocity: 5.1580045149539897
+    path:
+      - name: sar_r-P1
+        body: pelvis
+        location: [-0.0147758, -0.0012554599999999999, 0.122461]
+      - name: sar_r-P2
+        body: femur_r
+        location: [-0.0030082400000000001, -0.35777900000000001, -0.042215599999999999]
+      - name: sar_r-P3
+        body: tibia_r
+        location: [-0.0054136999999999996, -0.040506100000000003, -0.038572599999999999]
+      - name: sar_r-P4
+        body: tibia_r
+        location: [0.0058003899999999999, -0.056940499999999998, -0.037025799999999998]
+      - name: sar_r-P5
+        body: tibia_r
+        location: [0.023491600000000001, -0.0812055, -0.0243617]
+  - name: add_long_r
+    type: Thelen2003Muscle
+    max_isometric_force: 627
+    optimal_fiber_length: 0.1383124219245
+    tendon_slack_length: 0.11024903196880501
+    pennation_angle: 0.10471976
+    max_contraction_velocity: 1.383124219245
+    path:
+      - name: add_long_r-P1
+        body: pelvis
+        location: [-0.0305174, -0.080735799999999996, 0.016663299999999999]
+      - name: add_long_r-P2
+        body: femur_r
+        location: [0.0050137300000000001, -0.21167900000000001, 0.023464200000000001]
+  - name: add_brev_r
+    type: Thelen2003Muscle
+    max_isometric_force: 429
+    optimal_fiber_length: 0.13319304465665799
+    tendon_slack_length: 0.020029029271677899
+    pennation_angle: 0
+    max_contraction_velocity: 1.33193044656658
+    path:
+      - name: add_brev_r-P1
+        body: pelvis
+        location: [-0.0566889, -0.088365200000000005, 0.016170299999999999]
+      - name: add_brev_r-P2
+        body: femur_r
+        location: [0.00090247099999999996, -0.11992800000000001, 0.029480699999999999]
+  - name: add_mag1_r
+    type: Thelen2003Muscle
+    max_isometric_force: 381
+    optimal_fiber_length: 0.087536693828789494
+    tendon_slack_length: 0.0603701336750272
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 0.87536693828789491
+    path:
+      - name: add_mag1_r-P1
+        body: pelvis
+        location: [-0.070692099999999994, -0.11337800000000001, 0.025142899999999999]
+      - name: add_mag1_r-P2
+        body: femur_r
+        location: [-0.00451235, -0.121432, 0.033993099999999998]
+  - name: add_mag2_r
+    type: Thelen2003Muscle
+    max_isometric_force: 343
+    optimal_fiber_length: 0.12222518339154
+    tendon_slack_length: 0.121215057908965
+    pennation_angle: 0.052359879999999998
+    max_contraction_velocity: 1.2222518339154
+    path:
+      - name: add_mag2_r-P1
+        body: pelvis
+        location: [-0.080253000000000005, -0.115116, 0.030368699999999998]
+      - name: add_mag2_r-P2
+        body: femur_r
+        location: [0.0054148199999999999, -0.229127, 0.022762299999999999]
+  - name: add_mag3_r
+    type: Thelen2003Muscle
+    max_isometric_force: 488
+    optimal_fiber_length: 0.13195520452329801
+    tendon_slack_length: 0.25081561775802502
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 1.3195520452329801
+    path:
+      - name: add_mag3_r-P1
+        body: pelvis
+        location: [-0.10727399999999999, -0.11022, 0.0481363]
+      - name: add_mag3_r-P2
+        body: femur_r
+        location: [0.0070192199999999996, -0.38475300000000001, -0.026672999999999999]
+  - name: tfl_r
+    type: Thelen2003Muscle
+    max_isometric_force: 233
+    optimal_fiber_length: 0.094420152607264302
+    tendon_slack_length: 0.42240594587460301
+    pennation_angle: 0.052359879999999998
+    max_contraction_velocity: 0.94420152607264307
+    path:
+      - name: tfl_r-P1
+        body: pelvis
+        location: [-0.030034499999999999, 0.020666799999999999, 0.122362]
+      - name: tfl_r-P2
+        body: femur_r
+        location: [0.029480699999999999, -0.099773100000000003, 0.059863899999999998]
+      - name: tfl_r-P3
+        body: femur_r
+        location: [0.0054148199999999999, -0.40601100000000001, 0.035798000000000003]
+      - name: tfl_r-P4
+        body: tibia_r
+        location: [0.0058003899999999999, -0.047079900000000001, 0.028711899999999999]
+  - name: pect_r
+    type: Thelen2003Muscle
+    max_isometric_force: 266
+    optimal_fiber_length: 0.099785092993503494
+    tendon_slack_length: 0.032929080687856202
+    pennation_angle: 0
+    max_contraction_velocity: 0.99785092993503488
+    path:
+      - name: pect_r-P1
+        body: pelvis
+        location: [-0.041623399999999998, -0.074168799999999993, 0.044468399999999998]
+      - name: pect_r-P2
+        body: femur_r
+        location: [-0.0122335, -0.082425600000000002, 0.0253694]
+  - name: grac_r
+    type: Thelen2003Muscle
+    max_isometric_force: 162
+    optimal_fiber_length: 0.35172972549798098
+    tendon_slack_length: 0.12590325401348201
+    pennation_angle: 0.052359879999999998
+    max_contraction_velocity: 3.5172972549798098
+    path:
+      - name: grac_r-P1
+        body: pelvis
+        location: [-0.071474399999999993, -0.114633, 0.027548699999999999]
+      - name: grac_r-P2
+        body: tibia_r
+        location: [-0.0256861, -0.0308388, -0.036484500000000003]
+        conditional: {coordinate: knee_angle_r, range: [-0.436332, 0.17453299999999999]}
+      - name: grac_r-P3
+        body: tibia_r
+        location: [-0.018783600000000001, -0.049815699999999997, -0.034609000000000001]
+      - name: grac_r-P4
+        body: tibia_r
+        location: [0.0058003899999999999, -0.080818799999999996, -0.022041499999999999]
+  - name: glut_max1_r
+    type: Thelen2003Muscle
+    max_isometric_force: 573
+    optimal_fiber_length: 0.13899358034596901
+    tendon_slack_length: 0.122353503825677
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 1.38993580345969
+    path:
+      - name: glut_max1_r-P1
+        body: pelvis
+        location: [-0.11540599999999999, 0.059103299999999998, 0.069019700000000003]
+      - name: glut_max1_r-P2
+        body: pelvis
+        location: [-0.124677, 0.0011588900000000001, 0.087359300000000001]
+      - name: glut_max1_r-P3
+        body: femur_r
+        location: [-0.045825400000000002, -0.024868100000000001, 0.039307599999999998]
+      - name: glut_max1_r-P4
+        body: femur_r
+        location: [-0.027775999999999999, -0.056755399999999998, 0.047128999999999997]
+  - name: glut_max2_r
+    type: Thelen2003Muscle
+    max_isometric_force: 819
+    optimal_fiber_length: 0.14475845175554999
+    tendon_slack_length: 0.12506342430581499
+    pennation_angle: 0
+    max_contraction_velocity: 1.4475845175555
+    path:
+      - name: glut_max2_r-P1
+        body: pelvis
+        location: [-0.130278, 0.016997000000000002, 0.055511600000000001]
+      - name: glut_max2_r-P2
+        body: pelvis
+        location: [-0.132886, -0.050218499999999999, 0.090120099999999995]
+      - name: glut_max2_r-P3
+        body: femur_r
+        location: [-0.042716900000000002, -0.053145499999999998, 0.029380400000000001]
+      - name: glut_max2_r-P4
+        body: femur_r
+        location: [-0.015642799999999998, -0.101879, 0.042014999999999997]
+  - name: glut_max3_r
+    type: Thelen2003Muscle
+    max_isometric_force: 552
+    optimal_fiber_length: 0.142117802941823
+    tendon_slack_length: 0.143104732128919
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 1.4211780294182299
+    path:
+      - name: glut_max3_r-P1
+        body: pelvis
+        location: [-0.15026900000000001, -0.030324199999999999, 0.0057187799999999997]
+      - name: glut_max3_r-P2
+        body: pelvis
+        location: [-0.14766199999999999, -0.10159600000000001, 0.039735699999999999]
+      - name: glut_max3_r-P3
+        body: femur_r
+        location: [-0.029982100000000001, -0.10438600000000001, 0.0135371]
+      - name: glut_max3_r-P4
+        body: femur_r
+        location: [-0.0060164700000000003, -0.14229, 0.041212800000000001]
+  - name: iliacus_r
+    type: Thelen2003Muscle
+    max_isometric_force: 1073
+    optimal_fiber_length: 0.097678382634039301
+    tendon_slack_length: 0.097678382634039301
+    pennation_angle: 0.12217305000000001
+    max_contraction_velocity: 0.97678382634039296
+    path:
+      - name: iliacus_r-P1
+        body: pelvis
+        location: [-0.065090899999999993, 0.035249500000000003, 0.084204100000000004]
+      - name: iliacus_r-P2
+        body: pelvis
+        location: [-0.0249161, -0.053115700000000002, 0.079964300000000002]
+      - name: iliacus_r-P3
+        body: pelvis
+        location: [-0.027813299999999999, -0.077742000000000006, 0.080457299999999995]
+        conditional: {coordinate: hip_flexion_r, range: [-1.5708, 0.78539800000000004]}
+      - name: iliacus_r-P4
+        body: femur_r
+        location: [0.0017046699999999999, -0.0544491, 0.0057156500000000001]
+      - name: iliacus_r-P5
+        body: femur_r
+        location: [-0.019352999999999999, -0.062270499999999999, 0.0129354]
+  - name: psoas_r
+    type: Thelen2003Muscle
+    max_isometric_force: 1113
+    optimal_fiber_length: 0.097499585002471204
+    tendon_slack_length: 0.15599933600395399
+    pennation_angle: 0.13962633999999999
+    max_contraction_velocity: 0.97499585002471201
+    path:
+      - name: psoas_r-P1
+        body: pelvis
+        location: [-0.062483400000000001, 0.085661100000000004, 0.028495300000000001]
+      - name: psoas_r-P2
+        body: pelvis
+        location: [-0.022984600000000001, -0.055047199999999998, 0.074837100000000004]
+      - name: psoas_r-P3
+        body: pelvis
+        location: [-0.027813299999999999, -0.077742000000000006, 0.080457299999999995]
+        conditional: {coordinate: hip_flexion_r, range: [-1.5708, 0.78539800000000004]}
+      - name: psoas_r-P4
+        body: femur_r
+        location: [0.00160439, -0.050839200000000001, 0.0038104300000000001]
+      - name: psoas_r-P5
+        body: femur_r
+        location: [-0.0188516, -0.059863899999999998, 0.0104285]
+  - name: quad_fem_r
+    type: Thelen2003Muscle
+    max_isometric_force: 381
+    optimal_fiber_length: 0.053412595626305799
+    tendon_slack_length: 0.023738931389469201
+    pennation_angle: 0
+    max_contraction_velocity: 0.53412595626305803
+    path:
+      - name: quad_fem_r-P1
+        body: pelvis
+        location: [-0.110384, -0.11115700000000001, 0.051271799999999999]
+      - name: quad_fem_r-P2
+        body: femur_r
+        location: [-0.038204599999999998, -0.035998500000000003, 0.036700499999999997]
+  - name: gem_r
+    type: Thelen2003Muscle
+    max_isometric_force: 164
+    optimal_fiber_length: 0.023703219961219602
+    tendon_slack_length: 0.038517732436981901
+    pennation_angle: 0
+    max_contraction_velocity: 0.23703219961219602
+    path:
+      - name: gem_r-P1
+        body: pelvis
+        location: [-0.109418, -0.079190700000000003, 0.070400099999999993]
+      - name: gem_r-P2
+        body: femur_r
+        location: [-0.014239, -0.00330906, 0.044421599999999999]
+  - name: peri_r
+    type: Thelen2003Muscle
+    max_isometric_force: 444
+    optimal_fiber_length: 0.025492225579163599
+    tendon_slack_length: 0.11275407467706999
+    pennation_angle: 0.17453293
+    max_contraction_velocity: 0.25492225579163597
+    path:
+      - name: peri_r-P1
+        body: pelvis
+        location: [-0.13481699999999999, 0.00028972200000000002, 0.023170900000000001]
+      - name: peri_r-P2
+        body: pelvis
+        location: [-0.115213, -0.026654400000000002, 0.064780000000000004]
+      - name: peri_r-P3
+        body: femur_r
+        location: [-0.014840600000000001, -0.0036098800000000002, 0.043819999999999998]
+  - name: rect_fem_r
+    type: Thelen2003Muscle
+    max_isometric_force: 1169
+    optimal_fiber_length: 0.114154396713697
+    tendon_slack_length: 0.31041985071268602
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 1.14154396713697
+    path:
+      - name: rect_fem_r-P1
+        body: pelvis
+        location: [-0.028489299999999999, -0.030034499999999999, 0.095444399999999999]
+      - name: rect_fem_r-P2
+        body: femur_r
+        location: [0.033491699999999999, -0.40410600000000002, 0.00190522]
+        conditional: {coordinate: knee_angle_r, range: [-2.6179899999999998, -1.45997]}
+      - name: rect_fem_r-P3
+        body: tibia_r
+        moving:
+          - {function: spline, coordinate: knee_angle_r, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.015580500000000001, 0.017993800000000001, 0.027508100000000001, 0.029656399999999999, 0.030761500000000001, 0.036569499999999998, 0.042207399999999999, 0.045090199999999997, 0.048391000000000003, 0.053429900000000002, 0.061757600000000003, 0.0617669, 0.061776200000000003, 0.063308299999999998, 0.066993999999999998, 0.073303499999999994, 0.057348099999999999], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_r, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.023411600000000001, 0.023761299999999999, 0.0251141, 0.0252795, 0.0253146, 0.0249184, 0.0242373, 0.0238447, 0.023419700000000002, 0.022764400000000001, 0.020983999999999999, 0.020981400000000001, 0.020978799999999999, 0.020522499999999999, 0.019175399999999999, 0.015955400000000002, -0.067377400000000004], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_r, x: [-2.0943999999999998, 0.17449999999999999], y: [0.0014, 0.0014], scale: 0.96673215203466201}
+  - name: vas_med_r
+    type: Thelen2003Muscle
+    max_isometric_force: 1294
+    optimal_fiber_length: 0.089444022188784
+    tendon_slack_length: 0.12662861568299799
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 0.89444022188784
+    path:
+      - name: vas_med_r-P1
+        body: femur_r
+        location: [0.014038399999999999, -0.210476, 0.0188516]
+      - name: vas_med_r-P2
+        body: femur_r
+        location: [0.035697699999999999, -0.27766000000000002, 0.00090247099999999996]
+      - name: vas_med_r-P3
+        body: femur_r
+        location: [0.037101599999999998, -0.40591100000000002, -0.0125343]
+        conditional: {coordinate: knee_angle_r, range: [-2.6179899999999998, -1.21004]}
+      - name: vas_med_r-P4
+        body: femur_r
+        location: [0.027475200000000002, -0.42666799999999999, -0.013136]
+        conditional: {coordinate: knee_angle_r, range: [-2.6179899999999998, -1.78006]}
+      - name: vas_med_r-P5
+        body: tibia_r
+        moving:
+          - {function: spline, coordinate: knee_angle_r, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.0098109700000000005, 0.0122243, 0.021737099999999999, 0.023885099999999999, 0.024990200000000001, 0.030795900000000001, 0.036418699999999998, 0.039287099999999998, 0.042565400000000003, 0.047576399999999998, 0.055958599999999997, 0.0559681, 0.055977600000000002, 0.0575419, 0.061336799999999997, 0.067950300000000005, 0.062933199999999995], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_r, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.022415399999999999, 0.0227651, 0.024126499999999999, 0.0242933, 0.024328700000000002, 0.023946200000000001, 0.0233593, 0.0230677, 0.022834199999999999, 0.022636199999999999, 0.021791700000000001, 0.021790299999999999, 0.0217889, 0.0215365, 0.0206842, 0.0183269, -0.065620499999999998], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_r, x: [-2.0943999999999998, 2.0943999999999998], y: [-0.0146, -0.0146], scale: 0.96673215203466201}
+  - name: vas_int_r
+    type: Thelen2003Muscle
+    max_isometric_force: 1365
+    optimal_fiber_length: 0.087576284473586397
+    tendon_slack_length: 0.13690085848744499
+    pennation_angle: 0.052359879999999998
+    max_contraction_velocity: 0.87576284473586397
+    path:
+      - name: vas_int_r-P1
+        body: femur_r
+        location: [0.029079600000000001, -0.19292799999999999, 0.031085100000000001]
+      - name: vas_int_r-P2
+        body: femur_r
+        location: [0.033591999999999997, -0.20897199999999999, 0.028578200000000002]
+      - name: vas_int_r-P3
+        body: femur_r
+        location: [0.0343942, -0.40410600000000002, 0.0055151000000000002]
+        conditional: {coordinate: knee_angle_r, range: [-2.6179899999999998, -1.4199999999999999]}
+      - name: vas_int_r-P4
+        body: tibia_r
+        moving:
+          - {function: spline, coordinate: knee_angle_r, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.0082733000000000008, 0.010686599999999999, 0.020204199999999999, 0.022353000000000001, 0.023458300000000001, 0.029271499999999999, 0.034946499999999998, 0.037871000000000002, 0.041256899999999999, 0.046528699999999999, 0.055463199999999997, 0.055473500000000002, 0.055483699999999997, 0.057171699999999999, 0.061272, 0.068436800000000006, 0.064881800000000003], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_r, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.025599, 0.025948700000000002, 0.027312400000000001, 0.0274796, 0.027515100000000001, 0.027136299999999999, 0.026573699999999999, 0.026307299999999999, 0.026118700000000002, 0.026012899999999999, 0.0252923, 0.0252911, 0.025289800000000001, 0.025052600000000001, 0.0242191, 0.021828799999999999, -0.068570599999999995], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_r, x: [-2.0943999999999998, 2.0943999999999998], y: [0.0018, 0.0018], scale: 0.96673215203466201}
+  - name: vas_lat_r
+    type: Thelen2003Muscle
+    max_isometric_force: 1871
+    optimal_fiber_length: 0.084360772099699805
+    tendon_slack_length: 0.15767430023396301
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 0.8436077209969981
+    path:
+      - name: vas_lat_r-P1
+        body: femur_r
+        location: [0.0048131800000000002, -0.18590899999999999, 0.034995800000000001]
+      - name: vas_lat_r-P2
+        body: femur_r
+        location: [0.026973799999999999, -0.25981100000000001, 0.041012300000000002]
+      - name: vas_lat_r-P3
+        body: femur_r
+        location: [0.036199099999999998, -0.40410600000000002, 0.0205563]
+        conditional: {coordinate: knee_angle_r, range: [-2.6179899999999998, -1.21004]}
+      - name: vas_lat_r-P4
+        body: femur_r
+        location: [0.0253694, -0.42546499999999998, 0.018450500000000002]
+        conditional: {coordinate: knee_angle_r, range: [-2.6179899999999998, -1.92004]}
+      - name: vas_lat_r-P5
+        body: tibia_r
+        moving:
+          - {function: spline, coordinate: knee_angle_r, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.014289700000000001, 0.016702999999999999, 0.026214500000000002, 0.0283623, 0.029467400000000001, 0.035270900000000001, 0.040878499999999998, 0.0437291, 0.046970400000000002, 0.051874200000000002, 0.059955700000000001, 0.059964700000000003, 0.059973800000000001, 0.061457699999999997, 0.065035099999999998, 0.071186700000000006, 0.058376600000000001], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_r, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.0215318, 0.021881500000000002, 0.023236199999999999, 0.0234019, 0.023437099999999999, 0.023043899999999999, 0.0223842, 0.022015099999999999, 0.0216359, 0.021097100000000001, 0.0195864, 0.0195842, 0.019581999999999999, 0.019189999999999999, 0.018008, 0.015107300000000001, -0.0653421], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_r, x: [-2.0943999999999998, 2.0943999999999998], y: [0.016500000000000001, 0.016500000000000001], scale: 0.96673215203466201}
+  - name: med_gas_r
+    type: Thelen2003Muscle
+    max_isometric_force: 1558
+    optimal_fiber_length: 0.0579507195407045
+    tendon_slack_length: 0.376679677014579
+    pennation_angle: 0.29670596999999999
+    max_contraction_velocity: 0.57950719540704498
+    path:
+      - name: med_gas_r-P1
+        body: femur_r
+        location: [-0.019052199999999998, -0.39397900000000002, -0.023564499999999999]
+      - name: med_gas_r-P2
+        body: femur_r
+        location: [-0.030082399999999999, -0.403304, -0.025870799999999999]
+        conditional: {coordinate: knee_angle_r, range: [-0.78539800000000004, 0.17453299999999999]}
+      - name: med_gas_r-P3
+        body: calcn_r
+        location: [0, 0.028331700000000001, -0.0048437999999999997]
+  - name: lat_gas_r
+    type: Thelen2003Muscle
+    max_isometric_force: 683
+    optimal_fiber_length: 0.061797823206828001
+    tendon_slack_length: 0.36692457529054101
+    pennation_angle: 0.13962633999999999
+    max_contraction_velocity: 0.61797823206828006
+    path:
+      - name: lat_gas_r-P1
+        body: femur_r
+        location: [-0.022060400000000001, -0.39568300000000001, 0.027274699999999999]
+      - name: lat_gas_r-P2
+        body: femur_r
+        location: [-0.030082399999999999, -0.40290300000000001, 0.027475200000000002]
+        conditional: {coordinate: knee_angle_r, range: [-0.78539800000000004, 0.17453299999999999]}
+      - name: lat_gas_r-P3
+        body: calcn_r
+        location: [0, 0.028331700000000001, -0.0048437999999999997]
+  - name: soleus_r
+    type: Thelen2003Muscle
+    max_isometric_force: 3549
+    optimal_fiber_length: 0.048170551124502803
+    tendon_slack_length: 0.24085275562251399
+    pennation_angle: 0.43633231
+    max_contraction_velocity: 0.48170551124502803
+    path:
+      - name: soleus_r-P1
+        body: tibia_r
+        location: [-0.0023201599999999999, -0.1482, 0.0068637999999999998]
+      - name: soleus_r-P2
+        body: calcn_r
+        location: [0, 0.028331700000000001, -0.0048437999999999997]
+  - name: tib_post_r
+    type: Thelen2003Muscle
+    max_isometric_force: 1588
+    optimal_fiber_length: 0.029757060313064399
+    tendon_slack_length: 0.29757060313064398
+    pennation_angle: 0.20943951
+    max_contraction_velocity: 0.29757060313064398
+    path:
+      - name: tib_post_r-P1
+        body: tibia_r
+        location: [-0.0090872799999999997, -0.13031499999999999, 0.00183679]
+      - name: tib_post_r-P2
+        body: tibia_r
+        location: [-0.0139209, -0.391623, -0.0221382]
+      - name: tib_post_r-P3
+        body: calcn_r
+        location: [0.038110600000000001, 0.030525099999999999, -0.0261382]
+      - name: tib_post_r-P4
+        body: calcn_r
+        location: [0.070555000000000007, 0.0145314, -0.025681300000000001]
+  - name: flex_dig_r
+    type: Thelen2003Muscle
+    max_isometric_force: 310
+    optimal_fiber_length: 0.032025281634438199
+    tendon_slack_length: 0.37676801922868502
+    pennation_angle: 0.12217305000000001
+    max_contraction_velocity: 0.32025281634438196
+    path:
+      - name: flex_dig_r-P1
+        body: tibia_r
+        location: [-0.0080238800000000006, -0.197793, -0.0017401199999999999]
+      - name: flex_dig_r-P2
+        body: tibia_r
+        location: [-0.0148877, -0.391623, -0.018948]
+      - name: flex_dig_r-P3
+        body: calcn_r
+        location: [0.039847100000000003, 0.028788600000000001, -0.025589899999999999]
+      - name: flex_dig_r-P4
+        body: calcn_r
+        location: [0.064705799999999994, 0.016085100000000001, -0.024036200000000001]
+      - name: flex_dig_r-P5
+        body: calcn_r
+        location: [0.151529, -0.0074027900000000002, 0.0106015]
+      - name: flex_dig_r-P6
+        body: toes_r
+        location: [-0.00173646, -0.0071286099999999996, 0.013434700000000001]
+      - name: flex_dig_r-P7
+        body: toes_r
+        location: [0.026046799999999998, -0.0064888599999999999, 0.019649400000000001]
+      - name: flex_dig_r-P8
+        body: toes_r
+        location: [0.040304100000000002, -0.0054835500000000002, 0.022117000000000001]
+  - name: flex_hal_r
+    type: Thelen2003Muscle
+    max_isometric_force: 322
+    optimal_fiber_length: 0.040411996959014297
+    tendon_slack_length: 0.35712927545175399
+    pennation_angle: 0.17453293
+    max_contraction_velocity: 0.40411996959014296
+    path:
+      - name: flex_hal_r-P1
+        body: tibia_r
+        location: [-0.0076371800000000004, -0.225635, 0.0235883]
+      - name: flex_hal_r-P2
+        body: tibia_r
+        location: [-0.017981199999999999, -0.39433000000000001, -0.016821099999999999]
+      - name: flex_hal_r-P3
+        body: calcn_r
+        location: [0.034180799999999997, 0.025224300000000002, -0.022025599999999999]
+      - name: flex_hal_r-P4
+        body: calcn_r
+        location: [0.094865400000000003, 0.0062146900000000001, -0.023396500000000001]
+      - name: flex_hal_r-P5
+        body: calcn_r
+        location: [0.15774299999999999, -0.0048437999999999997, -0.024584600000000002]
+      - name: flex_hal_r-P6
+        body: toes_r
+        location: [0.014165799999999999, -0.0058491200000000002, -0.024219000000000001]
+      - name: flex_hal_r-P7
+        body: toes_r
+        location: [0.051362600000000001, -0.0093220300000000002, -0.016542000000000001]
+  - name: tib_ant_r
+    type: Thelen2003Muscle
+    max_isometric_force: 905
+    optimal_fiber_length: 0.093789916893817799
+    tendon_slack_length: 0.213419912931851
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 0.93789916893817793
+    path:
+      - name: tib_ant_r-P1
+        body: tibia_r
+        location: [0.0173045, -0.156997, 0.0111174]
+      - name: tib_ant_r-P2
+        body: tibia_r
+        location: [0.0318055, -0.38195600000000002, -0.0171112]
+      - name: tib_ant_r-P3
+        body: calcn_r
+        location: [0.10656400000000001, 0.016267899999999998, -0.027874699999999999]
+  - name: per_brev_r
+    type: Thelen2003Muscle
+    max_isometric_force: 435
+    optimal_fiber_length: 0.047879546437398203
+    tendon_slack_length: 0.15417213952842199
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 0.47879546437398202
+    path:
+      - name: per_brev_r-P1
+        body: tibia_r
+        location: [-0.0067671299999999997, -0.255797, 0.031418799999999997]
+      - name: per_brev_r-P2
+        body: tibia_r
+        location: [-0.0191413, -0.40448099999999998, 0.027358500000000001]
+      - name: per_brev_r-P3
+        body: tibia_r
+        location: [-0.0139209, -0.415211, 0.027938600000000001]
+      - name: per_brev_r-P4
+        body: calcn_r
+        location: [0.043045800000000002, 0.024676, 0.021294400000000002]
+      - name: per_brev_r-P5
+        body: calcn_r
+        location: [0.061872700000000003, 0.020014899999999999, 0.031347600000000003]
+  - name: per_long_r
+    type: Thelen2003Muscle
+    max_isometric_force: 943
+    optimal_fiber_length: 0.046639769304454702
+    tendon_slack_length: 0.32838204918442598
+    pennation_angle: 0.17453293
+    max_contraction_velocity: 0.46639769304454703
+    path:
+      - name: per_long_r-P1
+        body: tibia_r
+        location: [0.00048336599999999999, -0.151584, 0.034995699999999998]
+      - name: per_long_r-P2
+        body: tibia_r
+        location: [-0.020011399999999999, -0.40651100000000001, 0.027648499999999999]
+      - name: per_long_r-P3
+        body: tibia_r
+        location: [-0.015661100000000001, -0.41753200000000001, 0.027938600000000001]
+      - name: per_long_r-P4
+        body: calcn_r
+        location: [0.0400299, 0.021020299999999999, 0.020197699999999999]
+      - name: per_long_r-P5
+        body: calcn_r
+        location: [0.062238300000000003, 0.0096875999999999993, 0.025955499999999999]
+      - name: per_long_r-P6
+        body: calcn_r
+        location: [0.077866400000000002, 0.0063060800000000004, 0.0107843]
+      - name: per_long_r-P7
+        body: calcn_r
+        location: [0.109945, 0.0077683600000000002, -0.0168162]
+  - name: per_tert_r
+    type: Thelen2003Muscle
+    max_isometric_force: 180
+    optimal_fiber_length: 0.075371825386663593
+    tendon_slack_length: 0.095407373907169205
+    pennation_angle: 0.22689280000000001
+    max_contraction_velocity: 0.75371825386663593
+    path:
+      - name: per_tert_r-P1
+        body: tibia_r
+        location: [0.00096673199999999999, -0.27107199999999998, 0.022331500000000001]
+      - name: per_tert_r-P2
+        body: tibia_r
+        location: [0.0221382, -0.39336300000000002, 0.015370999999999999]
+      - name: per_tert_r-P3
+        body: calcn_r
+        location: [0.078323299999999998, 0.020837499999999998, 0.027326300000000001]
+  - name: ext_dig_r
+    type: Thelen2003Muscle
+    max_isometric_force: 512
+    optimal_fiber_length: 0.096643016109730404
+    tendon_slack_length: 0.32688078978291202
+    pennation_angle: 0.13962633999999999
+    max_contraction_velocity: 0.96643016109730406
+    path:
+      - name: ext_dig_r-P1
+        body: tibia_r
+        location: [0.0030935400000000001, -0.13350600000000001, 0.026681799999999999]
+      - name: ext_dig_r-P2
+        body: tibia_r
+        location: [0.027938600000000001, -0.38736999999999999, 0.0069604699999999999]
+      - name: ext_dig_r-P3
+        body: calcn_r
+        location: [0.0842638, 0.0354603, -9.1392399999999996e-05]
+      - name: ext_dig_r-P4
+        body: calcn_r
+        location: [0.14768999999999999, 0.0050265800000000001, 0.011880999999999999]
+      - name: ext_dig_r-P5
+        body: toes_r
+        location: [0.00027417700000000001, 0.0042954400000000002, 0.013983000000000001]
+      - name: ext_dig_r-P6
+        body: toes_r
+        location: [0.040486800000000003, -0.00036557000000000001, 0.0228481]
+  - name: ext_hal_r
+    type: Thelen2003Muscle
+    max_isometric_force: 162
+    optimal_fiber_length: 0.10490249937127701
+    tendon_slack_length: 0.28824560638053598
+    pennation_angle: 0.10471976
+    max_contraction_velocity: 1.04902499371277
+    path:
+      - name: ext_hal_r-P1
+        body: tibia_r
+        location: [0.00116008, -0.170822, 0.022041499999999999]
+      - name: ext_hal_r-P2
+        body: tibia_r
+        location: [0.031515500000000002, -0.385243, -0.0082172200000000008]
+      - name: ext_hal_r-P3
+        body: calcn_r
+        location: [0.088650699999999999, 0.035551699999999999, -0.0192838]
+      - name: ext_hal_r-P4
+        body: calcn_r
+        location: [0.11817, 0.028240299999999999, -0.023487899999999999]
+      - name: ext_hal_r-P5
+        body: calcn_r
+        location: [0.158474, 0.0127035, -0.025589899999999999]
+      - name: ext_hal_r-P6
+        body: toes_r
+        location: [0.027234899999999999, 0.0037470899999999998, -0.022391100000000001]
+      - name: ext_hal_r-P7
+        body: toes_r
+        location: [0.051453899999999997, 0.0031073400000000001, -0.016999]
+  - name: glut_med1_l
+    type: Thelen2003Muscle
+    max_isometric_force: 819
+    optimal_fiber_length: 0.052077646629175398
+    tendon_slack_length: 0.075926288543470694
+    pennation_angle: 0.13962633999999999
+    max_contraction_velocity: 0.520776466291754
+    path:
+      - name: glut_med1_l-P1
+        body: pelvis
+        location: [-0.039402199999999998, 0.029358499999999999, -0.11920699999999999]
+      - name: glut_med1_l-P2
+        body: femur_l
+        location: [-0.021859799999999999, -0.011732100000000001, -0.055652399999999998]
+  - name: glut_med2_l
+    type: Thelen2003Muscle
+    max_isometric_force: 573
+    optimal_fiber_length: 0.082399928367526298
+    tendon_slack_length: 0.051682795307442499
+    pennation_angle: 0
+    max_contraction_velocity: 0.82399928367526298
+    path:
+      - name: glut_med2_l-P1
+        body: pelvis
+        location: [-0.082570699999999997, 0.042975399999999997, -0.075527300000000006]
+      - name: glut_med2_l-P2
+        body: femur_l
+        location: [-0.025870799999999999, -0.0058159199999999996, -0.052844700000000001]
+  - name: glut_med3_l
+    type: Thelen2003Muscle
+    max_isometric_force: 653
+    optimal_fiber_length: 0.063219029374734503
+    tendon_slack_length: 0.051867005524162901
+    pennation_angle: 0.33161256
+    max_contraction_velocity: 0.63219029374734503
+    path:
+      - name: glut_med3_l-P1
+        body: pelvis
+        location: [-0.11811000000000001, 0.0101403, -0.063892599999999994]
+      - name: glut_med3_l-P2
+        body: femur_l
+        location: [-0.0309848, -0.0047128999999999999, -0.051942200000000001]
+  - name: glut_min1_l
+    type: Thelen2003Muscle
+    max_isometric_force: 270
+    optimal_fiber_length: 0.066574387225416795
+    tendon_slack_length: 0.015664561700098101
+    pennation_angle: 0.17453293
+    max_contraction_velocity: 0.66574387225416798
+    path:
+      - name: glut_min1_l-P1
+        body: pelvis
+        location: [-0.045100000000000001, -0.0077259199999999998, -0.10412100000000001]
+      - name: glut_min1_l-P2
+        body: femur_l
+        location: [-0.0072197600000000004, -0.0104285, -0.056153700000000001]
+  - name: glut_min2_l
+    type: Thelen2003Muscle
+    max_isometric_force: 285
+    optimal_fiber_length: 0.054942120831094399
+    tendon_slack_length: 0.025508841814436699
+    pennation_angle: 0
+    max_contraction_velocity: 0.54942120831094399
+    path:
+      - name: glut_min2_l-P1
+        body: pelvis
+        location: [-0.0611313, -0.0062773100000000004, -0.097712199999999999]
+      - name: glut_min2_l-P2
+        body: femur_l
+        location: [-0.0096263500000000005, -0.0104285, -0.056153700000000001]
+  - name: glut_min3_l
+    type: Thelen2003Muscle
+    max_isometric_force: 323
+    optimal_fiber_length: 0.037351294669030602
+    tendon_slack_length: 0.050129369161067402
+    pennation_angle: 0.01745329
+    max_contraction_velocity: 0.37351294669030599
+    path:
+      - name: glut_min3_l-P1
+        body: pelvis
+        location: [-0.080542699999999995, -0.0060841599999999999, -0.084401299999999999]
+      - name: glut_min3_l-P2
+        body: femur_l
+        location: [-0.0135371, -0.0083227800000000001, -0.055150999999999999]
+  - name: semimem_l
+    type: Thelen2003Muscle
+    max_isometric_force: 1288
+    optimal_fiber_length: 0.080092576548954103
+    tendon_slack_length: 0.359415437263432
+    pennation_angle: 0.26179939000000002
+    max_contraction_velocity: 0.80092576548954098
+    path:
+      - name: semimem_l-P1
+        body: pelvis
+        location: [-0.115116, -0.094130699999999998, -0.070508600000000005]
+      - name: semimem_l-P2
+        body: tibia_l
+        location: [-0.0336423, -0.034019300000000002, 0.018280899999999999]
+        conditional: {coordinate: knee_angle_l, range: [-0.55850500000000003, 0.17453299999999999]}
+      - name: semimem_l-P3
+        body: tibia_l
+        location: [-0.026101800000000001, -0.046122799999999999, 0.018918899999999999]
+  - name: semiten_l
+    type: Thelen2003Muscle
+    max_isometric_force: 410
+    optimal_fiber_length: 0.200513601757488
+    tendon_slack_length: 0.25488171765690598
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 2.00513601757488
+    path:
+      - name: semiten_l-P1
+        body: pelvis
+        location: [-0.122021, -0.106115, -0.059544300000000001]
+      - name: semiten_l-P2
+        body: tibia_l
+        location: [-0.040631800000000003, -0.027638900000000001, 0.022012500000000001]
+        conditional: {coordinate: knee_angle_l, range: [-0.33161299999999999, 0.17453299999999999]}
+      - name: semiten_l-P3
+        body: tibia_l
+        location: [-0.032114799999999999, -0.051062799999999998, 0.022118800000000001]
+      - name: semiten_l-P4
+        body: tibia_l
+        location: [-0.010924100000000001, -0.072118199999999993, 0.023684899999999998]
+      - name: semiten_l-P5
+        body: tibia_l
+        location: [0.0026101800000000001, -0.092419600000000005, 0.018657900000000002]
+  - name: bifemlh_l
+    type: Thelen2003Muscle
+    max_isometric_force: 896
+    optimal_fiber_length: 0.10905928770854099
+    tendon_slack_length: 0.32617731920169202
+    pennation_angle: 0
+    max_contraction_velocity: 1.0905928770854099
+    path:
+      - name: bifemlh_l-P1
+        body: pelvis
+        location: [-0.121645, -0.099055900000000002, -0.068467600000000003]
+      - name: bifemlh_l-P2
+        body: tibia_l
+        location: [-0.029098599999999999, -0.034802399999999997, -0.028450900000000001]
+      - name: bifemlh_l-P3
+        body: tibia_l
+        location: [-0.022621499999999999, -0.054427000000000003, -0.033158899999999998]
+  - name: bifemsh_l
+    type: Thelen2003Muscle
+    max_isometric_force: 804
+    optimal_fiber_length: 0.171872304562285
+    tendon_slack_length: 0.088419856104296701
+    pennation_angle: 0.40142572999999998
+    max_contraction_velocity: 1.7187230456228499
+    path:
+      - name: bifemsh_l-P1
+        body: femur_l
+        location: [0.0050137300000000001, -0.21167900000000001, -0.023464200000000001]
+      - name: bifemsh_l-P2
+        body: tibia_l
+        location: [-0.029098599999999999, -0.034802399999999997, -0.028450900000000001]
+      - name: bifemsh_l-P3
+        body: tibia_l
+        location: [-0.022621499999999999, -0.054427000000000003, -0.033158899999999998]
+  - name: sar_l
+    type: Thelen2003Muscle
+    max_isometric_force: 156
+    optimal_fiber_length: 0.51580045149539899
+    tendon_slack_length: 0.099192394518345897
+    pennation_angle: 0
+    max_contraction_velocity: 5.1580045149539897
+    path:
+      - name: sar_l-P1
+        body: pelvis
+        location: [-0.0147758, -0.0012554599999999999, -0.122461]
+      - name: sar_l-P2
+        body: femur_l
+        location: [-0.0030082400000000001, -0.35777900000000001, 0.042215599999999999]
+      - name: sar_l-P3
+        body: tibia_l
+        location: [-0.0054136999999999996, -0.040506100000000003, 0.038572599999999999]
+      - name: sar_l-P4
+        body: tibia_l
+        location: [0.0058003899999999999, -0.056940499999999998, 0.037025799999999998]
+      - name: sar_l-P5
+        body: tibia_l
+        location: [0.023491600000000001, -0.0812055, 0.0243617]
+  - name: add_long_l
+    type: Thelen2003Muscle
+    max_isometric_force: 627
+    optimal_fiber_length: 0.1383124219245
+    tendon_slack_length: 0.11024903196880501
+    pennation_angle: 0.10471976
+    max_contraction_velocity: 1.383124219245
+    path:
+      - name: add_long_l-P1
+        body: pelvis
+        location: [-0.0305174, -0.080735799999999996, -0.016663299999999999]
+      - name: add_long_l-P2
+        body: femur_l
+        location: [0.0050137300000000001, -0.21167900000000001, -0.023464200000000001]
+  - name: add_brev_l
+    type: Thelen2003Muscle
+    max_isometric_force: 429
+    optimal_fiber_length: 0.13319304465665799
+    tendon_slack_length: 0.020029029271677899
+    pennation_angle: 0
+    max_contraction_velocity: 1.33193044656658
+    path:
+      - name: add_brev_l-P1
+        body: pelvis
+        location: [-0.0566889, -0.088365200000000005, -0.016170299999999999]
+      - name: add_brev_l-P2
+        body: femur_l
+        location: [0.00090247099999999996, -0.11992800000000001, -0.029480699999999999]
+  - name: add_mag1_l
+    type: Thelen2003Muscle
+    max_isometric_force: 381
+    optimal_fiber_length: 0.087536693828789494
+    tendon_slack_length: 0.0603701336750272
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 0.87536693828789491
+    path:
+      - name: add_mag1_l-P1
+        body: pelvis
+        location: [-0.070692099999999994, -0.11337800000000001, -0.025142899999999999]
+      - name: add_mag1_l-P2
+        body: femur_l
+        location: [-0.00451235, -0.121432, -0.033993099999999998]
+  - name: add_mag2_l
+    type: Thelen2003Muscle
+    max_isometric_force: 343
+    optimal_fiber_length: 0.12222518339154
+    tendon_slack_length: 0.121215057908965
+    pennation_angle: 0.052359879999999998
+    max_contraction_velocity: 1.2222518339154
+    path:
+      - name: add_mag2_l-P1
+        body: pelvis
+        location: [-0.080253000000000005, -0.115116, -0.030368699999999998]
+      - name: add_mag2_l-P2
+        body: femur_l
+        location: [0.0054148199999999999, -0.229127, -0.022762299999999999]
+  - name: add_mag3_l
+    type: Thelen2003Muscle
+    max_isometric_force: 488
+    optimal_fiber_length: 0.13195520452329801
+    tendon_slack_length: 0.25081561775802502
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 1.3195520452329801
+    path:
+      - name: add_mag3_l-P1
+        body: pelvis
+        location: [-0.10727399999999999, -0.11022, -0.0481363]
+      - name: add_mag3_l-P2
+        body: femur_l
+        location: [0.0070192199999999996, -0.38475300000000001, 0.026672999999999999]
+  - name: tfl_l
+    type: Thelen2003Muscle
+    max_isometric_force: 233
+    optimal_fiber_length: 0.094420152607264302
+    tendon_slack_length: 0.42240594587460301
+    pennation_angle: 0.052359879999999998
+    max_contraction_velocity: 0.94420152607264307
+    path:
+      - name: tfl_l-P1
+        body: pelvis
+        location: [-0.030034499999999999, 0.020666799999999999, -0.122362]
+      - name: tfl_l-P2
+        body: femur_l
+        location: [0.029480699999999999, -0.099773100000000003, -0.059863899999999998]
+      - name: tfl_l-P3
+        body: femur_l
+        location: [0.0054148199999999999, -0.40601100000000001, -0.035798000000000003]
+      - name: tfl_l-P4
+        body: tibia_l
+        location: [0.0058003899999999999, -0.047079900000000001, -0.028711899999999999]
+  - name: pect_l
+    type: Thelen2003Muscle
+    max_isometric_force: 266
+    optimal_fiber_length: 0.099785092993503494
+    tendon_slack_length: 0.032929080687856202
+    pennation_angle: 0
+    max_contraction_velocity: 0.99785092993503488
+    path:
+      - name: pect_l-P1
+        body: pelvis
+        location: [-0.041623399999999998, -0.074168799999999993, -0.044468399999999998]
+      - name: pect_l-P2
+        body: femur_l
+        location: [-0.0122335, -0.082425600000000002, -0.0253694]
+  - name: grac_l
+    type: Thelen2003Muscle
+    max_isometric_force: 162
+    optimal_fiber_length: 0.35172972549798098
+    tendon_slack_length: 0.12590325401348201
+    pennation_angle: 0.052359879999999998
+    max_contraction_velocity: 3.5172972549798098
+    path:
+      - name: grac_l-P1
+        body: pelvis
+        location: [-0.071474399999999993, -0.114633, -0.027548699999999999]
+      - name: grac_l-P2
+        body: tibia_l
+        location: [-0.0256861, -0.0308388, 0.036484500000000003]
+        conditional: {coordinate: knee_angle_l, range: [-0.436332, 0.17453299999999999]}
+      - name: grac_l-P3
+        body: tibia_l
+        location: [-0.018783600000000001, -0.049815699999999997, 0.034609000000000001]
+      - name: grac_l-P4
+        body: tibia_l
+        location: [0.0058003899999999999, -0.080818799999999996, 0.022041499999999999]
+  - name: glut_max1_l
+    type: Thelen2003Muscle
+    max_isometric_force: 573
+    optimal_fiber_length: 0.13899358034596901
+    tendon_slack_length: 0.122353503825677
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 1.38993580345969
+    path:
+      - name: glut_max1_l-P1
+        body: pelvis
+        location: [-0.11540599999999999, 0.059103299999999998, -0.069019700000000003]
+      - name: glut_max1_l-P2
+        body: pelvis
+        location: [-0.124677, 0.0011588900000000001, -0.087359300000000001]
+      - name: glut_max1_l-P3
+        body: femur_l
+        location: [-0.045825400000000002, -0.024868100000000001, -0.039307599999999998]
+      - name: glut_max1_l-P4
+        body: femur_l
+        location: [-0.027775999999999999, -0.056755399999999998, -0.047128999999999997]
+  - name: glut_max2_l
+    type: Thelen2003Muscle
+    max_isometric_force: 819
+    optimal_fiber_length: 0.14475845175554999
+    tendon_slack_length: 0.12506342430581499
+    pennation_angle: 0
+    max_contraction_velocity: 1.4475845175555
+    path:
+      - name: glut_max2_l-P1
+        body: pelvis
+        location: [-0.130278, 0.016997000000000002, -0.055511600000000001]
+      - name: glut_max2_l-P2
+        body: pelvis
+        location: [-0.132886, -0.050218499999999999, -0.090120099999999995]
+      - name: glut_max2_l-P3
+        body: femur_l
+        location: [-0.042716900000000002, -0.053145499999999998, -0.029380400000000001]
+      - name: glut_max2_l-P4
+        body: femur_l
+        location: [-0.015642799999999998, -0.101879, -0.042014999999999997]
+  - name: glut_max3_l
+    type: Thelen2003Muscle
+    max_isometric_force: 552
+    optimal_fiber_length: 0.142117802941823
+    tendon_slack_length: 0.143104732128919
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 1.4211780294182299
+    path:
+      - name: glut_max3_l-P1
+        body: pelvis
+        location: [-0.15026900000000001, -0.030324199999999999, -0.0057187799999999997]
+      - name: glut_max3_l-P2
+        body: pelvis
+        location: [-0.14766199999999999, -0.10159600000000001, -0.039735699999999999]
+      - name: glut_max3_l-P3
+        body: femur_l
+        location: [-0.029982100000000001, -0.10438600000000001, -0.0135371]
+      - name: glut_max3_l-P4
+        body: femur_l
+        location: [-0.0060164700000000003, -0.14229, -0.041212800000000001]
+  - name: iliacus_l
+    type: Thelen2003Muscle
+    max_isometric_force: 1073
+    optimal_fiber_length: 0.097678382634039301
+    tendon_slack_length: 0.097678382634039301
+    pennation_angle: 0.12217305000000001
+    max_contraction_velocity: 0.97678382634039296
+    path:
+      - name: iliacus_l-P1
+        body: pelvis
+        location: [-0.065090899999999993, 0.035249500000000003, -0.084204100000000004]
+      - name: iliacus_l-P2
+        body: pelvis
+        location: [-0.0249161, -0.053115700000000002, -0.079964300000000002]
+      - name: iliacus_l-P3
+        body: pelvis
+        location: [-0.027813299999999999, -0.077742000000000006, -0.080457299999999995]
+        conditional: {coordinate: hip_flexion_l, range: [-1.5708, 0.78539800000000004]}
+      - name: iliacus_l-P4
+        body: femur_l
+        location: [0.0017046699999999999, -0.0544491, -0.0057156500000000001]
+      - name: iliacus_l-P5
+        body: femur_l
+        location: [-0.019352999999999999, -0.062270499999999999, -0.0129354]
+  - name: psoas_l
+    type: Thelen2003Muscle
+    max_isometric_force: 1113
+    optimal_fiber_length: 0.097499585002471204
+    tendon_slack_length: 0.15599933600395399
+    pennation_angle: 0.13962633999999999
+    max_contraction_velocity: 0.97499585002471201
+    path:
+      - name: psoas_l-P1
+        body: pelvis
+        location: [-0.062483400000000001, 0.085661100000000004, -0.028495300000000001]
+      - name: psoas_l-P2
+        body: pelvis
+        location: [-0.022984600000000001, -0.055047199999999998, -0.074837100000000004]
+      - name: psoas_l-P3
+        body: pelvis
+        location: [-0.027813299999999999, -0.077742000000000006, -0.080457299999999995]
+        conditional: {coordinate: hip_flexion_l, range: [-1.5708, 0.78539800000000004]}
+      - name: psoas_l-P4
+        body: femur_l
+        location: [0.00160439, -0.050839200000000001, -0.0038104300000000001]
+      - name: psoas_l-P5
+        body: femur_l
+        location: [-0.0188516, -0.059863899999999998, -0.0104285]
+  - name: quad_fem_l
+    type: Thelen2003Muscle
+    max_isometric_force: 381
+    optimal_fiber_length: 0.053412595626305799
+    tendon_slack_length: 0.023738931389469201
+    pennation_angle: 0
+    max_contraction_velocity: 0.53412595626305803
+    path:
+      - name: quad_fem_l-P1
+        body: pelvis
+        location: [-0.110384, -0.11115700000000001, -0.051271799999999999]
+      - name: quad_fem_l-P2
+        body: femur_l
+        location: [-0.038204599999999998, -0.035998500000000003, -0.036700499999999997]
+  - name: gem_l
+    type: Thelen2003Muscle
+    max_isometric_force: 164
+    optimal_fiber_length: 0.023703219961219602
+    tendon_slack_length: 0.038517732436981901
+    pennation_angle: 0
+    max_contraction_velocity: 0.23703219961219602
+    path:
+      - name: gem_l-P1
+        body: pelvis
+        location: [-0.109418, -0.079190700000000003, -0.070400099999999993]
+      - name: gem_l-P2
+        body: femur_l
+        location: [-0.014239, -0.00330906, -0.044421599999999999]
+  - name: peri_l
+    type: Thelen2003Muscle
+    max_isometric_force: 444
+    optimal_fiber_length: 0.025492225579163599
+    tendon_slack_length: 0.11275407467706999
+    pennation_angle: 0.17453293
+    max_contraction_velocity: 0.25492225579163597
+    path:
+      - name: peri_l-P1
+        body: pelvis
+        location: [-0.13481699999999999, 0.00028972200000000002, -0.023170900000000001]
+      - name: peri_l-P2
+        body: pelvis
+        location: [-0.115213, -0.026654400000000002, -0.064780000000000004]
+      - name: peri_l-P3
+        body: femur_l
+        location: [-0.014840600000000001, -0.0036098800000000002, -0.043819999999999998]
+  - name: rect_fem_l
+    type: Thelen2003Muscle
+    max_isometric_force: 1169
+    optimal_fiber_length: 0.114154396713697
+    tendon_slack_length: 0.31041985071268602
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 1.14154396713697
+    path:
+      - name: rect_fem_l-P1
+        body: pelvis
+        location: [-0.028489299999999999, -0.030034499999999999, -0.095444399999999999]
+      - name: rect_fem_l-P2
+        body: femur_l
+        location: [0.033491699999999999, -0.40410600000000002, -0.00190522]
+        conditional: {coordinate: knee_angle_l, range: [-2.6179899999999998, -1.45997]}
+      - name: rect_fem_l-P3
+        body: tibia_l
+        moving:
+          - {function: spline, coordinate: knee_angle_l, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.015580500000000001, 0.017993800000000001, 0.027508100000000001, 0.029656399999999999, 0.030761500000000001, 0.036569499999999998, 0.042207399999999999, 0.045090199999999997, 0.048391000000000003, 0.053429900000000002, 0.061757600000000003, 0.0617669, 0.061776200000000003, 0.063308299999999998, 0.066993999999999998, 0.073303499999999994, 0.057348099999999999], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_l, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.023411600000000001, 0.023761299999999999, 0.0251141, 0.0252795, 0.0253146, 0.0249184, 0.0242373, 0.0238447, 0.023419700000000002, 0.022764400000000001, 0.020983999999999999, 0.020981400000000001, 0.020978799999999999, 0.020522499999999999, 0.019175399999999999, 0.015955400000000002, -0.067377400000000004], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_l, x: [-2.0943999999999998, 0.17449999999999999], y: [-0.0014, -0.0014], scale: 0.96673215203466201}
+  - name: vas_med_l
+    type: Thelen2003Muscle
+    max_isometric_force: 1294
+    optimal_fiber_length: 0.089444022188784
+    tendon_slack_length: 0.12662861568299799
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 0.89444022188784
+    path:
+      - name: vas_med_l-P1
+        body: femur_l
+        location: [0.014038399999999999, -0.210476, -0.0188516]
+      - name: vas_med_l-P2
+        body: femur_l
+        location: [0.035697699999999999, -0.27766000000000002, -0.00090247099999999996]
+      - name: vas_med_l-P3
+        body: femur_l
+        location: [0.037101599999999998, -0.40591100000000002, 0.0125343]
+        conditional: {coordinate: knee_angle_l, range: [-2.6179899999999998, -1.21004]}
+      - name: vas_med_l-P4
+        body: femur_l
+        location: [0.027475200000000002, -0.42666799999999999, 0.013136]
+        conditional: {coordinate: knee_angle_l, range: [-2.6179899999999998, -1.78006]}
+      - name: vas_med_l-P5
+        body: tibia_l
+        moving:
+          - {function: spline, coordinate: knee_angle_l, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.0098109700000000005, 0.0122243, 0.021737099999999999, 0.023885099999999999, 0.024990200000000001, 0.030795900000000001, 0.036418699999999998, 0.039287099999999998, 0.042565400000000003, 0.047576399999999998, 0.055958599999999997, 0.0559681, 0.055977600000000002, 0.0575419, 0.061336799999999997, 0.067950300000000005, 0.062933199999999995], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_l, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.022415399999999999, 0.0227651, 0.024126499999999999, 0.0242933, 0.024328700000000002, 0.023946200000000001, 0.0233593, 0.0230677, 0.022834199999999999, 0.022636199999999999, 0.021791700000000001, 0.021790299999999999, 0.0217889, 0.0215365, 0.0206842, 0.0183269, -0.065620499999999998], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_l, x: [-2.0943999999999998, 2.0943999999999998], y: [0.0146, 0.0146], scale: 0.96673215203466201}
+  - name: vas_int_l
+    type: Thelen2003Muscle
+    max_isometric_force: 1365
+    optimal_fiber_length: 0.087576284473586397
+    tendon_slack_length: 0.13690085848744499
+    pennation_angle: 0.052359879999999998
+    max_contraction_velocity: 0.87576284473586397
+    path:
+      - name: vas_int_l-P1
+        body: femur_l
+        location: [0.029079600000000001, -0.19292799999999999, -0.031085100000000001]
+      - name: vas_int_l-P2
+        body: femur_l
+        location: [0.033591999999999997, -0.20897199999999999, -0.028578200000000002]
+      - name: vas_int_l-P3
+        body: femur_l
+        location: [0.0343942, -0.40410600000000002, -0.0055151000000000002]
+        conditional: {coordinate: knee_angle_l, range: [-2.6179899999999998, -1.4199999999999999]}
+      - name: vas_int_l-P4
+        body: tibia_l
+        moving:
+          - {function: spline, coordinate: knee_angle_l, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.0082733000000000008, 0.010686599999999999, 0.020204199999999999, 0.022353000000000001, 0.023458300000000001, 0.029271499999999999, 0.034946499999999998, 0.037871000000000002, 0.041256899999999999, 0.046528699999999999, 0.055463199999999997, 0.055473500000000002, 0.055483699999999997, 0.057171699999999999, 0.061272, 0.068436800000000006, 0.064881800000000003], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_l, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.025599, 0.025948700000000002, 0.027312400000000001, 0.0274796, 0.027515100000000001, 0.027136299999999999, 0.026573699999999999, 0.026307299999999999, 0.026118700000000002, 0.026012899999999999, 0.0252923, 0.0252911, 0.025289800000000001, 0.025052600000000001, 0.0242191, 0.021828799999999999, -0.068570599999999995], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_l, x: [-2.0943999999999998, 2.0943999999999998], y: [-0.0018, -0.0018], scale: 0.96673215203466201}
+  - name: vas_lat_l
+    type: Thelen2003Muscle
+    max_isometric_force: 1871
+    optimal_fiber_length: 0.084360772099699805
+    tendon_slack_length: 0.15767430023396301
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 0.8436077209969981
+    path:
+      - name: vas_lat_l-P1
+        body: femur_l
+        location: [0.0048131800000000002, -0.18590899999999999, -0.034995800000000001]
+      - name: vas_lat_l-P2
+        body: femur_l
+        location: [0.026973799999999999, -0.25981100000000001, -0.041012300000000002]
+      - name: vas_lat_l-P3
+        body: femur_l
+        location: [0.036199099999999998, -0.40410600000000002, -0.0205563]
+        conditional: {coordinate: knee_angle_l, range: [-2.6179899999999998, -1.21004]}
+      - name: vas_lat_l-P4
+        body: femur_l
+        location: [0.0253694, -0.42546499999999998, -0.018450500000000002]
+        conditional: {coordinate: knee_angle_l, range: [-2.6179899999999998, -1.92004]}
+      - name: vas_lat_l-P5
+        body: tibia_l
+        moving:
+          - {function: spline, coordinate: knee_angle_l, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.014289700000000001, 0.016702999999999999, 0.026214500000000002, 0.0283623, 0.029467400000000001, 0.035270900000000001, 0.040878499999999998, 0.0437291, 0.046970400000000002, 0.051874200000000002, 0.059955700000000001, 0.059964700000000003, 0.059973800000000001, 0.061457699999999997, 0.065035099999999998, 0.071186700000000006, 0.058376600000000001], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_l, x: [-2.0943999999999998, -1.99997, -1.5708, -1.4575199999999999, -1.3962600000000001, -1.0471999999999999, -0.69813199999999997, -0.52639100000000005, -0.34906599999999999, -0.17453299999999999, 0, 0.00017453, 0.00034906999999999999, 0.0279253, 0.087266499999999997, 0.17453299999999999, 2.0943999999999998], y: [0.0215318, 0.021881500000000002, 0.023236199999999999, 0.0234019, 0.023437099999999999, 0.023043899999999999, 0.0223842, 0.022015099999999999, 0.0216359, 0.021097100000000001, 0.0195864, 0.0195842, 0.019581999999999999, 0.019189999999999999, 0.018008, 0.015107300000000001, -0.0653421], scale: 0.96673215203466201}
+          - {function: spline, coordinate: knee_angle_l, x: [-2.0943999999999998, 2.0943999999999998], y: [-0.016500000000000001, -0.016500000000000001], scale: 0.96673215203466201}
+  - name: med_gas_l
+    type: Thelen2003Muscle
+    max_isometric_force: 1558
+    optimal_fiber_length: 0.0579507195407045
+    tendon_slack_length: 0.376679677014579
+    pennation_angle: 0.29670596999999999
+    max_contraction_velocity: 0.57950719540704498
+    path:
+      - name: med_gas_l-P1
+        body: femur_l
+        location: [-0.019052199999999998, -0.39397900000000002, 0.023564499999999999]
+      - name: med_gas_l-P2
+        body: femur_l
+        location: [-0.030082399999999999, -0.403304, 0.025870799999999999]
+        conditional: {coordinate: knee_angle_l, range: [-0.78539800000000004, 0.17453299999999999]}
+      - name: med_gas_l-P3
+        body: calcn_l
+        location: [0, 0.028331700000000001, 0.0048437999999999997]
+  - name: lat_gas_l
+    type: Thelen2003Muscle
+    max_isometric_force: 683
+    optimal_fiber_length: 0.061797823206828001
+    tendon_slack_length: 0.36692457529054101
+    pennation_angle: 0.13962633999999999
+    max_contraction_velocity: 0.61797823206828006
+    path:
+      - name: lat_gas_l-P1
+        body: femur_l
+        location: [-0.022060400000000001, -0.39568300000000001, -0.027274699999999999]
+      - name: lat_gas_l-P2
+        body: femur_l
+        location: [-0.030082399999999999, -0.40290300000000001, -0.027475200000000002]
+        conditional: {coordinate: knee_angle_l, range: [-0.78539800000000004, 0.17453299999999999]}
+      - name: lat_gas_l-P3
+        body: calcn_l
+        location: [0, 0.028331700000000001, 0.0048437999999999997]
+  - name: soleus_l
+    type: Thelen2003Muscle
+    max_isometric_force: 3549
+    optimal_fiber_length: 0.048170551124502803
+    tendon_slack_length: 0.24085275562251399
+    pennation_angle: 0.43633231
+    max_contraction_velocity: 0.48170551124502803
+    path:
+      - name: soleus_l-P1
+        body: tibia_l
+        location: [-0.0023201599999999999, -0.1482, -0.0068637999999999998]
+      - name: soleus_l-P2
+        body: calcn_l
+        location: [0, 0.028331700000000001, 0.0048437999999999997]
+  - name: tib_post_l
+    type: Thelen2003Muscle
+    max_isometric_force: 1588
+    optimal_fiber_length: 0.029757060313064399
+    tendon_slack_length: 0.29757060313064398
+    pennation_angle: 0.20943951
+    max_contraction_velocity: 0.29757060313064398
+    path:
+      - name: tib_post_l-P1
+        body: tibia_l
+        location: [-0.0090872799999999997, -0.13031499999999999, -0.00183679]
+      - name: tib_post_l-P2
+        body: tibia_l
+        location: [-0.0139209, -0.391623, 0.0221382]
+      - name: tib_post_l-P3
+        body: calcn_l
+        location: [0.038110600000000001, 0.030525099999999999, 0.0261382]
+      - name: tib_post_l-P4
+        body: calcn_l
+        location: [0.070555000000000007, 0.0145314, 0.025681300000000001]
+  - name: flex_dig_l
+    type: Thelen2003Muscle
+    max_isometric_force: 310
+    optimal_fiber_length: 0.032025281634438199
+    tendon_slack_length: 0.37676801922868502
+    pennation_angle: 0.12217305000000001
+    max_contraction_velocity: 0.32025281634438196
+    path:
+      - name: flex_dig_l-P1
+        body: tibia_l
+        location: [-0.0080238800000000006, -0.197793, 0.0017401199999999999]
+      - name: flex_dig_l-P2
+        body: tibia_l
+        location: [-0.0148877, -0.391623, 0.018948]
+      - name: flex_dig_l-P3
+        body: calcn_l
+        location: [0.039847100000000003, 0.028788600000000001, 0.025589899999999999]
+      - name: flex_dig_l-P4
+        body: calcn_l
+        location: [0.064705799999999994, 0.016085100000000001, 0.024036200000000001]
+      - name: flex_dig_l-P5
+        body: calcn_l
+        location: [0.151529, -0.0074027900000000002, -0.0106015]
+      - name: flex_dig_l-P6
+        body: toes_l
+        location: [-0.00173646, -0.0071286099999999996, -0.013434700000000001]
+      - name: flex_dig_l-P7
+        body: toes_l
+        location: [0.026046799999999998, -0.0064888599999999999, -0.019649400000000001]
+      - name: flex_dig_l-P8
+        body: toes_l
+        location: [0.040304100000000002, -0.0054835500000000002, -0.022117000000000001]
+  - name: flex_hal_l
+    type: Thelen2003Muscle
+    max_isometric_force: 322
+    optimal_fiber_length: 0.040411996959014297
+    tendon_slack_length: 0.35712927545175399
+    pennation_angle: 0.17453293
+    max_contraction_velocity: 0.40411996959014296
+    path:
+      - name: flex_hal_l-P1
+        body: tibia_l
+        location: [-0.0076371800000000004, -0.225635, -0.0235883]
+      - name: flex_hal_l-P2
+        body: tibia_l
+        location: [-0.017981199999999999, -0.39433000000000001, 0.016821099999999999]
+      - name: flex_hal_l-P3
+        body: calcn_l
+        location: [0.034180799999999997, 0.025224300000000002, 0.022025599999999999]
+      - name: flex_hal_l-P4
+        body: calcn_l
+        location: [0.094865400000000003, 0.0062146900000000001, 0.023396500000000001]
+      - name: flex_hal_l-P5
+        body: calcn_l
+        location: [0.15774299999999999, -0.0048437999999999997, 0.024584600000000002]
+      - name: flex_hal_l-P6
+        body: toes_l
+        location: [0.014165799999999999, -0.0058491200000000002, 0.024219000000000001]
+      - name: flex_hal_l-P7
+        body: toes_l
+        location: [0.051362600000000001, -0.0093220300000000002, 0.016542000000000001]
+  - name: tib_ant_l
+    type: Thelen2003Muscle
+    max_isometric_force: 905
+    optimal_fiber_length: 0.093789916893817799
+    tendon_slack_length: 0.213419912931851
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 0.93789916893817793
+    path:
+      - name: tib_ant_l-P1
+        body: tibia_l
+        location: [0.0173045, -0.156997, -0.0111174]
+      - name: tib_ant_l-P2
+        body: tibia_l
+        location: [0.0318055, -0.38195600000000002, 0.0171112]
+      - name: tib_ant_l-P3
+        body: calcn_l
+        location: [0.10656400000000001, 0.016267899999999998, 0.027874699999999999]
+  - name: per_brev_l
+    type: Thelen2003Muscle
+    max_isometric_force: 435
+    optimal_fiber_length: 0.047879546437398203
+    tendon_slack_length: 0.15417213952842199
+    pennation_angle: 0.087266460000000004
+    max_contraction_velocity: 0.47879546437398202
+    path:
+      - name: per_brev_l-P1
+        body: tibia_l
+        location: [-0.0067671299999999997, -0.255797, -0.031418799999999997]
+      - name: per_brev_l-P2
+        body: tibia_l
+        location: [-0.0191413, -0.40448099999999998, -0.027358500000000001]
+      - name: per_brev_l-P3
+        body: tibia_l
+        location: [-0.0139209, -0.415211, -0.027938600000000001]
+      - name: per_brev_l-P4
+        body: calcn_l
+        location: [0.043045800000000002, 0.024676, -0.021294400000000002]
+      - name: per_brev_l-P5
+        body: calcn_l
+        location: [0.061872700000000003, 0.020014899999999999, -0.031347600000000003]
+  - name: per_long_l
+    type: Thelen2003Muscle
+    max_isometric_force: 943
+    optimal_fiber_length: 0.046639769304454702
+    tendon_slack_length: 0.32838204918442598
+    pennation_angle: 0.17453293
+    max_contraction_velocity: 0.46639769304454703
+    path:
+      - name: per_long_l-P1
+        body: tibia_l
+        location: [0.00048336599999999999, -0.151584, -0.034995699999999998]
+      - name: per_long_l-P2
+        body: tibia_l
+        location: [-0.020011399999999999, -0.40651100000000001, -0.027648499999999999]
+      - name: per_long_l-P3
+        body: tibia_l
+        location: [-0.015661100000000001, -0.41753200000000001, -0.027938600000000001]
+      - name: per_long_l-P4
+        body: calcn_l
+        location: [0.0400299, 0.021020299999999999, -0.020197699999999999]
+      - name: per_long_l-P5
+        body: calcn_l
+        location: [0.062238300000000003, 0.0096875999999999993, -0.025955499999999999]
+      - name: per_long_l-P6
+        body: calcn_l
+        location: [0.077866400000000002, 0.0063060800000000004, -0.0107843]
+      - name: per_long_l-P7
+        body: calcn_l
+        location: [0.109945, 0.0077683600000000002, 0.0168162]
+  - name: per_tert_l
+    type: Thelen2003Muscle
+    max_isometric_force: 180
+    optimal_fiber_length: 0.075371825386663593
+    tendon_slack_length: 0.095407373907169205
+    pennation_angle: 0.22689280000000001
+    max_contraction_velocity: 0.75371825386663593
+    path:
+      - name: per_tert_l-P1
+        body: tibia_l
+        location: [0.00096673199999999999, -0.27107199999999998, -0.022331500000000001]
+      - name: per_tert_l-P2
+        body: tibia_l
+        location: [0.0221382, -0.39336300000000002, -0.015370999999999999]
+      - name: per_tert_l-P3
+        body: calcn_l
+        location: [0.078323299999999998, 0.020837499999999998, -0.027326300000000001]
+  - name: ext_dig_l
+    type: Thelen2003Muscle
+    max_isometric_force: 512
+    optimal_fiber_length: 0.096643016109730404
+    tendon_slack_length: 0.32688078978291202
+    pennation_angle: 0.13962633999999999
+    max_contraction_velocity: 0.96643016109730406
+    path:
+      - name: ext_dig_l-P1
+        body: tibia_l
+        location: [0.0030935400000000001, -0.13350600000000001, -0.026681799999999999]
+      - name: ext_dig_l-P2
+        body: tibia_l
+        location: [0.027938600000000001, -0.38736999999999999, -0.0069604699999999999]
+      - name: ext_dig_l-P3
+        body: calcn_l
+        location: [0.0842638, 0.0354603, 9.1392399999999996e-05]
+      - name: ext_dig_l-P4
+        body: calcn_l
+        location: [0.14768999999999999, 0.0050265800000000001, -0.011880999999999999]
+      - name: ext_dig_l-P5
+        body: toes_l
+        location: [0.00027417700000000001, 0.0042954400000000002, -0.013983000000000001]
+      - name: ext_dig_l-P6
+        body: toes_l
+        location: [0.040486800000000003, -0.00036557000000000001, -0.0228481]
+  - name: ext_hal_l
+    type: Thelen2003Muscle
+    max_isometric_force: 162
+    optimal_fiber_length: 0.10490249937127701
+    tendon_slack_length: 0.28824560638053598
+    pennation_angle: 0.10471976
+    max_contraction_velocity: 1.04902499371277
+    path:
+      - name: ext_hal_l-P1
+        body: tibia_l
+        location: [0.00116008, -0.170822, -0.022041499999999999]
+      - name: ext_hal_l-P2
+        body: tibia_l
+        location: [0.031515500000000002, -0.385243, 0.0082172200000000008]
+      - name: ext_hal_l-P3
+        body: calcn_l
+        location: [0.088650699999999999, 0.035551699999999999, 0.0192838]
+      - name: ext_hal_l-P4
+        body: calcn_l
+        location: [0.11817, 0.028240299999999999, 0.023487899999999999]
+      - name: ext_hal_l-P5
+        body: calcn_l
+        location: [0.158474, 0.0127035, 0.025589899999999999]
+      - name: ext_hal_l-P6
+        body: toes_l
+        location: [0.027234899999999999, 0.0037470899999999998, 0.022391100000000001]
+      - name: ext_hal_l-P7
+        body: toes_l
+        location: [0.051453899999999997, 0.0031073400000000001, 0.016999]
+  - name: ercspn_r
+    type: Thelen2003Muscle
+    max_isometric_force: 2500
+    optimal_fiber_length: 0.115203171511584
+    tendon_slack_length: 0.028800792877896001
+    pennation_angle: 0
+    max_contraction_velocity: 1.1520317151158401
+    path:
+      - name: ercspn_r-P1
+        body: pelvis
+        location: [-0.13520399999999999, 0.042396000000000003, 0.042989399999999997]
+      - name: ercspn_r-P2
+        body: torso
+        location: [-0.0490605, 0.105361, 0.0214974]
+  - name: ercspn_l
+    type: Thelen2003Muscle
+    max_isometric_force: 2500
+    optimal_fiber_length: 0.115203171511584
+    tendon_slack_length: 0.028800792877896001
+    pennation_angle: 0
+    max_contraction_velocity: 1.1520317151158401
+    path:
+      - name: ercspn_l-P1
+        body: pelvis
+        location: [-0.13520399999999999, 0.042396000000000003, -0.042989399999999997]
+      - name: ercspn_l-P2
+        body: torso
+        location: [-0.0490605, 0.105361, -0.0214974]
+  - name: intobl_r
+    type: Thelen2003Muscle
+    max_isometric_force: 900
+    optimal_fiber_length: 0.096833670890175694
+    tendon_slack_length: 0.096833670890175694
+    pennation_angle: 0
+    max_contraction_velocity: 0.96833670890175694
+    path:
+      - name: intobl_r-P1
+        body: pelvis
+        location: [-0.0386296, 0.067601800000000004, 0.11408]
+      - name: intobl_r-P2
+        body: torso
+        location: [0.062440599999999999, 0.153253, 0.013380100000000001]
+  - name: intobl_l
+    type: Thelen2003Muscle
+    max_isometric_force: 900
+    optimal_fiber_length: 0.096833670890175694
+    tendon_slack_length: 0.096833670890175694
+    pennation_angle: 0
+    max_contraction_velocity: 0.96833670890175694
+    path:
+      - name: intobl_l-P1
+        body: pelvis
+        location: [-0.0386296, 0.067601800000000004, -0.11408]
+      - name: intobl_l-P2
+        body: torso
+        location: [0.062440599999999999, 0.153253, -0.013380100000000001]
+  - name: extobl_r
+    type: Thelen2003Muscle
+    max_isometric_force: 900
+    optimal_fiber_length: 0.11431569344803
+    tendon_slack_length: 0.133368309022702
+    pennation_angle: 0
+    max_contraction_velocity: 1.1431569344803001
+    path:
+      - name: extobl_r-P1
+        body: pelvis
+        location: [-0.0289722, -0.061421000000000003, 0.0098599599999999992]
+      - name: extobl_r-P2
+        body: torso
+        location: [0.0579806, 0.105361, 0.098121]
+  - name: extobl_l
+    type: Thelen2003Muscle
+    max_isometric_force: 900
+    optimal_fiber_length: 0.11431569344803
+    tendon_slack_length: 0.133368309022702
+    pennation_angle: 0
+    max_contraction_velocity: 1.1431569344803001
+    path:
+      - name: extobl_l-P1
+        body: pelvis
+        location: [-0.0289722, -0.061421000000000003, -0.0098599599999999992]
+      - name: extobl_l-P2
+        body: torso
+        location: [0.0579806, 0.105361, -0.098121]

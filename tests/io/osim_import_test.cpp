@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <random>
 
 #include "core/common/error.hpp"
 #include "core/io/osim_import.hpp"
@@ -149,10 +150,25 @@ void expect_same(const MultibodyModel& a, const MultibodyModel& b) {
 TEST(ModelFile, RoundTripIsExact) {
   for (const char* file : {"2D_gait.osim", "subject1_3d.osim"}) {
     if (!std::filesystem::exists(model_path(file))) GTEST_SKIP() << "shared model not found";
-    const MultibodyModel m = import_osim(model_path(file)).model;
+    const OsimImport imp = import_osim(model_path(file));
+    const MultibodyModel& m = imp.model;
     const auto out = (std::filesystem::temp_directory_path() / "gaitopt_model_roundtrip.yaml").string();
-    write_model_yaml(m, out, file);
-    expect_same(m, read_model_yaml(out));
+    write_model_yaml(m, imp.muscles, out, file);
+    const ModelFile back = read_model_file(out);
+    expect_same(m, back.model);
+    // Muscles: the same parameters and the same lengths at random poses.
+    ASSERT_EQ(back.muscles.size(), imp.muscles.size());
+    std::mt19937 rng(5);
+    std::vector<double> q;
+    for (const auto& c : m.coordinates) {
+      q.push_back(std::max(c.range_min, std::min(c.range_max, std::uniform_real_distribution<double>(-0.6, 0.6)(rng))));
+    }
+    for (std::size_t i = 0; i < imp.muscles.size(); ++i) {
+      EXPECT_EQ(back.muscles[i].name, imp.muscles[i].name);
+      EXPECT_EQ(back.muscles[i].parameters.tendon_slack_length, imp.muscles[i].parameters.tendon_slack_length);
+      EXPECT_EQ(muscle_tendon_length(back.model, back.muscles[i], q), muscle_tendon_length(m, imp.muscles[i], q))
+          << imp.muscles[i].name;
+    }
   }
 }
 
