@@ -110,11 +110,13 @@ int run_import_osim(const std::string& osim, const std::string& out) {
                  m.severity == gaitopt::ImportMessage::Severity::kError ? "error" : "warning",
                  who.c_str(), m.what.c_str());
   }
-  gaitopt::write_model_yaml(imp.model, imp.muscles, out, std::filesystem::path(osim).filename().string());
+  const gaitopt::ModelFile file{imp.model, imp.muscles, imp.contacts, imp.actuators};
+  gaitopt::write_model_yaml(file, out, std::filesystem::path(osim).filename().string());
   std::printf("%s (OpenSim %s): %zu bodies, %zu joints, %zu coordinates (%zu degrees of freedom), "
-              "%zu muscles -> %s\n",
+              "%zu muscles, %zu contact spheres, %zu coordinate actuators -> %s\n",
               osim.c_str(), imp.format.c_str(), imp.model.bodies.size(), imp.model.joints.size(),
-              imp.model.coordinates.size(), imp.model.dofs().size(), imp.muscles.size(), out.c_str());
+              imp.model.coordinates.size(), imp.model.dofs().size(), imp.muscles.size(),
+              imp.contacts.size(), imp.actuators.size(), out.c_str());
   return 0;
 }
 

@@ -17,6 +17,7 @@
 // here is a smooth minimum ½(r + 1 − √((r − 1)² + ε_min)), within √ε_min/2 of it.
 
 #include <cmath>
+#include <string>
 
 #include "core/dynamics/spatial.hpp"
 
@@ -34,6 +35,17 @@ struct SmoothContactParameters {
   double hunt_crossley_smoothing = 50;  ///< b_v [s/m]
   bool paper_friction_min = false;   ///< true: plain min(r, 1) as the paper and Simbody
   double smooth_min_epsilon = 1e-4;  ///< ε_min of the smooth minimum
+};
+
+/// A contact sphere fixed in a body against the ground half space.
+struct ContactSphere {
+  std::string name;
+  int body = -1;
+  Vec3<double> center{0, 0, 0};  ///< p_BC_B [m]
+  double radius = 0;             ///< [m]
+  SmoothContactParameters parameters;
+  Vec3<double> normal{0, 1, 0};  ///< ground half-space normal, out of the ground
+  double offset = 0;             ///< the plane n·x = offset
 };
 
 template <class S>

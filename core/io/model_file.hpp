@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/dynamics/multibody_model.hpp"
+#include "core/io/osim_import.hpp"
 #include "core/muscle/geometry_path.hpp"
 
 namespace gaitopt {
@@ -13,13 +14,13 @@ namespace gaitopt {
 struct ModelFile {
   MultibodyModel model;
   std::vector<Muscle> muscles;
+  std::vector<ContactSphere> contacts;
+  std::vector<CoordinateActuatorSpec> actuators;
 };
 
 /// Writes the model (and muscles) as YAML; `origin` goes into the header comment.
-void write_model_yaml(const MultibodyModel& model, const std::vector<Muscle>& muscles,
-                      const std::string& path, const std::string& origin);
-std::string model_yaml(const MultibodyModel& model, const std::vector<Muscle>& muscles,
-                       const std::string& origin);
+void write_model_yaml(const ModelFile& model, const std::string& path, const std::string& origin);
+std::string model_yaml(const ModelFile& model, const std::string& origin);
 
 /// Reads a model file; throws gaitopt::Error with file, line, key path and expectation.
 ModelFile read_model_file(const std::string& path);

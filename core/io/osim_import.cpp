@@ -104,6 +104,7 @@ class Importer {
     }
     order_and_add(joints);
     read_muscles(model);
+    read_contacts_and_actuators(model);
     report_unsupported(model);
     return std::move(out_);
   }
@@ -435,6 +436,70 @@ class Importer {
     }
   }
 
+  void read_contacts_and_actuators(const pugi::xml_node& model) {
+    // Contact geometry by name: spheres (body, centre, radius) and half spaces (ground only).
+    std::map<std::string, pugi::xml_node> geometry;
+    for (const auto& g : model.child("ContactGeometrySet").child("objects").children()) {
+      geometry[g.attribute("name").as_string()] = g;
+    }
+    std::vector<pugi::xml_node> forces;
+    for (const auto& c : model.child("components").children()) forces.push_back(c);
+    for (const auto& c : model.child("ForceSet").child("objects").children()) forces.push_back(c);
+    for (const auto& f : forces) {
+      const std::string type = f.name();
+      if (type == "CoordinateActuator") {
+        CoordinateActuatorSpec a;
+        a.name = f.attribute("name").as_string();
+        a.coordinate = coordinate_named(f, trimmed(f.child_value("coordinate")));
+        auto number = [&](const char* k, double d) { return f.child(k) ? std::stod(trimmed(f.child_value(k))) : d; };
+        a.optimal_force = number("optimal_force", 1);
+        a.min_control = number("min_control", -1);
+        a.max_control = number("max_control", 1);
+        out_.actuators.push_back(a);
+        imported_.insert(f.internal_object());
+        continue;
+      }
+      if (type != "SmoothSphereHalfSpaceForce") continue;
+      auto lookup = [&](const char* socket, const char* v3) {
+        const std::string path = f.child(socket) ? trimmed(f.child_value(socket)) : trimmed(f.child_value(v3));
+        const auto it = geometry.find(body_of(path));
+        if (it == geometry.end()) r_.fail(f, fmt::format("contact geometry '{}' not found", path));
+        return it->second;
+      };
+      const pugi::xml_node sphere = lookup("socket_sphere", "contact_sphere");
+      const pugi::xml_node half = lookup("socket_half_space", "contact_half_space");
+      ContactSphere c;
+      c.name = f.attribute("name").as_string();
+      const std::string frame = sphere.child("socket_frame") ? trimmed(sphere.child_value("socket_frame"))
+                                                             : trimmed(sphere.child_value("body_name"));
+      c.body = body_named(sphere, frame);
+      c.center = r_.vec3(sphere, "location");
+      c.radius = std::stod(trimmed(sphere.child_value("radius")));
+      const std::string half_frame = half.child("socket_frame") ? trimmed(half.child_value("socket_frame"))
+                                                                : trimmed(half.child_value("body_name"));
+      if (body_named(half, half_frame) != -1) r_.fail(half, "only half spaces fixed to ground are supported");
+      // Simbody's half space is x > 0 of its frame: the outward normal is −x of that frame.
+      const Mat3<double> R = body_fixed_xyz(r_.vec3(half, "orientation"));
+      c.normal = {-R.m[0][0], -R.m[1][0], -R.m[2][0]};
+      c.offset = dot(c.normal, r_.vec3(half, "location"));
+      auto number = [&](const char* k, double d) { return f.child(k) ? std::stod(trimmed(f.child_value(k))) : d; };
+      SmoothContactParameters& p = c.parameters;
+      p.stiffness = number("stiffness", p.stiffness);
+      p.dissipation = number("dissipation", p.dissipation);
+      p.static_friction = number("static_friction", p.static_friction);
+      p.dynamic_friction = number("dynamic_friction", p.dynamic_friction);
+      p.viscous_friction = number("viscous_friction", p.viscous_friction);
+      p.transition_velocity = number("transition_velocity", p.transition_velocity);
+      p.epsilon = number("derivative_smoothing", number("constant_contact_force", p.epsilon));
+      p.hertz_smoothing = number("hertz_smoothing", p.hertz_smoothing);
+      p.hunt_crossley_smoothing = number("hunt_crossley_smoothing", p.hunt_crossley_smoothing);
+      out_.contacts.push_back(c);
+      imported_.insert(f.internal_object());
+      imported_.insert(sphere.internal_object());
+      imported_.insert(half.internal_object());
+    }
+  }
+
   // Components not imported: one message per type.
   void report_unsupported(const pugi::xml_node& model) {
     for (const char* set : {"components", "ForceSet", "ContactGeometrySet", "ConstraintSet", "MarkerSet", "ProbeSet"}) {
@@ -448,8 +513,9 @@ class Importer {
       }
       for (const auto& [type, e] : by_type) {
         out_.messages.push_back({ImportMessage::Severity::kWarning, "", type, e.second,
-                                 fmt::format("{} component(s) in <{}> not imported yet (this version imports "
-                                             "bodies, joints, coordinates and muscles)", e.first, set)});
+                                 fmt::format("{} component(s) in <{}> not imported yet (this version imports bodies, "
+                                             "joints, coordinates, muscles, smooth contacts and "
+                                             "coordinate actuators)", e.first, set)});
       }
     }
   }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/dynamics/multibody_model.hpp"
+#include "core/dynamics/smooth_contact.hpp"
 #include "core/muscle/geometry_path.hpp"
 
 namespace gaitopt {
@@ -26,9 +27,18 @@ struct ImportMessage {
   std::string what;
 };
 
+/// An ideal torque (or force) actuator on one coordinate: optimal_force × control.
+struct CoordinateActuatorSpec {
+  std::string name;
+  int coordinate = -1;
+  double optimal_force = 1, min_control = -1, max_control = 1;
+};
+
 struct OsimImport {
   MultibodyModel model;
   std::vector<Muscle> muscles;  ///< Hill-type muscles of any OpenSim class, with their paths
+  std::vector<ContactSphere> contacts;  ///< SmoothSphereHalfSpaceForce with its geometry
+  std::vector<CoordinateActuatorSpec> actuators;
   std::string format;  ///< "4.x" or "3.x"
   std::vector<ImportMessage> messages;
 };

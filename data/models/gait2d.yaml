@@ -457,3 +457,66 @@ muscles:
       - name: tib_ant_l-P3
         body: calcn_l
         location: [0.10656400000000001, 0.016267899999999998, 0.027874699999999999]
+contacts:
+  - name: contactHeel_r
+    body: calcn_r
+    center: [0.031307527581931796, 0.010435842527310599, 0]
+    radius: 0.035000000000000003
+    normal: [-6.123233995736766e-17, 1, -0]
+    offset: 0
+    stiffness: 3067776
+    dissipation: 2
+    static_friction: 0.80000000000000004
+    dynamic_friction: 0.80000000000000004
+    viscous_friction: 0.5
+    transition_velocity: 0.20000000000000001
+    epsilon: 1.0000000000000001e-05
+    hertz_smoothing: 300
+    hunt_crossley_smoothing: 50
+  - name: contactHeel_l
+    body: calcn_l
+    center: [0.031307527581931796, 0.010435842527310599, 0]
+    radius: 0.035000000000000003
+    normal: [-6.123233995736766e-17, 1, -0]
+    offset: 0
+    stiffness: 3067776
+    dissipation: 2
+    static_friction: 0.80000000000000004
+    dynamic_friction: 0.80000000000000004
+    viscous_friction: 0.5
+    transition_velocity: 0.20000000000000001
+    epsilon: 1.0000000000000001e-05
+    hertz_smoothing: 300
+    hunt_crossley_smoothing: 50
+  - name: contactFront_r
+    body: calcn_r
+    center: [0.17740932296428019, -0.015653763790965898, 0.0052179212636552993]
+    radius: 0.014999999999999999
+    normal: [-6.123233995736766e-17, 1, -0]
+    offset: 0
+    stiffness: 3067776
+    dissipation: 2
+    static_friction: 0.80000000000000004
+    dynamic_friction: 0.80000000000000004
+    viscous_friction: 0.5
+    transition_velocity: 0.20000000000000001
+    epsilon: 1.0000000000000001e-05
+    hertz_smoothing: 300
+    hunt_crossley_smoothing: 50
+  - name: contactFront_l
+    body: calcn_l
+    center: [0.17740932296428019, -0.015653763790965898, -0.0052179212636552993]
+    radius: 0.014999999999999999
+    normal: [-6.123233995736766e-17, 1, -0]
+    offset: 0
+    stiffness: 3067776
+    dissipation: 2
+    static_friction: 0.80000000000000004
+    dynamic_friction: 0.80000000000000004
+    viscous_friction: 0.5
+    transition_velocity: 0.20000000000000001
+    epsilon: 1.0000000000000001e-05
+    hertz_smoothing: 300
+    hunt_crossley_smoothing: 50
+actuators:
+  - {name: lumbarAct, coordinate: lumbar, optimal_force: 1, control: [-150, 150]}

@@ -153,7 +153,7 @@ TEST(Cli, ImportOsimWritesTheModelAndListsWhatItSkipped) {
   const CliRun r = gaitopt("import-osim " + osim + " -o " + out);
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("12 bodies, 12 joints, 10 coordinates (10 degrees of freedom), 18 muscles"));
-  EXPECT_THAT(r.output, ::testing::MatchesRegex("(.|\n)*2D_gait.osim:[0-9]+: warning: SmoothSphereHalfSpaceForce: 4 component(.|\n)*"));
+  EXPECT_THAT(r.output, HasSubstr("4 contact spheres, 1 coordinate actuators"));
   EXPECT_TRUE(fs::exists(out));
   EXPECT_EQ(gaitopt("import-osim /no/such.osim -o " + out).code, 2);
 }

@@ -57,9 +57,20 @@ TEST(OsimImport, Gait2dMatchesTheFormulation) {
   EXPECT_NEAR(soleus->parameters.max_isometric_force, 5137, 1e-9);
   EXPECT_NEAR(soleus->parameters.tendon_slack_length, 0.24085275562, 1e-6);
   EXPECT_NEAR(soleus->parameters.max_contraction_velocity, 10 * soleus->parameters.optimal_fiber_length, 1e-12);
-  bool contacts = false;
-  for (const auto& msg : imp.messages) contacts |= msg.type == "SmoothSphereHalfSpaceForce";
-  EXPECT_TRUE(contacts);
+  // Contacts (FORMULATION §2.2) and the lumbar actuator.
+  ASSERT_EQ(imp.contacts.size(), 4u);
+  const ContactSphere& heel = imp.contacts[0];
+  EXPECT_EQ(heel.name, "contactHeel_r");
+  EXPECT_EQ(m.bodies[heel.body].name, "calcn_r");
+  EXPECT_NEAR(heel.center.x, 0.031307527581931796, 1e-15);
+  EXPECT_NEAR(heel.radius, 0.035, 1e-15);
+  EXPECT_NEAR(heel.parameters.stiffness, 3067776, 1e-6);
+  EXPECT_NEAR(heel.normal.y, 1.0, 1e-12);  // ground y up
+  EXPECT_NEAR(heel.normal.x, 0.0, 1e-12);
+  ASSERT_EQ(imp.actuators.size(), 1u);
+  EXPECT_EQ(m.coordinates[imp.actuators[0].coordinate].name, "lumbar");
+  EXPECT_EQ(imp.actuators[0].max_control, 150);
+  for (const auto& msg : imp.messages) EXPECT_NE(msg.type, "SmoothSphereHalfSpaceForce");
 }
 
 TEST(OsimImport, Subject3dHas29DegreesOfFreedom) {
@@ -82,6 +93,7 @@ TEST(OsimImport, Falisse2022Has31DegreesOfFreedom) {
   const OsimImport imp = import_osim(model_path("Falisse_et_al_2022.osim"));
   EXPECT_EQ(imp.format, "4.x");
   EXPECT_EQ(imp.model.dofs().size(), 31u);
+  EXPECT_EQ(imp.contacts.size(), 12u);
 }
 
 TEST(OsimImport, ErrorsNameFileLineAndComponent) {
@@ -153,9 +165,15 @@ TEST(ModelFile, RoundTripIsExact) {
     const OsimImport imp = import_osim(model_path(file));
     const MultibodyModel& m = imp.model;
     const auto out = (std::filesystem::temp_directory_path() / "gaitopt_model_roundtrip.yaml").string();
-    write_model_yaml(m, imp.muscles, out, file);
+    write_model_yaml({m, imp.muscles, imp.contacts, imp.actuators}, out, file);
     const ModelFile back = read_model_file(out);
     expect_same(m, back.model);
+    ASSERT_EQ(back.contacts.size(), imp.contacts.size());
+    for (std::size_t i = 0; i < imp.contacts.size(); ++i) {
+      EXPECT_EQ(back.contacts[i].center.y, imp.contacts[i].center.y);
+      EXPECT_EQ(back.contacts[i].parameters.stiffness, imp.contacts[i].parameters.stiffness);
+    }
+    ASSERT_EQ(back.actuators.size(), imp.actuators.size());
     // Muscles: the same parameters and the same lengths at random poses.
     ASSERT_EQ(back.muscles.size(), imp.muscles.size());
     std::mt19937 rng(5);
