@@ -14,6 +14,7 @@ add_library(gaitopt_core STATIC
   ocp/nlp.cpp
   ocp/radau.cpp
   ocp/radau_transcription.cpp
+  problems/musculoskeletal/skeleton_muscle_kernel.cpp
   problems/pendulum/pendulum_guess.cpp
   problems/pendulum/pendulum_osim.cpp
   problems/pendulum/pendulum_problem.cpp

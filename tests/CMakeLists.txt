@@ -26,6 +26,7 @@ gaitopt_test(spec_test io/spec_test.cpp)
 gaitopt_test(osim_import_test io/osim_import_test.cpp)
 gaitopt_test(pendulum_guess_test problems/pendulum_guess_test.cpp)
 gaitopt_test(pendulum_table_test problems/pendulum_table_test.cpp)
+gaitopt_test(skeleton_muscle_kernel_test problems/skeleton_muscle_kernel_test.cpp)
 gaitopt_test(cli_test app/cli_test.cpp)
 add_dependencies(cli_test gaitopt)
 

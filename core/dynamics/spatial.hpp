@@ -4,6 +4,7 @@
 // R_AB maps coordinates in frame B to frame A.
 
 #include <cmath>
+#include <type_traits>
 
 namespace gaitopt {
 
@@ -24,8 +25,13 @@ template <class S>
 Vec3<S> operator-(const Vec3<S>& a, const Vec3<S>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 template <class S>
 Vec3<S> operator-(const Vec3<S>& a) { return {-a.x, -a.y, -a.z}; }
-template <class S>
-Vec3<S> operator*(const S& s, const Vec3<S>& a) { return {s * a.x, s * a.y, s * a.z}; }
+/// Scalar × vector; the scalar may be any type convertible to S (e.g. ADOL-C's expression
+/// temporaries, or a double for a Sym vector).
+template <class S, class U, class = std::enable_if_t<std::is_convertible_v<const U&, S>>>
+Vec3<S> operator*(const U& s, const Vec3<S>& a) {
+  const S k(s);
+  return {k * a.x, k * a.y, k * a.z};
+}
 template <class S>
 S dot(const Vec3<S>& a, const Vec3<S>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 template <class S>

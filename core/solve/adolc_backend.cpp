@@ -5,13 +5,13 @@
 #ifdef GAITOPT_HAVE_ADOLC
 
 #include <adolc/adolc.h>
-#include <adolc/sparse/sparsedrivers.h>
 
 #include <atomic>
 #include <cstdlib>
 
 #include "core/common/coloring.hpp"
 #include "core/common/cpu_timer.hpp"
+#include "core/solve/traced_kernel.hpp"
 
 namespace gaitopt {
 namespace {
@@ -44,11 +44,11 @@ class AdolcKernel : public KernelDerivatives {
       // Inputs and parameters are all independents, so one tape serves every instance.
       std::vector<double> at(n_, 0.1);
       tag_ = next_tag();
-      tape(tag_, at, /*sum_outputs=*/false);
+      tape(tag_, at);
       for (int c = 0; c < kernel.n_in(); ++c) {
         if (jac_color_.color[c] >= 0) seeds_.rows[c][jac_color_.color[c]] = 1.0;
       }
-      if (with_hessian) prepare_hessian(at);
+      if (with_hessian) prepare_hessian();
     }
     note = fmt::format("{}: taped with ADOL-C in {:.3f} s; {} Jacobian colors{}", kernel.name(),
                        seconds, jac_color_.n_colors,
@@ -99,7 +99,7 @@ class AdolcKernel : public KernelDerivatives {
   }
 
  private:
-  void tape(short tag, const std::vector<double>& at, bool sum_outputs) {
+  void tape(short tag, const std::vector<double>& at) {
     const int n_in = kernel_.n_in(), n_param = kernel_.n_param(), n_out = kernel_.n_out();
     trace_on(tag);
     {
@@ -109,43 +109,28 @@ class AdolcKernel : public KernelDerivatives {
       for (int i = 0; i < n_param; ++i) param[i] <<= at[n_in + i];
       kernel_.eval(in.data(), param.data(), out.data(), &objective);
       double sink = 0;
-      if (sum_outputs) {
-        adouble total = objective;
-        for (int i = 0; i < n_out; ++i) total += out[i];
-        total >>= sink;
-      } else {
-        for (int i = 0; i < n_out; ++i) out[i] >>= sink;
-        objective >>= sink;
-      }
+      for (int i = 0; i < n_out; ++i) out[i] >>= sink;
+      objective >>= sink;
     }
     trace_off();
   }
 
-  // The Lagrangian's structure: the Hessian pattern of Σ outputs (structural, so the union of
-  // every output's pattern), from hess_pat on a second tape.
-  void prepare_hessian(const std::vector<double>& at) {
-    const short sum_tag = next_tag();
-    tape(sum_tag, at, /*sum_outputs=*/true);
-    std::vector<unsigned int*> hp(n_, nullptr);
-    hess_pat(sum_tag, n_, at.data(), hp.data(), 0);
+  // The Lagrangian's structure from the kernel's expression graph (the same pattern the
+  // graph backends use). ADOL-C's hess_pat gives it too, but takes minutes on a
+  // musculoskeletal kernel (measured: > 160 s for the 2D model's 84 inputs).
+  void prepare_hessian() {
+    hessian_ = trace_kernel(kernel_, structure_, true).hessian_pattern;
     Sparsity full;
     full.n_rows = full.n_cols = kernel_.n_in();
-    hessian_.n_rows = hessian_.n_cols = kernel_.n_in();
-    for (int r = 0; r < kernel_.n_in(); ++r) {
-      std::vector<int> cols;
-      for (unsigned int k = 1; k <= hp[r][0]; ++k) {
-        if (static_cast<int>(hp[r][k]) < kernel_.n_in()) cols.push_back(static_cast<int>(hp[r][k]));
-      }
-      std::sort(cols.begin(), cols.end());
-      for (int c : cols) {
-        full.row.push_back(r);
-        full.col.push_back(c);
-        if (c <= r) {
-          hessian_.row.push_back(r);
-          hessian_.col.push_back(c);
-        }
-      }
-      std::free(hp[r]);
+    std::vector<std::pair<int, int>> entries;
+    for (int k = 0; k < hessian_.nnz(); ++k) {
+      entries.push_back({hessian_.row[k], hessian_.col[k]});
+      if (hessian_.row[k] != hessian_.col[k]) entries.push_back({hessian_.col[k], hessian_.row[k]});
+    }
+    std::sort(entries.begin(), entries.end());
+    for (auto [r, c] : entries) {
+      full.row.push_back(r);
+      full.col.push_back(c);
     }
     hess_color_ = color_columns(full);
     hess_colors_ = hess_color_.n_colors;

@@ -1,0 +1,90 @@
+// The 2D subject's skeleton + contact + muscle kernel: every backend agrees (codegen = vm
+// exactly, adolc to round-off, fd to its truncation error), including the Lagrangian Hessian.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/io/model_file.hpp"
+#include "core/io/surrogate_file.hpp"
+#include "core/ocp/kernel_structure.hpp"
+#include "core/problems/musculoskeletal/skeleton_muscle_kernel.hpp"
+#include "core/solve/adolc_backend.hpp"
+#include "core/solve/derivative_backend.hpp"
+#include "tests/test_support.hpp"
+
+namespace gaitopt {
+namespace {
+
+TEST(SkeletonMuscleKernel, Gait2dBackendsAgree) {
+  const ModelFile model = read_model_file(testing::source_dir() + "/data/models/gait2d.yaml");
+  const SkeletonMuscleKernel kernel(
+      "gait2d_dynamics", model,
+      read_surrogates_yaml(testing::source_dir() + "/data/surrogates/gait2d.yaml", model.model));
+  EXPECT_EQ(kernel.n_in(), 3 * 10 + 3 * 18);
+  EXPECT_EQ(kernel.n_out(), 10 + 18);
+  const KernelStructure s = analyze_structure(kernel);
+  BackendOptions o;
+  o.exact_hessian = true;
+  o.cache_dir = (std::filesystem::temp_directory_path() / "gaitopt_msk_cache").string();
+  std::vector<std::string> names{"codegen", "vm", "fd"};
+  if (adolc_available()) names.push_back("adolc");
+  std::vector<std::unique_ptr<DerivativeBackend>> backends;
+  std::vector<std::unique_ptr<KernelDerivatives>> d;
+  for (const auto& n : names) {
+    backends.push_back(make_derivative_backend(n, n == "fd" ? BackendOptions{} : o));
+    d.push_back(backends.back()->prepare(kernel, s));
+  }
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 3; ++trial) {
+    // A plausible state: pelvis about 0.9 m up so that the feet are near the ground.
+    std::vector<double> x(kernel.n_in());
+    for (int k = 0; k < 30; ++k) x[k] = 0.3 * u(rng);
+    x[1] = 0.5 * u(rng);   // pelvis_tx
+    x[2] = 0.9 + 0.05 * u(rng);  // pelvis_ty
+    for (int k = 30; k < 30 + 18; ++k) x[k] = 0.5 + 0.4 * u(rng);       // activations
+    for (int k = 48; k < 48 + 18; ++k) x[k] = 0.5 + 0.4 * u(rng);       // tendon forces
+    for (int k = 66; k < 66 + 18; ++k) x[k] = 2 * u(rng);               // their rates
+    std::vector<std::vector<double>> g(names.size(), std::vector<double>(kernel.n_out())),
+        j(names.size(), std::vector<double>(s.jacobian.nnz()));
+    for (std::size_t b = 0; b < names.size(); ++b) {
+      double f;
+      d[b]->values(x.data(), nullptr, g[b].data(), &f);
+      d[b]->jacobian(x.data(), nullptr, j[b].data());
+    }
+    double jscale = 1;
+    for (double v : j[1]) jscale = std::max(jscale, std::abs(v));
+    for (std::size_t b = 0; b < names.size(); ++b) {
+      for (int i = 0; i < kernel.n_out(); ++i) {
+        EXPECT_NEAR(g[b][i], g[1][i], 1e-10 * std::max(1.0, std::abs(g[1][i]))) << names[b] << " out " << i;
+      }
+      const double tol = names[b] == "fd" ? 1e-5 : (names[b] == "codegen" ? 1e-13 : 1e-11);
+      double worst = 0;
+      for (int k = 0; k < s.jacobian.nnz(); ++k) worst = std::max(worst, std::abs(j[b][k] - j[1][k]));
+      EXPECT_LT(worst / jscale, tol) << names[b] << " jacobian (normwise)";
+    }
+    // Lagrangian Hessians of the exact backends.
+    std::vector<double> lambda(kernel.n_out());
+    for (double& l : lambda) l = u(rng);
+    const Sparsity& hp = *d[0]->hessian_structure();
+    std::vector<double> h0(hp.nnz()), h1(hp.nnz());
+    d[0]->hessian(x.data(), nullptr, 1.0, lambda.data(), h0.data());
+    d[1]->hessian(x.data(), nullptr, 1.0, lambda.data(), h1.data());
+    for (int k = 0; k < hp.nnz(); ++k) EXPECT_NEAR(h0[k], h1[k], 1e-12 * std::max(1.0, std::abs(h1[k])));
+    if (names.size() > 3) {
+      ASSERT_EQ(d[3]->hessian_structure()->nnz(), hp.nnz());
+      std::vector<double> ha(hp.nnz());
+      d[3]->hessian(x.data(), nullptr, 1.0, lambda.data(), ha.data());
+      double scale = 1, worst = 0;
+      for (int k = 0; k < hp.nnz(); ++k) scale = std::max(scale, std::abs(h1[k])), worst = std::max(worst, std::abs(ha[k] - h1[k]));
+      EXPECT_LT(worst / scale, 1e-10) << "adolc hessian (normwise)";
+    }
+  }
+  for (const auto& b : backends) {
+    for (const auto& note : b->notes()) RecordProperty(b->name(), note);
+  }
+}
+
+}  // namespace
+}  // namespace gaitopt
