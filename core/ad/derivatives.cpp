@@ -10,19 +10,6 @@
 namespace gaitopt::ad {
 namespace {
 
-std::vector<char> reached_from(const Graph& g, const std::vector<int>& outputs) {
-  std::vector<char> reached(static_cast<std::size_t>(g.size()), 0);
-  for (int o : outputs) reached[o] = 1;
-  for (int id = g.size() - 1; id >= 0; --id) {
-    if (!reached[id]) continue;
-    const Node& n = g.node(id);
-    for (int operand : {n.a, n.b, n.c}) {
-      if (operand >= 0) reached[operand] = 1;
-    }
-  }
-  return reached;
-}
-
 int add(Graph& g, int a, int b) { return g.make(Op::ADD, a, b); }
 int mul(Graph& g, int a, int b) { return g.make(Op::MUL, a, b); }
 
@@ -53,7 +40,7 @@ Sparsity transpose(const Sparsity& s) {
 
 std::vector<std::vector<int>> dependencies(const Graph& g, const std::vector<int>& outputs,
                                            const std::vector<int>& inputs) {
-  const std::vector<char> reached = reached_from(g, outputs);
+  const std::vector<char> reached = reachable(g, outputs);
   std::vector<std::vector<int>> deps(static_cast<std::size_t>(g.size()));
   std::vector<int> position(static_cast<std::size_t>(g.size()), -1);
   for (std::size_t k = 0; k < inputs.size(); ++k) position[inputs[k]] = static_cast<int>(k);
@@ -98,7 +85,7 @@ std::vector<int> forward(Graph& g, const std::vector<int>& outputs, const std::v
                          const std::vector<int>& seeds) {
   GraphScope scope(g);
   const int n_before = g.size();
-  const std::vector<char> reached = reached_from(g, outputs);
+  const std::vector<char> reached = reachable(g, outputs);
   std::vector<int> tangent(static_cast<std::size_t>(n_before), g.zero());
   for (std::size_t k = 0; k < inputs.size(); ++k) tangent[inputs[k]] = seeds[k];
   for (int id = 0; id < n_before; ++id) {
@@ -123,7 +110,7 @@ std::vector<int> reverse(Graph& g, const std::vector<int>& outputs,
                          const std::vector<int>& output_seeds, const std::vector<int>& inputs) {
   GraphScope scope(g);
   const int n_before = g.size();
-  const std::vector<char> reached = reached_from(g, outputs);
+  const std::vector<char> reached = reachable(g, outputs);
   std::vector<int> adjoint(static_cast<std::size_t>(n_before), g.zero());
   for (std::size_t k = 0; k < outputs.size(); ++k) {
     adjoint[outputs[k]] = add(g, adjoint[outputs[k]], output_seeds[k]);

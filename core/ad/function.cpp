@@ -9,16 +9,8 @@ namespace gaitopt::ad {
 Function::Function(std::string name, const Graph& g, const std::vector<int>& inputs,
                    const std::vector<int>& outputs)
     : name_(std::move(name)), n_in_(static_cast<int>(inputs.size())) {
-  // Mark what the outputs reach; node ids are a topological order already.
-  std::vector<char> reached(static_cast<std::size_t>(g.size()), 0);
-  for (int o : outputs) reached[o] = 1;
-  for (int id = g.size() - 1; id >= 0; --id) {
-    if (!reached[id]) continue;
-    const Node& n = g.node(id);
-    for (int operand : {n.a, n.b, n.c}) {
-      if (operand >= 0) reached[operand] = 1;
-    }
-  }
+  // What the outputs reach; node ids are a topological order already.
+  const std::vector<char> reached = reachable(g, outputs);
   std::vector<int> input_position(static_cast<std::size_t>(g.size()), -1);
   for (std::size_t k = 0; k < inputs.size(); ++k) {
     GAITOPT_ASSERT(g.node(inputs[k]).op == Op::kInput, "input {} of {} is not an input node", k,

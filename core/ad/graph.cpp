@@ -10,6 +10,19 @@ namespace {
 thread_local Graph* g_current = nullptr;
 }
 
+std::vector<char> reachable(const Graph& g, const std::vector<int>& outputs) {
+  std::vector<char> reached(static_cast<std::size_t>(g.size()), 0);
+  for (int o : outputs) reached[o] = 1;
+  for (int id = g.size() - 1; id >= 0; --id) {  // operands have smaller ids
+    if (!reached[id]) continue;
+    const Node& n = g.node(id);
+    for (int operand : {n.a, n.b, n.c}) {
+      if (operand >= 0) reached[operand] = 1;
+    }
+  }
+  return reached;
+}
+
 Graph& current_graph() {
   GAITOPT_ASSERT(g_current != nullptr, "a Sym operation outside a GraphScope");
   return *g_current;

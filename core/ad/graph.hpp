@@ -54,6 +54,9 @@ class Graph {
   int zero_ = -1, one_ = -1;
 };
 
+/// 1 for every node that one of `outputs` depends on (outputs included), else 0.
+std::vector<char> reachable(const Graph& g, const std::vector<int>& outputs);
+
 /// The graph that Sym operations record into, set by a GraphScope on this thread.
 Graph& current_graph();
 

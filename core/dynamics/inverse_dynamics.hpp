@@ -136,27 +136,18 @@ void inverse_dynamics(const MultibodyModel& m, const S* q, const S* qdot, const 
   }
 
   // Outward: poses of every body in ground, as Taylor2 series.
-  std::vector<Mat3<T>> R_GB(nb);
-  std::vector<Vec3<T>> p_GB(nb);
+  std::vector<Mat3<T>> R_GB;
+  std::vector<Vec3<T>> p_GB;
+  body_poses(m, c, R_GB, p_GB);
+  // Values of each joint's F frame orientation and M frame origin, for the projections.
   std::vector<Mat3<S>> R_GF_value(m.joints.size());
   std::vector<Vec3<S>> p_GM_value(m.joints.size());
   for (std::size_t ji = 0; ji < m.joints.size(); ++ji) {
     const Joint& j = m.joints[ji];
-    const Mat3<T> R_GP = j.parent < 0 ? Mat3<T>::identity() : R_GB[j.parent];
-    const Vec3<T> p_GP = j.parent < 0 ? Vec3<T>() : p_GB[j.parent];
-    Mat3<T> R_FM;
-    Vec3<T> p_FM;
-    detail::joint_transform(j, c, R_FM, p_FM);
-    const Mat3<T> R_GF = R_GP * constant_mat<T>(j.X_PF.R);
-    const Vec3<T> p_GF = p_GP + R_GP * constant_vec<T>(j.X_PF.p);
-    const Mat3<T> R_GM = R_GF * R_FM;
-    const Vec3<T> p_GM = p_GF + R_GF * p_FM;
-    const Mat3<double> R_MB = transpose(j.X_BM.R);
-    const Vec3<double> p_MB = -(R_MB * j.X_BM.p);
-    R_GB[j.child] = R_GM * constant_mat<T>(R_MB);
-    p_GB[j.child] = p_GM + R_GM * constant_vec<T>(p_MB);
-    R_GF_value[ji] = part(R_GF, 0);
-    p_GM_value[ji] = part(p_GM, 0);
+    const Mat3<S> R_GP = j.parent < 0 ? Mat3<S>::identity() : part(R_GB[j.parent], 0);
+    R_GF_value[ji] = R_GP * constant_mat<S>(j.X_PF.R);
+    // M's origin is the point p_BM of the child body.
+    p_GM_value[ji] = part(p_GB[j.child], 0) + part(R_GB[j.child], 0) * constant_vec<S>(j.X_BM.p);
   }
 
   // Net force and moment about the ground origin of each body.

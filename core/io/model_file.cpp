@@ -191,13 +191,7 @@ void write_model_yaml(const ModelFile& file, const std::string& path, const std:
 }
 
 ModelFile read_model_file(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw Error(fmt::format("{}: model file not found", path));
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    throw Error(fmt::format("{}:{}:{}: not valid YAML: {}", path, e.mark.line + 1, e.mark.column + 1, e.msg));
-  }
+  const YAML::Node root = load_yaml_file(path, "model file");
   auto source = std::make_shared<SpecSource>();
   source->file = path;
   source->base_dir = std::filesystem::path(path).parent_path().string();

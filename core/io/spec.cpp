@@ -199,16 +199,7 @@ Spec load_spec(const std::string& file, const std::vector<std::string>& override
   auto source = std::make_shared<SpecSource>();
   source->file = file;
   source->base_dir = fs::path(file).parent_path().string();
-  if (!fs::is_regular_file(file)) {
-    throw Error(fmt::format("{}: spec file not found", file));
-  }
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::ParserException& e) {
-    throw Error(fmt::format("{}:{}:{}: not valid YAML: {}", file, e.mark.line + 1,
-                            e.mark.column + 1, e.msg));
-  }
+  YAML::Node root = load_yaml_file(file, "spec file");
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   for (const auto& o : overrides) apply_override(root, o, *source);
 

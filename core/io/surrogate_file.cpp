@@ -40,13 +40,7 @@ void write_surrogates_yaml(const std::string& path, const std::string& origin,
 }
 
 std::vector<MuscleSurrogate> read_surrogates_yaml(const std::string& path, const MultibodyModel& model) {
-  if (!std::filesystem::is_regular_file(path)) throw Error(fmt::format("{}: surrogate file not found", path));
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    throw Error(fmt::format("{}:{}:{}: not valid YAML: {}", path, e.mark.line + 1, e.mark.column + 1, e.msg));
-  }
+  const YAML::Node root = load_yaml_file(path, "surrogate file");
   auto source = std::make_shared<SpecSource>();
   source->file = path;
   MapReader top(root, "", source);

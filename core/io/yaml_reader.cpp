@@ -40,6 +40,15 @@ std::string describe(const YAML::Node& n) {
 
 }  // namespace
 
+YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
+  if (!std::filesystem::is_regular_file(path)) throw Error(fmt::format("{}: {} not found", path, what));
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    throw Error(fmt::format("{}:{}:{}: not valid YAML: {}", path, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+}
+
 std::string closest_match(const std::string& word, const std::vector<std::string>& choices) {
   std::string best;
   int best_d = 1 << 30;

@@ -74,6 +74,10 @@ class MapReader {
   std::set<std::string> read_;
 };
 
+/// Parses a YAML file; a missing file or a syntax error is a gaitopt::Error naming `what`
+/// (e.g. "model file"), the file, line and column.
+YAML::Node load_yaml_file(const std::string& path, const std::string& what);
+
 /// The closest of `choices` to `word` if it is a plausible typo, else "".
 std::string closest_match(const std::string& word, const std::vector<std::string>& choices);
 
