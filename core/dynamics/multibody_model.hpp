@@ -50,6 +50,18 @@ struct Body {
   Mat3<double> inertia;              ///< about the COM, in B [kg·m²]
 };
 
+/// The symmetric inertia matrix from (Ixx, Iyy, Izz, Ixy, Ixz, Iyz), OpenSim's order.
+inline Mat3<double> inertia_from_moments(const double I[6]) {
+  Mat3<double> J;
+  J.m[0][0] = I[0];
+  J.m[1][1] = I[1];
+  J.m[2][2] = I[2];
+  J.m[0][1] = J.m[1][0] = I[3];
+  J.m[0][2] = J.m[2][0] = I[4];
+  J.m[1][2] = J.m[2][1] = I[5];
+  return J;
+}
+
 struct Coordinate {
   std::string name;
   double default_value = 0;

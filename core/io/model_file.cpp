@@ -223,12 +223,7 @@ ModelFile read_model_file(const std::string& path) {
     const auto com = b.numbers("com", 3);
     body.com = {com[0], com[1], com[2]};
     const auto I = b.numbers("inertia", 6);  // Ixx Iyy Izz Ixy Ixz Iyz about the COM
-    body.inertia.m[0][0] = I[0];
-    body.inertia.m[1][1] = I[1];
-    body.inertia.m[2][2] = I[2];
-    body.inertia.m[0][1] = body.inertia.m[1][0] = I[3];
-    body.inertia.m[0][2] = body.inertia.m[2][0] = I[4];
-    body.inertia.m[1][2] = body.inertia.m[2][1] = I[5];
+    body.inertia = inertia_from_moments(I.data());
     b.finish();
     body_of[body.name] = static_cast<int>(m.bodies.size());
     m.bodies.push_back(body);

@@ -68,6 +68,16 @@ std::string trimmed(const char* s) {
   return t.substr(b, t.find_last_not_of(" \t\r\n") - b + 1);
 }
 
+// A number child, or `fallback` when absent.
+double number_or(const pugi::xml_node& n, const char* child, double fallback) {
+  return n.child(child) ? std::stod(trimmed(n.child_value(child))) : fallback;
+}
+
+// The 4.x socket's value, else the 3.x element's: the two formats name references differently.
+std::string socket_or(const pugi::xml_node& n, const std::string& socket, const std::string& v3) {
+  return n.child(socket.c_str()) ? trimmed(n.child_value(socket.c_str())) : trimmed(n.child_value(v3.c_str()));
+}
+
 bool as_bool(const pugi::xml_node& n, const char* child) {
   const std::string v = trimmed(n.child_value(child));
   return v == "true" || v == "1";
@@ -121,14 +131,9 @@ class Importer {
       std::copy(v.begin(), v.end(), I);
     } else {
       const char* names[6] = {"inertia_xx", "inertia_yy", "inertia_zz", "inertia_xy", "inertia_xz", "inertia_yz"};
-      for (int k = 0; k < 6; ++k) I[k] = b.child(names[k]) ? std::stod(trimmed(b.child_value(names[k]))) : 0.0;
+      for (int k = 0; k < 6; ++k) I[k] = number_or(b, names[k], 0.0);
     }
-    body.inertia.m[0][0] = I[0];
-    body.inertia.m[1][1] = I[1];
-    body.inertia.m[2][2] = I[2];
-    body.inertia.m[0][1] = body.inertia.m[1][0] = I[3];
-    body.inertia.m[0][2] = body.inertia.m[2][0] = I[4];
-    body.inertia.m[1][2] = body.inertia.m[2][1] = I[5];
+    body.inertia = inertia_from_moments(I);
     for (int k = 0; k < 3; ++k) {
       if (I[k] > I[(k + 1) % 3] + I[(k + 2) % 3] * (1 + 1e-9)) {
         out_.messages.push_back({ImportMessage::Severity::kWarning, body.name, "Body", r_.line(b),
@@ -180,7 +185,7 @@ class Importer {
   int add_coordinate(const pugi::xml_node& c) {
     Coordinate co;
     co.name = c.attribute("name").as_string();
-    if (c.child("default_value")) co.default_value = std::stod(trimmed(c.child_value("default_value")));
+    co.default_value = number_or(c, "default_value", 0.0);
     if (c.child("range")) {
       const auto v = r_.numbers(c, "range", 2);
       co.range_min = v[0];
@@ -208,7 +213,7 @@ class Importer {
     if (type == "MultiplierFunction") {
       pugi::xml_node inner = f.child("function");
       if (inner && !inner.attribute("name")) inner = inner.first_child();
-      const double s = f.child("scale") ? std::stod(trimmed(f.child_value("scale"))) : 1.0;
+      const double s = number_or(f, "scale", 1.0);
       return parse_function(inner, axis, coordinate, scale * s);
     }
     if (coordinate < 0) r_.fail(axis, fmt::format("a {} needs a coordinate", type));
@@ -332,7 +337,7 @@ class Importer {
     CoordinateFunction cf;
     cf.coordinate = coordinate;
     while (std::string(f.name()) == "MultiplierFunction") {
-      cf.scale *= f.child("scale") ? std::stod(trimmed(f.child_value("scale"))) : 1.0;
+      cf.scale *= number_or(f, "scale", 1.0);
       f = f.child("function").first_child();
     }
     const std::string type = f.name();
@@ -368,15 +373,13 @@ class Importer {
   PathPoint path_point(const pugi::xml_node& p) {
     PathPoint pp;
     pp.name = p.attribute("name").as_string();
-    const std::string body = p.child("socket_parent_frame") ? trimmed(p.child_value("socket_parent_frame"))
-                                                            : trimmed(p.child_value("body"));
+    const std::string body = socket_or(p, "socket_parent_frame", "body");
     pp.body = body_named(p, body);
     pp.location = r_.vec3(p, "location");
     const std::string type = p.name();
     if (type == "ConditionalPathPoint") {
       pp.kind = PathPoint::Kind::kConditional;
-      const std::string c = p.child("socket_coordinate") ? trimmed(p.child_value("socket_coordinate"))
-                                                         : trimmed(p.child_value("coordinate"));
+      const std::string c = socket_or(p, "socket_coordinate", "coordinate");
       pp.coordinate = coordinate_named(p, c);
       const auto range = r_.numbers(p, "range", 2);
       pp.range_min = range[0];
@@ -386,9 +389,8 @@ class Importer {
       const char* axes[3] = {"x", "y", "z"};
       for (int k = 0; k < 3; ++k) {
         const std::string loc = std::string(axes[k]) + "_location";
-        const std::string socket = "socket_" + std::string(axes[k]) + "_coordinate";
-        const std::string v3 = std::string(axes[k]) + "_coordinate";
-        const std::string c = p.child(socket.c_str()) ? trimmed(p.child_value(socket.c_str())) : trimmed(p.child_value(v3.c_str()));
+        const std::string c = socket_or(p, "socket_" + std::string(axes[k]) + "_coordinate",
+                                        std::string(axes[k]) + "_coordinate");
         const int ci = c.empty() ? -1 : coordinate_named(p, c);
         if (p.child(loc.c_str())) {
           pp.moving[k] = path_function(p.child(loc.c_str()), ci);
@@ -413,9 +415,7 @@ class Importer {
       Muscle mu;
       mu.name = m.attribute("name").as_string();
       mu.type = type;
-      auto number = [&](const char* key, double fallback) {
-        return m.child(key) ? std::stod(trimmed(m.child_value(key))) : fallback;
-      };
+      auto number = [&](const char* key, double fallback) { return number_or(m, key, fallback); };
       MuscleParameters& p = mu.parameters;
       p.max_isometric_force = number("max_isometric_force", 0);
       p.optimal_fiber_length = number("optimal_fiber_length", 0);
@@ -451,7 +451,7 @@ class Importer {
         CoordinateActuatorSpec a;
         a.name = f.attribute("name").as_string();
         a.coordinate = coordinate_named(f, trimmed(f.child_value("coordinate")));
-        auto number = [&](const char* k, double d) { return f.child(k) ? std::stod(trimmed(f.child_value(k))) : d; };
+        auto number = [&](const char* k, double d) { return number_or(f, k, d); };
         a.optimal_force = number("optimal_force", 1);
         a.min_control = number("min_control", -1);
         a.max_control = number("max_control", 1);
@@ -461,7 +461,7 @@ class Importer {
       }
       if (type != "SmoothSphereHalfSpaceForce") continue;
       auto lookup = [&](const char* socket, const char* v3) {
-        const std::string path = f.child(socket) ? trimmed(f.child_value(socket)) : trimmed(f.child_value(v3));
+        const std::string path = socket_or(f, socket, v3);
         const auto it = geometry.find(body_of(path));
         if (it == geometry.end()) r_.fail(f, fmt::format("contact geometry '{}' not found", path));
         return it->second;
@@ -470,19 +470,17 @@ class Importer {
       const pugi::xml_node half = lookup("socket_half_space", "contact_half_space");
       ContactSphere c;
       c.name = f.attribute("name").as_string();
-      const std::string frame = sphere.child("socket_frame") ? trimmed(sphere.child_value("socket_frame"))
-                                                             : trimmed(sphere.child_value("body_name"));
+      const std::string frame = socket_or(sphere, "socket_frame", "body_name");
       c.body = body_named(sphere, frame);
       c.center = r_.vec3(sphere, "location");
       c.radius = std::stod(trimmed(sphere.child_value("radius")));
-      const std::string half_frame = half.child("socket_frame") ? trimmed(half.child_value("socket_frame"))
-                                                                : trimmed(half.child_value("body_name"));
+      const std::string half_frame = socket_or(half, "socket_frame", "body_name");
       if (body_named(half, half_frame) != -1) r_.fail(half, "only half spaces fixed to ground are supported");
       // Simbody's half space is x > 0 of its frame: the outward normal is −x of that frame.
       const Mat3<double> R = body_fixed_xyz(r_.vec3(half, "orientation"));
       c.normal = {-R.m[0][0], -R.m[1][0], -R.m[2][0]};
       c.offset = dot(c.normal, r_.vec3(half, "location"));
-      auto number = [&](const char* k, double d) { return f.child(k) ? std::stod(trimmed(f.child_value(k))) : d; };
+      auto number = [&](const char* k, double d) { return number_or(f, k, d); };
       SmoothContactParameters& p = c.parameters;
       p.stiffness = number("stiffness", p.stiffness);
       p.dissipation = number("dissipation", p.dissipation);

@@ -303,27 +303,8 @@ void compare(const MultibodyModel& m, std::mt19937& rng, bool external, const st
 
 TEST(InverseDynamicsVsSimbody, RandomTrees) {
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-1, 1);
   for (int model = 0; model < 6; ++model) {
-    const MultibodyModel m = random_tree(3 + model, rng);
-    SimbodyOracle oracle(m);
-    const int n = static_cast<int>(m.dofs().size());
-    for (int trial = 0; trial < 10; ++trial) {
-      std::vector<double> q(n), qd(n), qdd(n), tau(n);
-      for (int k = 0; k < n; ++k) {
-        q[k] = u(rng);
-        qd[k] = 2 * u(rng);
-        qdd[k] = 10 * u(rng);
-      }
-      std::vector<PointForce<double>> ext{{static_cast<int>(m.bodies.size()) - 1,
-                                           {0.05, -0.1, 0.02}, {30 * u(rng), 200 * u(rng), 10 * u(rng)}}};
-      inverse_dynamics(m, q.data(), qd.data(), qdd.data(), ext, tau.data());
-      const std::vector<double> expected = oracle.residual(q, qd, qdd, ext);
-      for (int k = 0; k < n; ++k) {
-        ASSERT_NEAR(tau[k], expected[k], 1e-9 * std::max(1.0, std::abs(expected[k])))
-            << "model " << model << " trial " << trial << " dof " << k;
-      }
-    }
+    compare(random_tree(3 + model, rng), rng, true, "random tree " + std::to_string(model));
   }
 }
 
