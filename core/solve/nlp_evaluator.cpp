@@ -85,13 +85,17 @@ void NlpEvaluator::build_hessian_structure() {
   std::size_t max_nnz = block_.size();
   for (const auto& inst : nlp_.instances()) {
     const Sparsity& local = *derivs_[inst.kernel]->hessian_structure();
-    std::vector<int> scatter(local.nnz());
+    std::vector<int> scatter(local.nnz()), doubled;
     for (int k = 0; k < local.nnz(); ++k) {
       const auto it = std::lower_bound(keys.begin(), keys.end(), key_of(inst, local, k));
       scatter[k] = static_cast<int>(it - keys.begin());
+      if (local.row[k] != local.col[k] && inst.inputs[local.row[k]] == inst.inputs[local.col[k]]) {
+        doubled.push_back(k);
+      }
     }
     max_nnz = std::max<std::size_t>(max_nnz, scatter.size());
     hess_scatter_.push_back(std::move(scatter));
+    hess_doubled_.push_back(std::move(doubled));
   }
   block_.resize(max_nnz);
 }
@@ -160,6 +164,7 @@ void NlpEvaluator::hess_l(const double* x, double sigma, const double* lambda, d
     derivs_[inst.kernel]->hessian(gather(inst, x), inst.param.data(), sigma,
                                   lambda + inst.first_row, block_.data());
     const auto& scatter = hess_scatter_[i];
+    for (int k : hess_doubled_[i]) block_[k] *= 2.0;
     for (std::size_t k = 0; k < scatter.size(); ++k) values[scatter[k]] += block_[k];
   }
 }

@@ -55,6 +55,9 @@ class NlpEvaluator {
   std::vector<std::vector<int>> jac_scatter_;                // per instance: local nz → global
   Sparsity hessian_;                                         // lower triangle, global
   std::vector<std::vector<int>> hess_scatter_;               // per instance
+  // Per instance: local Hessian entries (r, c), r ≠ c, whose inputs are the same variable; they
+  // land on its diagonal twice (∂²/∂v² = H_rr + H_cc + 2·H_rc), so their value counts double.
+  std::vector<std::vector<int>> hess_doubled_;
   bool has_hessian_ = false;
   std::vector<double> in_, out_, block_;                     // work memory
   double setup_seconds_ = 0;

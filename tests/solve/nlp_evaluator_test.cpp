@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/solve/derivative_backend.hpp"
 #include "core/solve/fd_backend.hpp"
 #include "core/solve/nlp_evaluator.hpp"
 #include "tests/test_support.hpp"
@@ -48,6 +49,60 @@ TEST(NlpEvaluator, JacobianAndGradientMatchDenseDifferences) {
   for (int i = 0; i < nv; ++i) EXPECT_NEAR(grad[i], G[i], 1e-6) << i;
 
   EXPECT_GT(ev.times().n_jac_g, 0);
+}
+
+// A kernel whose instances may read one variable through two inputs.
+class CrossTermKernel : public KernelFor<CrossTermKernel> {
+ public:
+  std::string name() const override { return "cross_term"; }
+  int n_in() const override { return 2; }
+  int n_param() const override { return 0; }
+  int n_out() const override { return 1; }
+  bool has_objective() const override { return true; }
+  template <class S>
+  void compute(const S* in, const S*, S* out, S* objective) const {
+    using std::sin;
+    out[0] = in[0] * in[1] * in[1];
+    *objective = sin(in[0]) * in[1] + in[0] * in[0];
+  }
+};
+
+// Reading a variable twice puts an off-diagonal kernel entry on the NLP's diagonal: it must
+// count twice there (and once per input in the Jacobian and gradient).
+TEST(NlpEvaluator, VariableReadTwiceHasTheRightHessian) {
+  Nlp nlp;
+  nlp.add_variables(2, -10, 10, 0.0);
+  const int id = nlp.add_kernel(std::make_unique<CrossTermKernel>());
+  nlp.add_instance(id, {0, 0}, {}, {0.0}, {0.0});
+  nlp.add_instance(id, {1, 0}, {}, {0.0}, {0.0});
+  BackendOptions options;
+  options.exact_hessian = true;
+  auto backend = make_derivative_backend("vm", options);
+  NlpEvaluator ev(nlp, *backend);
+  const std::vector<double> x{0.7, -0.4};
+  const double sigma = 1.3;
+  const std::vector<double> lambda{0.5, -2.0};
+  // Lagrangian by hand: σ(sin x0·x0 + x0² + sin x1·x0 + x1²) + λ0 x0³ + λ1 x1 x0².
+  auto lagrangian_hessian = [&](int r, int c) {
+    const double x0 = x[0], x1 = x[1];
+    if (r == 0 && c == 0) {
+      return sigma * (2 * std::cos(x0) - x0 * std::sin(x0) + 2) + lambda[0] * 6 * x0 +
+             lambda[1] * 2 * x1;
+    }
+    if (r == 1 && c == 1) return sigma * (-std::sin(x1) * x0 + 2);
+    return sigma * std::cos(x1) + lambda[1] * 2 * x0;
+  };
+  const Sparsity& s = ev.hessian_sparsity();
+  std::vector<double> values(s.nnz());
+  ev.hess_l(x.data(), sigma, lambda.data(), values.data());
+  ASSERT_EQ(s.nnz(), 3);
+  for (int k = 0; k < s.nnz(); ++k) {
+    EXPECT_NEAR(values[k], lagrangian_hessian(s.row[k], s.col[k]), 1e-12)
+        << s.row[k] << "," << s.col[k];
+  }
+  std::vector<double> grad(2);
+  ev.grad_f(x.data(), grad.data());
+  EXPECT_NEAR(grad[0], std::cos(x[0]) * x[0] + std::sin(x[0]) + 2 * x[0] + std::sin(x[1]), 1e-12);
 }
 
 }  // namespace
