@@ -8,13 +8,17 @@ add_library(gaitopt_core STATIC
   ad/sym.cpp
   common/coloring.cpp
   common/numeric_table.cpp
+  common/signal.cpp
   common/spline.cpp
   muscle/surrogate.cpp
   ocp/kernel_structure.cpp
   ocp/nlp.cpp
   ocp/radau.cpp
   ocp/radau_transcription.cpp
-  problems/musculoskeletal/skeleton_muscle_kernel.cpp
+  problems/musculoskeletal/musculoskeletal_dynamics.cpp
+  problems/predictive2d/gait_cycle.cpp
+  problems/predictive2d/predictive2d_guess.cpp
+  problems/predictive2d/predictive2d_problem.cpp
   problems/pendulum/pendulum_guess.cpp
   problems/pendulum/pendulum_osim.cpp
   problems/pendulum/pendulum_problem.cpp
@@ -33,10 +37,13 @@ add_library(gaitopt_core STATIC
   io/spec.cpp
   io/surrogate_file.cpp
   io/yaml_reader.cpp
+  report/gait_report.cpp
   report/run_report.cpp
   report/trajectory_files.cpp
   run/check_derivatives.cpp
   run/eval_paths.cpp
+  run/pendulum_session.cpp
+  run/predictive2d_session.cpp
   run/solve_spec.cpp
 )
 target_include_directories(gaitopt_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -13,6 +13,7 @@ packages=(
   libadolc-dev                         # the adolc derivative backend
   libtcc-dev tcc                       # codegen.compiler: libtcc (in-memory compilation)
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
+  gnuplot-nox                          # report plots (PNG via cairo, SVG)
 )
 
 missing=()

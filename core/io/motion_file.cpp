@@ -29,12 +29,20 @@ MotionTable read_motion_table(const std::string& path) {
   const auto end = std::find_if(lines.begin(), lines.end(), [](const std::string& l) { return l.rfind("endheader", 0) == 0; });
   if (end != lines.end()) {  // OpenSim storage
     for (auto it = lines.begin(); it != end; ++it) {
-      if (it->rfind("inDegrees", 0) == 0) t.in_degrees = it->find("yes") != std::string::npos;
+      if (it->rfind("inDegrees", 0) == 0) {
+        t.in_degrees = it->find("yes") != std::string::npos;
+        t.degrees_declared = true;
+      }
     }
     first = static_cast<std::size_t>(end - lines.begin()) + 1;
     separator = '\t';
   }
-  while (first < lines.size() && lines[first].find_first_not_of(" \t") == std::string::npos) ++first;
+  // Blank lines and '#' comments before the column header are skipped.
+  auto skippable = [&](const std::string& l) {
+    const auto b = l.find_first_not_of(" \t");
+    return b == std::string::npos || l[b] == '#';
+  };
+  while (first < lines.size() && skippable(lines[first])) ++first;
   if (first >= lines.size()) throw Error(fmt::format("{}: no column header found", path));
   auto split = [&](const std::string& line) {
     std::vector<std::string> cells;

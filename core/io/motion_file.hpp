@@ -12,6 +12,7 @@ struct MotionTable {
   std::vector<std::string> columns;        ///< e.g. time, pelvis_tilt, …
   std::vector<std::vector<double>> rows;
   bool in_degrees = false;                 ///< the header's inDegrees=yes
+  bool degrees_declared = false;           ///< the header has an inDegrees line
   int column(const std::string& name) const;  ///< -1 when absent
 };
 

@@ -4,11 +4,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
 #include "core/common/numeric_table.hpp"
+#include "core/io/model_file.hpp"
 #include "core/io/yaml_reader.hpp"
 #include "core/solve/adolc_backend.hpp"
 #include "core/solve/derivative_backend.hpp"
@@ -138,6 +140,107 @@ void read_pendulum(MapReader& top, Spec& spec) {
   ocp.finish();
 }
 
+/// Metabolic parameters per model muscle, matched by the muscle name without its side suffix.
+std::vector<MetabolicMuscle> read_metabolic_table(const std::string& file, const ModelFile& model,
+                                                  MapReader& where, const std::string& key) {
+  std::ifstream in(file);
+  std::map<std::string, MetabolicMuscle> table;
+  std::string line;
+  int line_no = 0;
+  bool header = true;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      header = false;
+      continue;
+    }
+    std::stringstream ss(line);
+    std::string name, tension, fraction;
+    std::getline(ss, name, ',');
+    std::getline(ss, tension, ',');
+    std::getline(ss, fraction, ',');
+    try {
+      table[name] = {std::stod(tension), std::stod(fraction)};
+    } catch (const std::exception&) {
+      where.fail(key, fmt::format("{}:{}: expected muscle,specific_tension_MPa,"
+                                  "slow_twitch_fraction, got '{}'", file, line_no, line));
+    }
+  }
+  std::vector<MetabolicMuscle> out;
+  for (const Muscle& m : model.muscles) {
+    std::string base = m.name;
+    if (base.size() > 2 && (base.ends_with("_l") || base.ends_with("_r"))) base.resize(base.size() - 2);
+    const auto it = table.count(m.name) ? table.find(m.name) : table.find(base);
+    if (it == table.end()) {
+      where.fail(key, fmt::format("{} has no row for muscle '{}' (nor '{}')", file, m.name, base));
+    }
+    out.push_back(it->second);
+  }
+  return out;
+}
+
+void read_predictive2d(MapReader& top, Spec& spec) {
+  Predictive2dSpec& p = spec.predictive2d;
+  Predictive2dOptions& o = p.options;
+  const fs::path data = gaitopt_data_dir();
+  MapReader model = top.map("model");
+  p.model_file = model.existing_file("file", (data / "models" / "gait2d.yaml").string());
+  p.surrogate_file = model.existing_file("surrogates", (data / "surrogates" / "gait2d.yaml").string());
+  o.paper_friction_min = model.choice("contact_friction", "smooth", {"smooth", "paper"}) == "paper";
+  o.forward_coordinate = model.string("forward_coordinate", o.forward_coordinate);
+  model.finish();
+
+  MapReader ocp = top.map("ocp");
+  o.speed = ocp.number("speed", 1.33, 0.05, 10.0);
+  MapReader duration = ocp.map("duration");
+  o.duration_guess = duration.number("guess", 0.6, 0.01, 10.0);
+  o.duration_lower = duration.number("lower", 0.1, 0.001, 10.0);
+  o.duration_upper = duration.number("upper", 1.0, 0.001, 10.0);
+  if (o.duration_lower >= o.duration_upper) {
+    duration.fail("upper", fmt::format("must exceed ocp.duration.lower ({})", o.duration_lower));
+  }
+  duration.finish();
+  MapReader weights = ocp.map("weights");
+  o.weights.activation = weights.number("activation", 1.0, 0, 1e6);
+  o.weights.actuator = weights.number("actuator", 1.0, 0, 1e6);
+  o.weights.acceleration = weights.number("acceleration", 1.0, 0, 1e6);
+  o.weights.controls = weights.number("controls", 0.001, 0, 1e6);
+  weights.finish();
+  MapReader metabolics = ocp.map("metabolics");
+  const bool metabolic_on = metabolics.boolean("enabled", false);
+  const double metabolic_weight = metabolics.number("weight", 1e-4, 0, 1e6);
+  o.weights.metabolic = metabolic_on ? metabolic_weight : 0.0;
+  p.metabolics_file =
+      metabolics.existing_file("parameters", (data / "muscle" / "gait2d_metabolics.csv").string());
+  const ModelFile m = load_model(p.model_file);
+  o.metabolics = read_metabolic_table(p.metabolics_file, m, metabolics, "parameters");
+  metabolics.finish();
+  ocp.finish();
+}
+
+void read_predictive2d_guess(MapReader& top, Spec& spec) {
+  MapReader g = top.map("initial_guess");
+  GuessSpec& guess = spec.guess;
+  guess.number = g.integer("number", 2, 1, 3);
+  const char* motions[] = {"", "ik_walking_half_cycle.mot", "ik_running_half_cycle.mot"};
+  guess.file_was_default = !g.has("file");
+  if (guess.number == 1) {
+    if (g.has("file")) g.fail("file", "initial guess 1 (quasi-random) reads no file; remove the key or use number 2 or 3");
+  } else {
+    guess.file = g.existing_file(
+        "file", (fs::path(gaitopt_data_dir()) / "predictive2d" / motions[guess.number - 1]).string());
+  }
+  MotionGuessOptions& m = spec.predictive2d.guess;
+  m.cutoff_hz = g.number("cutoff_hz", 6.0, 0.01, 1e4);
+  if (g.has("columns")) {
+    MapReader columns = g.map("columns");
+    m.columns.clear();
+    for (const auto& [name, column, where] : columns.scalar_entries()) m.columns[name] = column;
+  }
+  g.finish();
+}
+
 void read_guess(MapReader& top, Spec& spec) {
   MapReader g = top.map("initial_guess");
   GuessSpec& guess = spec.guess;
@@ -164,7 +267,8 @@ void read_solver(MapReader& top, Spec& spec) {
   o.linear_solver = s.choice("linear_solver", "mumps", linear_solver_names());
   o.hessian = s.choice("hessian", "limited-memory", hessian_mode_names());
   o.tol = s.number("tol", 1e-6, 1e-16, 1e3);
-  o.max_iter = s.integer("max_iter", 3000, 0, 100000000);
+  // The seed paper: IPOPT's default 3000 for the pendulums, 10000 for walking (FORMULATION §0.2).
+  o.max_iter = s.integer("max_iter", spec.problem == "pendulum" ? 3000 : 10000, 0, 100000000);
   o.mu_strategy = s.choice("mu_strategy", "adaptive", mu_strategy_names());
   o.print_level = s.integer("print_level", 5, 0, 12);
   // Options with their own spec key, or that gaitopt manages, cannot be passed through.
@@ -208,9 +312,9 @@ Spec load_spec(const std::string& file, const std::vector<std::string>& override
   spec.file = file;
   spec.name = fs::path(file).stem().string();
   if (!top.has("problem")) {
-    top.fail("problem", "required key missing; valid choices: pendulum");
+    top.fail("problem", "required key missing; valid choices: pendulum, predictive2d");
   }
-  spec.problem = top.choice("problem", "", {"pendulum"});
+  spec.problem = top.choice("problem", "", {"pendulum", "predictive2d"});
   if (top.string("derivatives", "") == "adolc" && !adolc_available()) {
     top.fail("derivatives", fmt::format("adolc is unavailable: gaitopt was built without ADOL-C "
                                         "(install libadolc-dev and rebuild); available: {}",
@@ -222,15 +326,25 @@ Spec load_spec(const std::string& file, const std::vector<std::string>& override
   spec.compiler_flags = cg.string("flags", "-O1");
   spec.cache_dir = cg.path("cache_dir", "");
   cg.finish();
-  read_pendulum(top, spec);
+  const bool pendulum = spec.problem == "pendulum";
+  if (pendulum) {
+    read_pendulum(top, spec);
+  } else {
+    read_predictive2d(top, spec);
+  }
 
   MapReader t = top.map("transcription");
   spec.scheme = t.choice("scheme", "radau3", {"radau3"});
-  spec.intervals = t.integer("intervals", paper_intervals(spec.pendulum.dofs), 1, 100000);
+  spec.intervals = t.integer("intervals", pendulum ? paper_intervals(spec.pendulum.dofs) : 50,
+                             pendulum ? 1 : 3, 100000);
   t.finish();
 
   read_solver(top, spec);
-  read_guess(top, spec);
+  if (pendulum) {
+    read_guess(top, spec);
+  } else {
+    read_predictive2d_guess(top, spec);
+  }
 
   MapReader out = top.map("output");
   spec.output_dir = out.string("dir", (fs::path("reports") / spec.name).string());
@@ -239,11 +353,50 @@ Spec load_spec(const std::string& file, const std::vector<std::string>& override
   return spec;
 }
 
-std::string effective_spec_yaml(const Spec& s) {
-  YAML::Emitter e;
-  e.SetDoublePrecision(10);
-  e << YAML::BeginMap;
-  e << YAML::Key << "problem" << YAML::Value << s.problem;
+namespace {
+
+void emit_predictive2d(YAML::Emitter& e, const Spec& s) {
+  const Predictive2dSpec& p = s.predictive2d;
+  const Predictive2dOptions& o = p.options;
+  e << YAML::Key << "model" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "file" << YAML::Value << p.model_file;
+  e << YAML::Key << "surrogates" << YAML::Value << p.surrogate_file;
+  e << YAML::Key << "contact_friction" << YAML::Value << (o.paper_friction_min ? "paper" : "smooth");
+  e << YAML::Key << "forward_coordinate" << YAML::Value << o.forward_coordinate;
+  e << YAML::EndMap;
+  e << YAML::Key << "ocp" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "speed" << YAML::Value << o.speed;
+  e << YAML::Key << "duration" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+    << "guess" << YAML::Value << o.duration_guess << YAML::Key << "lower" << YAML::Value
+    << o.duration_lower << YAML::Key << "upper" << YAML::Value << o.duration_upper << YAML::EndMap;
+  e << YAML::Key << "weights" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+    << "activation" << YAML::Value << o.weights.activation << YAML::Key << "actuator"
+    << YAML::Value << o.weights.actuator << YAML::Key << "acceleration" << YAML::Value
+    << o.weights.acceleration << YAML::Key << "controls" << YAML::Value << o.weights.controls
+    << YAML::EndMap;
+  e << YAML::Key << "metabolics" << YAML::Value << YAML::BeginMap << YAML::Key << "enabled"
+    << YAML::Value << (o.weights.metabolic > 0) << YAML::Key << "weight" << YAML::Value
+    << o.weights.metabolic << YAML::Key << "parameters" << YAML::Value << p.metabolics_file
+    << YAML::EndMap;
+  e << YAML::EndMap;
+}
+
+void emit_predictive2d_guess(YAML::Emitter& e, const Spec& s) {
+  e << YAML::Key << "initial_guess" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "number" << YAML::Value << s.guess.number;
+  if (s.guess.number > 1) {
+    e << YAML::Key << "file" << YAML::Value << s.guess.file;
+    e << YAML::Key << "cutoff_hz" << YAML::Value << s.predictive2d.guess.cutoff_hz;
+    e << YAML::Key << "columns" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (const auto& [name, column] : s.predictive2d.guess.columns) {
+      e << YAML::Key << name << YAML::Value << column;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+}
+
+void emit_pendulum(YAML::Emitter& e, const Spec& s) {
   e << YAML::Key << "model" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "dofs" << YAML::Value << s.pendulum.dofs;
   e << YAML::Key << "links" << YAML::Value << YAML::BeginSeq;
@@ -269,6 +422,29 @@ std::string effective_spec_yaml(const Spec& s) {
     << YAML::Value << p.torque_scale << YAML::EndMap;
   e << YAML::Key << "acceleration_weight" << YAML::Value << p.acceleration_weight;
   e << YAML::EndMap;
+}
+
+void emit_pendulum_guess(YAML::Emitter& e, const Spec& s) {
+  e << YAML::Key << "initial_guess" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "number" << YAML::Value << s.guess.number;
+  e << YAML::Key << "file" << YAML::Value << (s.guess.file.empty() ? "none" : s.guess.file);
+  e << YAML::Key << "seed" << YAML::Value << s.guess.seed;
+  e << YAML::Key << "amplitude_deg" << YAML::Value << s.guess.amplitude_deg;
+  e << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string effective_spec_yaml(const Spec& s) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(10);
+  e << YAML::BeginMap;
+  e << YAML::Key << "problem" << YAML::Value << s.problem;
+  if (s.problem == "pendulum") {
+    emit_pendulum(e, s);
+  } else {
+    emit_predictive2d(e, s);
+  }
   e << YAML::Key << "transcription" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
     << "scheme" << YAML::Value << s.scheme << YAML::Key << "intervals" << YAML::Value
     << s.intervals << YAML::EndMap;
@@ -291,12 +467,11 @@ std::string effective_spec_yaml(const Spec& s) {
     e << YAML::EndMap;
   }
   e << YAML::EndMap;
-  e << YAML::Key << "initial_guess" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "number" << YAML::Value << s.guess.number;
-  e << YAML::Key << "file" << YAML::Value << (s.guess.file.empty() ? "none" : s.guess.file);
-  e << YAML::Key << "seed" << YAML::Value << s.guess.seed;
-  e << YAML::Key << "amplitude_deg" << YAML::Value << s.guess.amplitude_deg;
-  e << YAML::EndMap;
+  if (s.problem == "pendulum") {
+    emit_pendulum_guess(e, s);
+  } else {
+    emit_predictive2d_guess(e, s);
+  }
   e << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "dir"
     << YAML::Value << s.output_dir << YAML::EndMap;
   e << YAML::EndMap;

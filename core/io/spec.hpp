@@ -5,23 +5,36 @@
 #include <vector>
 
 #include "core/problems/pendulum/pendulum_problem.hpp"
+#include "core/problems/predictive2d/predictive2d_guess.hpp"
+#include "core/problems/predictive2d/predictive2d_problem.hpp"
 #include "core/solve/solver_options.hpp"
 
 namespace gaitopt {
 
 struct GuessSpec {
-  int number = 1;          ///< 1 = zeros; 2..10 = the paper's frozen random guesses
-  std::string file;        ///< guess table; "" = none found (regenerate from the seed)
+  /// pendulum: 1 = zeros, 2..10 = the paper's frozen random guesses;
+  /// predictive2d: 1 = quasi-random, 2 = walking data, 3 = running data
+  int number = 1;
+  std::string file;        ///< guess table or motion; "" = none found (pendulum: regenerate)
   bool file_was_default = true;
   unsigned seed = 0;       ///< for regenerated guesses
   double amplitude_deg = 20.0;
 };
 
+/// The 2D predictive walking problem's inputs (docs/spec.md, FORMULATION §2).
+struct Predictive2dSpec {
+  std::string model_file, surrogate_file;
+  std::string metabolics_file;  ///< specific tensions and slow-twitch fractions per muscle type
+  Predictive2dOptions options;  ///< metabolics filled from metabolics_file
+  MotionGuessOptions guess;
+};
+
 struct Spec {
   std::string file;     ///< the spec file as given
   std::string name;     ///< its stem, e.g. "pendulum3"
-  std::string problem;  ///< "pendulum"
+  std::string problem;  ///< "pendulum" or "predictive2d"
   PendulumOptions pendulum;
+  Predictive2dSpec predictive2d;
   std::string perturbation_file;
   std::string scheme = "radau3";
   int intervals = 25;

@@ -16,6 +16,13 @@
 //                                    S* c) const;
 //       boundary constraints (dim n_boundary) on the first and last mesh states, the
 //       parameters and the final time T (periodicity, average speed, …)
+//   template <class S> S mesh_lagrange(const S* x, const S* u, const S* p, const S* data) const;
+//       optional: an integrand evaluated at the mesh point that starts each interval (terms of
+//       mesh states and controls; it enters the objective as h·L, FORMULATION §0.1)
+//   template <class S> S objective_factor(const S* x0, const S* xN, const S* p, const S& T) const;
+//       optional, used when OcpDescription::objective_endpoint_states is not empty: the whole
+//       integral is multiplied by it (e.g. 1/distance travelled); x0, xN hold only the listed
+//       states of the first and last mesh points
 //   std::vector<double> interval_data(int k, double t_k) const;
 //       constant data of interval k (dim n_data), e.g. a measured perturbation at t_k (with a
 //       free final time, t_k is computed from OcpDescription::duration, the guess)
@@ -47,7 +54,11 @@ struct OcpDescription {
   std::vector<double> x_scale, u_scale;  ///< physical = scaled · scale (dims nx, nu)
   std::vector<double> p_scale;           ///< (dim n_parameters)
   Bounds x_bounds, u_bounds, p_bounds;   ///< physical units (dims nx, nu, n_parameters)
+  Bounds x0_bounds;  ///< bounds of the first mesh state when they differ (empty = x_bounds)
   Bounds path_bounds, boundary_bounds;   ///< (dims n_path, n_boundary)
+
+  /// States of X_0 and X_N passed to objective_factor (empty: the factor is 1).
+  std::vector<int> objective_endpoint_states;
 
   /// Continuity x_{k,3} = x_{k+1} imposed on scaled (true) or physical (false) states.
   bool continuity_in_scaled_units = true;

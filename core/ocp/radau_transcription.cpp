@@ -1,5 +1,7 @@
 #include "core/ocp/radau_transcription.hpp"
 
+#include <algorithm>
+
 namespace gaitopt {
 namespace detail {
 
@@ -17,7 +19,8 @@ void place_variables(const OcpDescription& d, const RadauLayout& layout, const O
                        value[i] / scale[i]);
     }
   };
-  place(layout.mesh_state(0), d.nx, d.x_scale, d.x_bounds, guess.states[0]);
+  place(layout.mesh_state(0), d.nx, d.x_scale, d.x0_bounds.lower.empty() ? d.x_bounds : d.x0_bounds,
+        guess.states[0]);
   for (int k = 0; k < N; ++k) {
     place(layout.control(k), d.nu, d.u_scale, d.u_bounds, guess.controls[k]);
     for (int j = 1; j <= 3; ++j) {
@@ -42,7 +45,7 @@ void append_trailing_inputs(const OcpDescription& d, const RadauLayout& layout,
 }  // namespace detail
 
 Trajectory extract_radau_trajectory(const OcpDescription& d, int intervals,
-                                    const std::vector<double>& x) {
+                                    const std::vector<double>& x, bool mesh_points_only) {
   const RadauLayout layout(d, intervals);
   GAITOPT_ASSERT(static_cast<int>(x.size()) == layout.n_variables(), "solution size");
   Trajectory t;
@@ -62,6 +65,14 @@ Trajectory extract_radau_trajectory(const OcpDescription& d, int intervals,
     for (int i = 0; i < d.nu; ++i) u[i] = x[layout.control(k) + i] * d.u_scale[i];
     return u;
   };
+  if (mesh_points_only) {
+    for (int k = 0; k <= intervals; ++k) {
+      t.time.push_back(k * h);
+      t.states.push_back(state(layout.mesh_state(k)));
+      t.controls.push_back(control(std::min(k, intervals - 1)));
+    }
+    return t;
+  }
   t.time.push_back(0.0);
   t.states.push_back(state(layout.mesh_state(0)));
   t.controls.push_back(control(0));

@@ -56,9 +56,10 @@ struct TrailingInputs {
   static int count(const OcpDescription& d) { return d.n_parameters + (d.free_final_time ? 1 : 0); }
 };
 
-/// The interval kernel: inputs [X_k, U_k, X_{k,1}, X_{k,2}, X_{k,3}, X_{k+1}, P, T?] (scaled),
-/// param [share of the horizon (1/N), data...], so h = T·param[0]; outputs [collocation
-/// defects (3·nx), path (n_path), continuity (nx)]; objective Σ_j B_j·h·L(X_{k,j}, U_k, P).
+/// The interval kernel: inputs [X_k, U_k, X_{k,1}, X_{k,2}, X_{k,3}, X_{k+1}, P, T?, E0?, EN?]
+/// (scaled; E0/EN = the objective endpoint states of X_0 and X_N), param [share of the horizon
+/// (1/N), data...], so h = T·param[0]; outputs [collocation defects (3·nx), path (n_path),
+/// continuity (nx)]; objective factor·(Σ_j B_j·h·L(X_{k,j}, U_k, P) + h·L_mesh(X_k, U_k, P)).
 template <class Problem>
 class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
  public:
@@ -66,7 +67,10 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
       : problem_(problem), d_(problem.description()) {}
 
   std::string name() const override { return problem_.name() + "_interval"; }
-  int n_in() const override { return 5 * d_.nx + d_.nu + TrailingInputs<double>::count(d_); }
+  int n_in() const override {
+    return 5 * d_.nx + d_.nu + TrailingInputs<double>::count(d_) +
+           2 * static_cast<int>(d_.objective_endpoint_states.size());
+  }
   int n_param() const override { return 1 + d_.n_data; }
   int n_out() const override { return 4 * d_.nx + d_.n_path; }
   bool has_objective() const override { return true; }
@@ -96,6 +100,7 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
     const S h = trailing.final_time * param[0];
     const S* data = param + 1;
 
+    S integral(0.0);
     for (int j = 1; j <= 3; ++j) {
       problem_.dynamics(&X[j * nx], U, p, data, f);
       for (int i = 0; i < nx; ++i) {
@@ -103,8 +108,25 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
         for (int b = 1; b < RadauScheme::kNodes; ++b) slope += rs.C[b][j] * X[b * nx + i];
         out[(j - 1) * nx + i] = (h * f[i] - slope) / d_.x_scale[i];
       }
-      *objective += rs.B[j] * h * problem_.lagrange(&X[j * nx], U, p, data);
+      integral += rs.B[j] * h * problem_.lagrange(&X[j * nx], U, p, data);
     }
+    if constexpr (requires { problem_.mesh_lagrange(X, U, p, data); }) {
+      integral += h * problem_.mesh_lagrange(X, U, p, data);
+    }
+    const int n_ends = static_cast<int>(d_.objective_endpoint_states.size());
+    if (n_ends > 0) {
+      if constexpr (requires { problem_.objective_factor(X, X, p, h); }) {
+        const S* in_ends = in + 5 * nx + nu + TrailingInputs<S>::count(d_);
+        S* ends = scratch.take(2 * n_ends);
+        for (int e = 0; e < 2 * n_ends; ++e) {
+          ends[e] = in_ends[e] * d_.x_scale[d_.objective_endpoint_states[e % n_ends]];
+        }
+        integral *= problem_.objective_factor(ends, ends + n_ends, p, trailing.final_time);
+      } else {
+        GAITOPT_ASSERT(false, "{}: objective endpoint states without objective_factor", name());
+      }
+    }
+    *objective += integral;
     problem_.path(X, U, p, data, out + 3 * nx);
     S* continuity = out + 3 * nx + d_.n_path;
     for (int i = 0; i < nx; ++i) {
@@ -194,6 +216,9 @@ Nlp transcribe_radau(const Problem& problem, int intervals, const OcpGuess& gues
     for (int j = 1; j <= 3; ++j) range(layout.collocation_state(k, j), d.nx, inputs);
     range(layout.mesh_state(k + 1), d.nx, inputs);
     detail::append_trailing_inputs(d, layout, inputs);
+    for (int end : {0, N}) {
+      for (int i : d.objective_endpoint_states) inputs.push_back(layout.mesh_state(end) + i);
+    }
     std::vector<double> param{1.0 / N};
     const std::vector<double> data = problem.interval_data(k, k * d.duration / N);
     GAITOPT_ASSERT(static_cast<int>(data.size()) == d.n_data, "interval data size");
@@ -203,8 +228,11 @@ Nlp transcribe_radau(const Problem& problem, int intervals, const OcpGuess& gues
   return nlp;
 }
 
-/// The solution in physical units at t_0 and at the 3N collocation points.
+/// The solution in physical units at t_0 and at the 3N collocation points, or (when
+/// `mesh_points_only`) at the N + 1 mesh points, each with the control of the interval it
+/// starts (the last with the last interval's).
 Trajectory extract_radau_trajectory(const OcpDescription& d, int intervals,
-                                    const std::vector<double>& x_scaled);
+                                    const std::vector<double>& x_scaled,
+                                    bool mesh_points_only = false);
 
 }  // namespace gaitopt

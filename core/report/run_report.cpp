@@ -15,6 +15,7 @@ void write_metrics_json(const std::string& path, const RunRecord& r) {
   j["problem"] = {{"name", r.problem_name},
                   {"variables", r.variables},
                   {"fixed_variables", r.fixed_variables},
+                  {"ipopt_variables", r.variables - r.fixed_variables},
                   {"equality_constraints", r.equality_constraints},
                   {"inequality_constraints", r.inequality_constraints},
                   {"jacobian_nonzeros", r.jacobian_nonzeros}};
@@ -37,6 +38,7 @@ void write_metrics_json(const std::string& path, const RunRecord& r) {
                 {"grad_f", t.n_grad_f},
                 {"jac_g", t.n_jac_g},
                 {"hess_l", t.n_hess_l}};
+  if (!r.results.is_null()) j["results"] = r.results;
   j["spec"] = r.spec_file;
   j["notes"] = r.notes;
   if (!s.callback_error.empty()) j["error"] = s.callback_error;
@@ -63,9 +65,11 @@ void write_summary_md(const std::string& path, const RunRecord& r) {
   out << fmt::format("| derivatives | {} |\n| linear solver | {} |\n| Hessian | {} |\n\n",
                      r.backend, r.linear_solver, r.hessian);
 
+  for (const auto& section : r.sections) out << section << "\n";
+
   out << "## Problem size\n\n| | |\n|---|---|\n";
-  out << fmt::format("| variables | {} ({} fixed by equal bounds) |\n", r.variables,
-                     r.fixed_variables);
+  out << fmt::format("| variables | {} declared; {} after IPOPT removes the {} fixed by equal bounds |\n",
+                     r.variables, r.variables - r.fixed_variables, r.fixed_variables);
   out << fmt::format("| equality constraints | {} |\n| inequality constraints | {} |\n",
                      r.equality_constraints, r.inequality_constraints);
   out << fmt::format("| constraint Jacobian nonzeros | {} |\n\n", r.jacobian_nonzeros);

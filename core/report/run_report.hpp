@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/solve/ipopt_solver.hpp"
 
 namespace gaitopt {
@@ -22,6 +24,8 @@ struct RunRecord {
   SolveResult result;
   std::vector<std::string> notes;  ///< things the user should know (regenerated guess, …)
   std::vector<std::string> files;  ///< other files written, for the summary
+  std::vector<std::string> sections;  ///< the problem's own Markdown sections (after Result)
+  nlohmann::ordered_json results;     ///< the problem's own metrics (metrics.json "results")
 };
 
 void write_metrics_json(const std::string& path, const RunRecord& r);

@@ -93,8 +93,8 @@ Blocks evaluate(KernelDerivatives& d, const Kernel& k, const KernelStructure& s,
 }  // namespace
 
 DerivativeCheck check_derivatives(const Spec& spec, int random_points, unsigned seed) {
-  const TranscribedProblem t = transcribe_spec(spec);
-  const Nlp& nlp = t.nlp;
+  const std::unique_ptr<ProblemSession> session = transcribe_spec(spec);
+  const Nlp& nlp = session->nlp();
   BackendOptions options = backend_options(spec);
   options.exact_hessian = true;
 

@@ -7,21 +7,12 @@
 
 #include "core/io/spec.hpp"
 #include "core/ocp/nlp.hpp"
-#include "core/problems/pendulum/pendulum_problem.hpp"
+#include "core/run/problem_session.hpp"
 #include "core/solve/derivative_backend.hpp"
 #include "core/report/run_report.hpp"
 #include "core/solve/ipopt_solver.hpp"
 
 namespace gaitopt {
-
-/// A spec's problem transcribed: the problem (which the NLP's kernels refer to) and its NLP.
-struct TranscribedProblem {
-  std::unique_ptr<PendulumProblem> problem;
-  Nlp nlp;
-  std::vector<std::string> notes;  ///< about the initial guess
-};
-
-TranscribedProblem transcribe_spec(const Spec& spec);
 
 /// Backend options from the spec (exact Hessian when solver.hessian is exact).
 BackendOptions backend_options(const Spec& spec);

@@ -1,0 +1,178 @@
+#include "core/problems/predictive2d/predictive2d_problem.hpp"
+
+#include <cmath>
+
+#include "core/common/error.hpp"
+
+namespace gaitopt {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+bool starts_with(const std::string& s, const std::string& head) { return s.rfind(head, 0) == 0; }
+
+/// The other side's name (x_l ↔ x_r), or the name itself when it has no side.
+std::string mirror_name(const std::string& name) {
+  if (ends_with(name, "_l")) return name.substr(0, name.size() - 2) + "_r";
+  if (ends_with(name, "_r")) return name.substr(0, name.size() - 2) + "_l";
+  return name;
+}
+
+template <class Named>
+std::vector<int> mirror_map(const std::vector<Named>& items, const std::vector<int>& subset,
+                            const char* what) {
+  std::vector<int> mirror(subset.size(), -1);
+  for (std::size_t i = 0; i < subset.size(); ++i) {
+    const std::string twin = mirror_name(items[subset[i]].name);
+    for (std::size_t j = 0; j < subset.size(); ++j) {
+      if (items[subset[j]].name == twin) mirror[i] = static_cast<int>(j);
+    }
+    if (mirror[i] < 0) {
+      throw Error(fmt::format("predictive2d: {} '{}' has no twin '{}' on the other side (the "
+                              "half-cycle periodicity swaps left and right)",
+                              what, items[subset[i]].name, twin));
+    }
+  }
+  return mirror;
+}
+
+}  // namespace
+
+CoordinateBounds paper_coordinate_bounds_2d(const std::string& name) {
+  // FORMULATION §2.9 (getBounds_2D.m): bounds, scales = the bound magnitudes.
+  auto rotation = [](double lo_deg, double hi_deg, double scale_deg, double qdot, double qddot) {
+    return CoordinateBounds{lo_deg * kDeg, hi_deg * kDeg, scale_deg * kDeg, -qdot, qdot, qdot, qddot};
+  };
+  if (name == "pelvis_tilt") return rotation(-30, 30, 30, 5, 50);
+  if (name == "pelvis_tx") return {0, 2, 2, 0, 2, 2, 30};
+  if (name == "pelvis_ty") return {0.75, 1.1, 1.1, -2, 2, 2, 30};
+  if (starts_with(name, "hip_flexion")) return rotation(-70, 70, 70, 10, 150);
+  if (starts_with(name, "knee_angle")) return rotation(-120, 10, 120, 20, 250);
+  if (starts_with(name, "ankle_angle")) return rotation(-45, 45, 45, 10, 250);
+  if (starts_with(name, "lumbar")) return rotation(-30, 30, 30, 5, 50);
+  throw Error(fmt::format(
+      "predictive2d: no bounds for coordinate '{}'; the 2D problem knows pelvis_tilt, pelvis_tx, "
+      "pelvis_ty, hip_flexion_*, knee_angle_*, ankle_angle_*, lumbar* (FORMULATION §2.9)",
+      name));
+}
+
+Predictive2dProblem::Predictive2dProblem(const ModelFile& model,
+                                         std::vector<MuscleSurrogate> surrogates,
+                                         Predictive2dOptions options)
+    : o_(std::move(options)),
+      dyn_("predictive2d", model, std::move(surrogates), o_.paper_friction_min),
+      n_dof_(dyn_.n_dof()), n_m_(dyn_.n_muscle()) {
+  const auto& coords = model.model.coordinates;
+  const std::vector<int>& dofs = dyn_.dofs();
+  mirror_dof_ = mirror_map(coords, dofs, "coordinate");
+  std::vector<int> all_muscles(n_m_);
+  for (int m = 0; m < n_m_; ++m) all_muscles[m] = m;
+  mirror_muscle_ = mirror_map(model.muscles, all_muscles, "muscle");
+  for (int k = 0; k < n_dof_; ++k) {
+    if (coords[dofs[k]].name == o_.forward_coordinate) forward_dof_ = k;
+  }
+  if (forward_dof_ < 0) {
+    throw Error(fmt::format("predictive2d: the model has no unlocked coordinate '{}' (the forward "
+                            "position whose rate is the walking speed)",
+                            o_.forward_coordinate));
+  }
+  for (const CoordinateActuatorSpec& act : model.actuators) {
+    const int k = dyn_.dof_of(act.coordinate);
+    if (k < 0) throw Error(fmt::format("predictive2d: actuator '{}' acts on a locked coordinate", act.name));
+    actuator_dof_.push_back(k);
+    // Torque = optimal force · control, control = gain-normalized activation in [−1, 1].
+    actuator_gain_.push_back(act.optimal_force * std::max(std::abs(act.min_control), std::abs(act.max_control)));
+  }
+  if (o_.weights.metabolic > 0 || !o_.metabolics.empty()) {
+    if (static_cast<int>(o_.metabolics.size()) != n_m_) {
+      throw Error(fmt::format("predictive2d: metabolic data for {} muscles, the model has {}",
+                              o_.metabolics.size(), n_m_));
+    }
+    for (int m = 0; m < n_m_; ++m) {
+      const MuscleParameters& p = model.muscles[m].parameters;
+      muscle_mass_.push_back(gaitopt::muscle_mass(p.max_isometric_force, p.optimal_fiber_length,
+                                                  o_.metabolics[m].specific_tension_mpa));
+    }
+  }
+
+  OcpDescription& d = d_;
+  d.nx = 2 * n_m_ + 2 * n_dof_ + n_actuator();
+  d.nu = 2 * n_m_ + n_dof_ + n_actuator();
+  d.n_path = n_dof_ + 3 * n_m_;
+  d.n_boundary = (2 * n_dof_ - 1) + 2 * n_m_ + n_actuator() + 1;
+  d.duration = o_.duration_guess;
+  d.free_final_time = true;
+  d.final_time_lower = o_.duration_lower;
+  d.final_time_upper = o_.duration_upper;
+  d.final_time_scale = 1.0;
+  d.continuity_in_scaled_units = true;
+  d.objective_endpoint_states = {x_q(forward_dof_)};
+
+  d.x_scale.assign(d.nx, 1.0);
+  d.u_scale.assign(d.nu, 1.0);
+  d.x_bounds.lower.assign(d.nx, 0.0);
+  d.x_bounds.upper.assign(d.nx, 0.0);
+  d.u_bounds.lower.assign(d.nu, 0.0);
+  d.u_bounds.upper.assign(d.nu, 0.0);
+  d.state_names.resize(d.nx);
+  d.state_units.resize(d.nx);
+  d.control_names.resize(d.nu);
+  d.control_units.resize(d.nu);
+  auto set_x = [&](int i, double lo, double hi, double scale, std::string name, std::string unit) {
+    d.x_bounds.lower[i] = lo;
+    d.x_bounds.upper[i] = hi;
+    d.x_scale[i] = scale;
+    d.state_names[i] = std::move(name);
+    d.state_units[i] = std::move(unit);
+  };
+  auto set_u = [&](int i, double lo, double hi, double scale, std::string name, std::string unit) {
+    d.u_bounds.lower[i] = lo;
+    d.u_bounds.upper[i] = hi;
+    d.u_scale[i] = scale;
+    d.control_names[i] = std::move(name);
+    d.control_units[i] = std::move(unit);
+  };
+  const ActivationDynamics& act = o_.activation;
+  for (int m = 0; m < n_m_; ++m) {
+    const std::string& name = model.muscles[m].name;
+    set_x(x_activation(m), 0, 1, 1, "a_" + name, "-");
+    set_x(x_tendon_force(m), 0, o_.tendon_force_max, o_.tendon_force_max, "Ft_" + name, "-");
+    set_u(u_activation_rate(m), -1 / act.deactivation_time, 1 / act.activation_time,
+          o_.activation_rate_scale, "adot_" + name, "1/s");
+    set_u(u_tendon_force_rate(m), -o_.tendon_force_rate_max, o_.tendon_force_rate_max,
+          o_.tendon_force_rate_max, "Ftdot_" + name, "1/s");
+  }
+  for (int k = 0; k < n_dof_; ++k) {
+    const Coordinate& c = coords[dofs[k]];
+    const CoordinateBounds b = paper_coordinate_bounds_2d(c.name);
+    const std::string unit = c.rotational ? "rad" : "m";
+    set_x(x_q(k), b.q_lower, b.q_upper, b.q_scale, c.name, unit);
+    set_x(x_qdot(k), b.qdot_lower, b.qdot_upper, b.qdot_scale, c.name + "_speed", unit + "/s");
+    set_u(u_qddot(k), -b.qddot_max, b.qddot_max, b.qddot_max, c.name + "_acceleration", unit + "/s^2");
+  }
+  for (int j = 0; j < n_actuator(); ++j) {
+    const std::string& name = model.actuators[j].name;
+    set_x(x_actuator(j), -1, 1, 1, "a_" + name, "-");
+    set_u(u_excitation(j), -1, 1, 1, "e_" + name, "-");
+  }
+  d.x0_bounds = d.x_bounds;
+  d.x0_bounds.lower[x_q(forward_dof_)] = d.x0_bounds.upper[x_q(forward_dof_)] = 0.0;
+
+  // Path: generalized-force residuals and Hill equilibria = 0; activation-rate inequalities.
+  constexpr double kInf = 1e20;  // beyond IPOPT's nlp_upper_bound_inf: no bound
+  d.path_bounds.lower.assign(d.n_path, 0.0);
+  d.path_bounds.upper.assign(d.n_path, 0.0);
+  for (int m = 0; m < n_m_; ++m) {
+    d.path_bounds.upper[n_dof_ + n_m_ + m] = kInf;
+    d.path_bounds.lower[n_dof_ + 2 * n_m_ + m] = -kInf;
+    d.path_bounds.upper[n_dof_ + 2 * n_m_ + m] = 1 / act.activation_time;
+  }
+  d.boundary_bounds.lower.assign(d.n_boundary, 0.0);
+  d.boundary_bounds.upper.assign(d.n_boundary, 0.0);
+}
+
+}  // namespace gaitopt

@@ -1,0 +1,369 @@
+#include "core/report/gait_report.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/common/error.hpp"
+#include "core/io/motion_file.hpp"
+#include "core/report/trajectory_files.hpp"
+
+namespace gaitopt {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kGravity = 9.81;
+
+std::string strip_side(const std::string& name) {
+  return name.size() > 2 && (name.ends_with("_r") || name.ends_with("_l"))
+             ? name.substr(0, name.size() - 2)
+             : name;
+}
+
+/// Linear interpolation of a periodic curve sampled at 100·i/n % (i = 0..n−1) at `percent`.
+double periodic_at(const std::vector<double>& y, double percent) {
+  const int n = static_cast<int>(y.size());
+  const double pos = percent / 100.0 * n;
+  const int i = static_cast<int>(std::floor(pos));
+  const double w = pos - i;
+  return (1 - w) * y[((i % n) + n) % n] + w * y[(((i + 1) % n) + n) % n];
+}
+
+/// A measured table: columns <name>_mean, <name>_std over gc_point (percent).
+struct Measured {
+  MotionTable table;
+  bool ok = false;
+  bool has(const std::string& name) const { return ok && table.column(name + "_mean") >= 0; }
+  std::vector<double> column(const std::string& name) const {
+    std::vector<double> v;
+    const int c = table.column(name);
+    for (const auto& row : table.rows) v.push_back(row[c]);
+    return v;
+  }
+};
+
+Measured read_measured(const std::string& dir, const std::string& file,
+                       std::vector<std::string>& notes) {
+  Measured m;
+  const std::string path = (fs::path(dir) / file).string();
+  if (!fs::is_regular_file(path)) {
+    notes.push_back(fmt::format("measured gait data {} not found: no comparison for its curves", path));
+    return m;
+  }
+  m.table = read_motion_table(path);
+  m.ok = m.table.column("gc_point") >= 0;
+  if (!m.ok) notes.push_back(fmt::format("{}: no gc_point column; not used", path));
+  return m;
+}
+
+GaitCurve make_curve(std::string id, std::string title, std::string unit, std::string group) {
+  GaitCurve c;
+  c.id = std::move(id);
+  c.title = std::move(title);
+  c.unit = std::move(unit);
+  c.group = std::move(group);
+  return c;
+}
+
+void compare(GaitCurve& c) {
+  if (!c.has_measurement()) return;
+  double mean_y = 0;
+  int n = 0;
+  for (double y : c.mean) {
+    if (std::isfinite(y)) {
+      mean_y += y;
+      ++n;
+    }
+  }
+  if (n == 0) {
+    c.mean.clear();
+    c.sd.clear();
+    return;
+  }
+  mean_y /= n;
+  double ss_res = 0, ss_tot = 0;
+  for (std::size_t i = 0; i < c.mean.size(); ++i) {
+    if (!std::isfinite(c.mean[i])) continue;
+    ss_res += (c.mean[i] - c.simulated[i]) * (c.mean[i] - c.simulated[i]);
+    ss_tot += (c.mean[i] - mean_y) * (c.mean[i] - mean_y);
+  }
+  c.r2 = ss_tot > 0 ? std::max(0.0, 1.0 - ss_res / ss_tot) : 0.0;
+  c.rmse = std::sqrt(ss_res / n);
+}
+
+// Measured EMG channels of the 2D model's muscle types (subject1's EMG; the hamstrings
+// compartment of the model is mostly semimembranosus/semitendinosus, bifemsh the biceps).
+const std::map<std::string, std::string>& emg_channels() {
+  static const std::map<std::string, std::string> m{
+      {"hamstrings", "Hamstrings-medialis"}, {"bifemsh", "Hamstrings-lateralis"},
+      {"rect_fem", "Rectus-femoris"},        {"vasti", "Vastus-lateralis"},
+      {"gastroc", "Gastrocnemius-medialis"}, {"soleus", "Soleus"},
+      {"tib_ant", "Tibialis-anterior"}};
+  return m;
+}
+
+}  // namespace
+
+std::vector<GaitCurve> gait_curves(const Predictive2dProblem& p, const GaitCycle& cycle,
+                                   const std::string& experimental_dir,
+                                   std::vector<std::string>& notes) {
+  const MusculoskeletalDynamics& dyn = p.dynamics_model();
+  const MultibodyModel& model = dyn.model().model;
+  const GaitSamples& s = cycle.samples;
+  const bool have_dir = fs::is_directory(experimental_dir);
+  if (!have_dir) {
+    notes.push_back(fmt::format("measured gait data not found in {}: the curves are written "
+                                "without comparison",
+                                experimental_dir));
+  }
+  std::vector<std::string> quiet;
+  auto& read_notes = have_dir ? notes : quiet;
+  const Measured qs = have_dir ? read_measured(experimental_dir, "Qs_mean_std.csv", read_notes) : Measured{};
+  const Measured torques = have_dir ? read_measured(experimental_dir, "Torques_mean_std.csv", read_notes) : Measured{};
+  const Measured grfs = have_dir ? read_measured(experimental_dir, "GRFs_mean_std.csv", read_notes) : Measured{};
+  const Measured emg = have_dir ? read_measured(experimental_dir, "EMG_mean_std.csv", read_notes) : Measured{};
+
+  std::vector<GaitCurve> curves;
+  auto add = [&](GaitCurve c, const std::vector<double>& cycle_values, const Measured& m,
+                 const std::string& column, double measured_scale) {
+    std::vector<double> grid;
+    if (m.has(column)) {
+      for (double g : m.column("gc_point")) grid.push_back(g);
+      c.mean = m.column(column + "_mean");
+      c.sd = m.column(column + "_std");
+      for (double& v : c.mean) v *= measured_scale;
+      for (double& v : c.sd) v *= std::abs(measured_scale);
+    } else {
+      grid = cycle.percent;
+    }
+    c.percent = grid;
+    for (double g : grid) c.simulated.push_back(periodic_at(cycle_values, g));
+    curves.push_back(std::move(c));
+  };
+  auto dof_series = [&](const std::vector<std::vector<double>>& rows, int k, double scale) {
+    std::vector<double> v;
+    for (const auto& r : rows) v.push_back(r[k] * scale);
+    return v;
+  };
+
+  // Right-leg joint angles and torques with a measured counterpart of the same base name.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int k = 0; k < p.n_dof(); ++k) {
+      const Coordinate& c = model.coordinates[dyn.dofs()[k]];
+      if (!c.rotational || !c.name.ends_with("_r")) continue;
+      const std::string base = strip_side(c.name);
+      std::string title = base;
+      for (char& ch : title) ch = ch == '_' ? ' ' : ch;
+      if (pass == 0) {
+        add(make_curve("angle_" + c.name, title, "deg", "kinematics"), dof_series(s.q, k, 180.0 / M_PI),
+            qs, base, 1.0);
+      } else {
+        add(make_curve("torque_" + c.name, title + " moment", "N·m/kg", "kinematics"),
+            dof_series(s.torque, k, 1.0 / cycle.body_mass), torques, base,
+            1.0 / cycle.body_mass);
+      }
+    }
+  }
+  const double bw = cycle.body_mass * kGravity / 100.0;
+  std::vector<double> fx, fy;
+  for (const auto& g : s.grf) {
+    fx.push_back(g[0] / bw);
+    fy.push_back(g[1] / bw);
+  }
+  add(make_curve("grf_fore_aft_r", "GRF fore-aft (right)", "%BW", "kinematics"), fx, grfs, "Fore-aft", 1.0);
+  add(make_curve("grf_vertical_r", "GRF vertical (right)", "%BW", "kinematics"), fy, grfs, "Vertical", 1.0);
+
+  for (int m = 0; m < p.n_muscle(); ++m) {
+    const std::string& name = dyn.model().muscles[m].name;
+    if (!name.ends_with("_r")) continue;
+    std::vector<double> a;
+    for (const auto& row : s.activation) a.push_back(row[m]);
+    const auto channel = emg_channels().find(strip_side(name));
+    GaitCurve c = make_curve("activation_" + name, strip_side(name), "-", "activations");
+    if (channel != emg_channels().end() && emg.has(channel->second)) {
+      // EMG envelopes are in arbitrary units: scale the measured mean to the simulated peak.
+      const std::vector<double> mean = emg.column(channel->second + "_mean");
+      double peak_emg = 0, peak_sim = 0;
+      for (double v : mean) peak_emg = std::isfinite(v) ? std::max(peak_emg, v) : peak_emg;
+      for (double v : a) peak_sim = std::max(peak_sim, v);
+      c.measured_label = fmt::format("EMG {} (scaled to the simulated peak)", channel->second);
+      add(std::move(c), a, emg, channel->second, peak_emg > 0 ? peak_sim / peak_emg : 1.0);
+    } else {
+      add(std::move(c), a, Measured{}, "", 1.0);
+    }
+  }
+  for (GaitCurve& c : curves) compare(c);
+  return curves;
+}
+
+void write_gait_cycle_csv(const std::string& path, const Predictive2dProblem& p,
+                          const GaitCycle& cycle) {
+  const MusculoskeletalDynamics& dyn = p.dynamics_model();
+  const MultibodyModel& model = dyn.model().model;
+  const GaitSamples& s = cycle.samples;
+  std::ofstream out(path);
+  if (!out) throw Error(fmt::format("{}: cannot write the file", path));
+  out.precision(10);
+  out << "percent,time_s";
+  auto coord_unit = [&](int k, const char* rot, const char* lin) {
+    return model.coordinates[dyn.dofs()[k]].rotational ? rot : lin;
+  };
+  for (int k = 0; k < p.n_dof(); ++k) out << ',' << model.coordinates[dyn.dofs()[k]].name << '_' << coord_unit(k, "deg", "m");
+  for (int k = 0; k < p.n_dof(); ++k) out << ',' << model.coordinates[dyn.dofs()[k]].name << "_speed_" << coord_unit(k, "deg_per_s", "m_per_s");
+  for (int k = 0; k < p.n_dof(); ++k) out << ",force_" << model.coordinates[dyn.dofs()[k]].name << '_' << coord_unit(k, "Nm_per_kg", "N_per_kg");
+  out << ",grf_x_r_pctBW,grf_y_r_pctBW,grf_x_l_pctBW,grf_y_l_pctBW";
+  for (const auto& prefix : {"activation_", "excitation_", "tendon_force_N_"}) {
+    for (const Muscle& m : dyn.model().muscles) out << ',' << prefix << m.name;
+  }
+  for (const auto& act : dyn.model().actuators) out << ",activation_" << act.name << ",excitation_" << act.name;
+  if (!s.metabolic_rate.empty()) out << ",metabolic_rate_W";
+  out << '\n';
+  const double bw = cycle.body_mass * kGravity / 100.0;
+  for (std::size_t r = 0; r < s.size(); ++r) {
+    out << cycle.percent[r] << ',' << s.time[r];
+    for (int k = 0; k < p.n_dof(); ++k) out << ',' << s.q[r][k] * (model.coordinates[dyn.dofs()[k]].rotational ? 180 / M_PI : 1.0);
+    for (int k = 0; k < p.n_dof(); ++k) out << ',' << s.qdot[r][k] * (model.coordinates[dyn.dofs()[k]].rotational ? 180 / M_PI : 1.0);
+    for (int k = 0; k < p.n_dof(); ++k) out << ',' << s.torque[r][k] / cycle.body_mass;
+    for (double g : s.grf[r]) out << ',' << g / bw;
+    for (const auto* v : {&s.activation[r], &s.excitation[r], &s.tendon_force[r]}) {
+      for (double x : *v) out << ',' << x;
+    }
+    for (std::size_t j = 0; j < s.actuator_activation[r].size(); ++j) {
+      out << ',' << s.actuator_activation[r][j] << ',' << s.actuator_excitation[r][j];
+    }
+    if (!s.metabolic_rate.empty()) out << ',' << s.metabolic_rate[r];
+    out << '\n';
+  }
+}
+
+void write_motion_mot(const std::string& path, const Predictive2dProblem& p, const GaitCycle& cycle) {
+  const MusculoskeletalDynamics& dyn = p.dynamics_model();
+  const MultibodyModel& model = dyn.model().model;
+  std::vector<MotColumn> columns;
+  for (std::size_t c = 0; c < model.coordinates.size(); ++c) {
+    const Coordinate& coord = model.coordinates[c];
+    const double unit = coord.rotational ? 180.0 / M_PI : 1.0;
+    MotColumn col{coord.name, {}};
+    const int k = dyn.dof_of(static_cast<int>(c));
+    for (const auto& q : cycle.samples.q) col.values.push_back((k >= 0 ? q[k] : coord.default_value) * unit);
+    columns.push_back(std::move(col));
+  }
+  write_mot(path, "motion", cycle.samples.time, columns, true);
+}
+
+void write_grf_mot(const std::string& path, const GaitCycle& cycle) {
+  const GaitSamples& s = cycle.samples;
+  std::vector<MotColumn> columns;
+  auto column = [&](const std::string& name, auto value) {
+    MotColumn c{name, {}};
+    for (std::size_t r = 0; r < s.size(); ++r) c.values.push_back(value(r));
+    columns.push_back(std::move(c));
+  };
+  const char* sides[] = {"r", "l"};
+  for (int side = 0; side < 2; ++side) {
+    const std::string f = fmt::format("ground_force_{}_", sides[side]);
+    column(f + "vx", [&](std::size_t r) { return s.grf[r][2 * side]; });
+    column(f + "vy", [&](std::size_t r) { return s.grf[r][2 * side + 1]; });
+    column(f + "vz", [](std::size_t) { return 0.0; });
+  }
+  for (int side = 0; side < 2; ++side) {
+    const std::string f = fmt::format("ground_force_{}_", sides[side]);
+    const std::string t = fmt::format("ground_torque_{}_", sides[side]);
+    column(f + "px", [&](std::size_t r) { return s.cop[r][side]; });
+    column(f + "py", [](std::size_t) { return 0.0; });
+    column(f + "pz", [](std::size_t) { return 0.0; });
+    column(t + "x", [](std::size_t) { return 0.0; });
+    column(t + "y", [](std::size_t) { return 0.0; });
+    column(t + "z", [&](std::size_t r) { return s.free_moment[r][side]; });
+  }
+  write_mot(path, "grf", s.time, columns, false);
+}
+
+std::vector<std::string> write_gait_plots(const std::string& dir, const std::vector<GaitCurve>& curves,
+                                          std::vector<std::string>& notes) {
+  const fs::path plots = fs::path(dir) / "plots";
+  fs::create_directories(plots / "data");
+  std::map<std::string, std::vector<const GaitCurve*>> sheets;
+  for (const GaitCurve& c : curves) {
+    sheets[c.group].push_back(&c);
+    std::ofstream out(plots / "data" / (c.id + ".dat"));
+    out << "# percent simulated measured_mean measured_minus_2sd measured_plus_2sd\n";
+    for (std::size_t i = 0; i < c.percent.size(); ++i) {
+      out << c.percent[i] << ' ' << c.simulated[i];
+      if (c.has_measurement() && std::isfinite(c.mean[i])) {
+        out << ' ' << c.mean[i] << ' ' << c.mean[i] - 2 * c.sd[i] << ' ' << c.mean[i] + 2 * c.sd[i];
+      } else {
+        out << " NaN NaN NaN";
+      }
+      out << '\n';
+    }
+  }
+  std::vector<std::string> files;
+  const fs::path script = plots / "gait.gp";
+  {
+    std::ofstream gp(script);
+    gp << "# gnuplot script written by gaitopt; run `gnuplot gait.gp` in this folder\n"
+          "set datafile missing 'NaN'\nset key off\nset grid\nset xrange [0:100]\n"
+          "set style fill transparent solid 0.35 noborder\n";
+    for (const auto& [sheet, members] : sheets) {
+      const int n = static_cast<int>(members.size());
+      const int cols = 3, rows = (n + cols - 1) / cols;
+      for (const auto& [term, ext] : {std::pair{"pngcairo size 1500," , "png"}, std::pair{"svg size 1500,", "svg"}}) {
+        gp << "set terminal " << term << 330 * rows << " font 'Sans,10'\n";
+        gp << "set output '" << sheet << '.' << ext << "'\n";
+        gp << "set multiplot layout " << rows << ',' << cols << " title 'gaitopt " << sheet
+           << " (red) vs measured mean ± 2 SD (grey), % gait cycle from right heel strike'\n";
+        for (const GaitCurve* c : members) {
+          std::string title = c->title;
+          if (c->has_measurement()) title += fmt::format("  R^2 = {:.2f}", c->r2);
+          gp << "set title \"" << title << "\"\nset ylabel \"" << c->unit << "\"\n";
+          gp << "plot 'data/" << c->id << ".dat' using 1:4:5 with filledcurves lc rgb '#888888', "
+             << "'' using 1:3 with lines dt 2 lc rgb '#444444', "
+             << "'' using 1:2 with lines lw 2 lc rgb '#c0392b'\n";
+        }
+        gp << "unset multiplot\nset output\n";
+      }
+    }
+  }
+  files.push_back("plots/gait.gp — the gnuplot script (data in plots/data/)");
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    notes.push_back("gnuplot not found (Debian: apt-get install gnuplot-nox): no PNG/SVG plots; "
+                    "the plot data and script are in plots/");
+    return files;
+  }
+  const std::string command = fmt::format("cd '{}' && gnuplot gait.gp 2> gnuplot.log", plots.string());
+  if (std::system(command.c_str()) != 0) {
+    notes.push_back(fmt::format("gnuplot failed (see {}); the plot data and script are in plots/",
+                                (plots / "gnuplot.log").string()));
+    return files;
+  }
+  for (const auto& [sheet, members] : sheets) {
+    files.push_back(fmt::format("plots/{0}.png, plots/{0}.svg — {1} curves", sheet, members.size()));
+  }
+  return files;
+}
+
+std::string gait_curves_table(const std::vector<GaitCurve>& curves) {
+  std::string s =
+      "| curve | unit | R² | RMSE | simulated range | measured |\n|---|---|---:|---:|---|---|\n";
+  for (const GaitCurve& c : curves) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (double v : c.simulated) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    if (c.has_measurement()) {
+      s += fmt::format("| {} | {} | {:.3f} | {:.3g} | {:.3g} … {:.3g} | {} |\n", c.title, c.unit,
+                       c.r2, c.rmse, lo, hi, c.measured_label.empty() ? "mean of 11 trials" : c.measured_label);
+    } else {
+      s += fmt::format("| {} | {} | – | – | {:.3g} … {:.3g} | none |\n", c.title, c.unit, lo, hi);
+    }
+  }
+  return s;
+}
+
+}  // namespace gaitopt

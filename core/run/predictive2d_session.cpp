@@ -1,0 +1,141 @@
+// The 2D predictive walking problem (FORMULATION §2) as a session: model, surrogates and
+// guess from the spec; after the solve, the gait analysis of §4.1 and its files.
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/io/model_file.hpp"
+#include "core/io/motion_file.hpp"
+#include "core/io/surrogate_file.hpp"
+#include "core/ocp/radau_transcription.hpp"
+#include "core/problems/predictive2d/gait_cycle.hpp"
+#include "core/problems/predictive2d/predictive2d_guess.hpp"
+#include "core/problems/predictive2d/predictive2d_problem.hpp"
+#include "core/report/gait_report.hpp"
+#include "core/report/trajectory_files.hpp"
+#include "core/run/problem_session.hpp"
+
+namespace gaitopt {
+namespace fs = std::filesystem;
+
+namespace {
+
+class Predictive2dSession : public ProblemSession {
+ public:
+  explicit Predictive2dSession(const Spec& spec)
+      : spec_(spec), model_(load_model(spec.predictive2d.model_file)),
+        problem_(model_, read_surrogates_yaml(spec.predictive2d.surrogate_file, model_.model),
+                 spec.predictive2d.options) {
+    const int N = spec.intervals;
+    CoordinateGuess coords;
+    if (spec.guess.number == 1) {
+      coords = quasi_random_guess(problem_, N);
+      notes_.push_back("initial guess 1: quasi-random (standing straight, moving forward at the "
+                       "prescribed speed)");
+    } else {
+      coords = motion_guess(problem_, read_motion_table(spec.guess.file), N,
+                            spec.predictive2d.guess, notes_);
+    }
+    nlp_ = transcribe_radau(problem_, N, predictive2d_guess(problem_, coords));
+  }
+
+  std::string name() const override { return problem_.name(); }
+
+  void write_results(const std::string& dir, const std::vector<double>& x,
+                     RunRecord& record) const override {
+    const OcpDescription& d = problem_.description();
+    const int N = spec_.intervals;
+    write_solution_csv((fs::path(dir) / "solution.csv").string(), d,
+                       extract_radau_trajectory(d, N, x));
+    record.files.push_back("solution.csv — the half gait cycle: time, states and controls at t0 "
+                           "and the collocation points (physical units)");
+
+    const Trajectory mesh = extract_radau_trajectory(d, N, x, true);
+    const int fwd = problem_.x_q(problem_.forward_dof());
+    const double distance = mesh.states[N][fwd] - mesh.states[0][fwd];
+    const GaitSamples half = evaluate_mesh_points(problem_, mesh);
+    const GaitCycle cycle = reconstruct_gait_cycle(problem_, half, distance, mesh.final_time);
+    if (!cycle.heel_strike_found) {
+      record.notes.push_back("no heel strike found (the vertical GRF of neither foot crosses "
+                             "20 N): the cycle starts at the half cycle's first mesh point");
+    } else if (cycle.from_left) {
+      record.notes.push_back("no right heel strike in the half cycle: the cycle was built from "
+                             "the left one and mirrored");
+    }
+    write_gait_cycle_csv((fs::path(dir) / "gait_cycle.csv").string(), problem_, cycle);
+    write_motion_mot((fs::path(dir) / "motion.mot").string(), problem_, cycle);
+    write_grf_mot((fs::path(dir) / "grf.mot").string(), cycle);
+    record.files.push_back("gait_cycle.csv — the full gait cycle from right heel strike: angles "
+                           "(deg), speeds, generalized forces (per kg), GRFs (%BW), activations, "
+                           "excitations, tendon forces (N)");
+    record.files.push_back("motion.mot — the full gait cycle, every model coordinate (OpenSim "
+                           "motion, degrees): load it on " + spec_.predictive2d.model_file +
+                           "'s .osim");
+    record.files.push_back("grf.mot — ground reaction forces, centres of pressure and free "
+                           "moments per foot (OpenSim external loads)");
+
+    const std::string experimental = (fs::path(shared_data_dir()) / "experimental" / "subject1").string();
+    const std::vector<GaitCurve> curves = gait_curves(problem_, cycle, experimental, record.notes);
+    for (const auto& f : write_gait_plots(dir, curves, record.notes)) record.files.push_back(f);
+
+    std::string gait = "## Gait\n\n| | |\n|---|---|\n";
+    gait += fmt::format("| speed | {:.4f} m/s |\n", cycle.speed);
+    gait += fmt::format("| stride length | {:.4f} m |\n", cycle.stride_length);
+    gait += fmt::format("| stride time | {:.4f} s |\n", cycle.stride_time);
+    gait += fmt::format("| cadence | {:.1f} steps/min |\n", cycle.cadence);
+    gait += fmt::format("| stance (right foot, vertical GRF > {} N) | {:.1f} % |\n",
+                        kContactThreshold, 100 * cycle.stance_fraction);
+    double peak_fy = 0;
+    for (const auto& g : cycle.samples.grf) peak_fy = std::max(peak_fy, g[1]);
+    const double bw = cycle.body_mass * 9.81;
+    gait += fmt::format("| peak vertical GRF (right) | {:.1f} %BW |\n", 100 * peak_fy / bw);
+    if (cycle.cost_of_transport >= 0) {
+      gait += fmt::format("| metabolic cost of transport (Bhargava 2004{}) | {:.3f} J/(kg·m) |\n",
+                          problem_.options().weights.metabolic > 0 ? "" : "; not in the objective",
+                          cycle.cost_of_transport);
+    }
+    gait += fmt::format("| heel strike | {} |\n\n",
+                        cycle.heel_strike_found
+                            ? fmt::format("mesh point {} of the half cycle{}", cycle.heel_strike_index,
+                                          cycle.from_left ? " (left, mirrored)" : "")
+                            : std::string("not found"));
+    gait += "## Against measured gait (subject1, mean ± SD of 11 trials)\n\n";
+    gait += gait_curves_table(curves);
+    gait += "\nR² = max(0, 1 − Σ(y − f)²/Σ(y − ȳ)²) with y the measured mean and f the simulation "
+            "on the same 100-point grid (FORMULATION §4.2); EMG is in arbitrary units, scaled to "
+            "the simulated activation's peak before comparing shapes.\n";
+    record.sections.push_back(gait);
+
+    nlohmann::ordered_json& j = record.results;
+    j["speed_m_per_s"] = cycle.speed;
+    j["stride_length_m"] = cycle.stride_length;
+    j["stride_time_s"] = cycle.stride_time;
+    j["cadence_steps_per_min"] = cycle.cadence;
+    j["stance_fraction"] = cycle.stance_fraction;
+    j["peak_vertical_grf_bw"] = peak_fy / bw;
+    j["heel_strike_found"] = cycle.heel_strike_found;
+    j["heel_strike_index"] = cycle.heel_strike_index;
+    j["half_cycle_duration_s"] = mesh.final_time;
+    j["distance_m"] = distance;
+    if (cycle.cost_of_transport >= 0) j["cost_of_transport_J_per_kg_m"] = cycle.cost_of_transport;
+    nlohmann::ordered_json fits = nlohmann::ordered_json::object();
+    for (const GaitCurve& c : curves) {
+      if (!c.has_measurement()) continue;
+      fits[c.id] = {{"r2", c.r2}, {"rmse", c.rmse}, {"unit", c.unit}};
+    }
+    j["curves"] = fits;
+  }
+
+ private:
+  const Spec& spec_;
+  ModelFile model_;
+  Predictive2dProblem problem_;
+};
+
+}  // namespace
+
+std::unique_ptr<ProblemSession> make_predictive2d_session(const Spec& spec) {
+  return std::make_unique<Predictive2dSession>(spec);
+}
+
+}  // namespace gaitopt

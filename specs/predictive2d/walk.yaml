@@ -1,0 +1,23 @@
+# 2D predictive simulation of walking (FORMULATION §2): the 10-DOF, 18-muscle model walks
+# half a gait cycle at 1.33 m/s, with left–right symmetry, minimizing effort per distance.
+# The full gait cycle, its plots against measured gait and the OpenSim files are in the
+# report. This default uses the smooth contact friction; walk_ig{1,2,3}.yaml reproduce the
+# paper exactly (its plain min() in the friction law).
+problem: predictive2d
+model:
+  file: ../../data/models/gait2d.yaml
+  surrogates: ../../data/surrogates/gait2d.yaml
+  contact_friction: smooth
+ocp:
+  speed: 1.33            # m/s, average forward speed of the pelvis
+  metabolics:
+    enabled: false       # true adds 1e-4 · Σ Bhargava 2004 energy rates to the objective
+transcription:
+  intervals: 50          # mesh intervals over the half cycle (the paper: 50)
+derivatives: codegen
+solver:
+  linear_solver: mumps
+  hessian: limited-memory
+  tol: 1e-6
+initial_guess:
+  number: 2              # 1 quasi-random, 2 measured walking, 3 measured running
