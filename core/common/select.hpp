@@ -5,8 +5,21 @@
 // dependency scalar keeps both operands' dependencies. Overloads for Sym, DependencyScalar and
 // adouble live beside those types and are found by argument-dependent lookup.
 
+#include <cmath>
+
 namespace gaitopt {
 
 inline double select_less(double x, double t, double a, double b) { return x < t ? a : b; }
+
+/// tanh with its argument clamped to ±20, where tanh is ±1 to double precision: the smooth
+/// switches of contact and metabolic models then stay finite for any state in every scalar
+/// type (ADOL-C's tanh goes through exp(2x), which overflows to NaN beyond x ≈ 355).
+template <class S>
+S stable_tanh(const S& x) {
+  using std::fmax;
+  using std::fmin;
+  using std::tanh;
+  return tanh(fmin(fmax(x, S(-20.0)), S(20.0)));
+}
 
 }  // namespace gaitopt

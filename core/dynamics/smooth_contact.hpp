@@ -17,6 +17,8 @@
 // here is a smooth minimum ½(r + 1 − √((r − 1)² + ε_min)), within √ε_min/2 of it.
 
 #include <cmath>
+
+#include "core/common/select.hpp"
 #include <string>
 
 #include "core/dynamics/spatial.hpp"
@@ -68,7 +70,6 @@ ContactForce<S> smooth_sphere_half_space(const Mat3<S>& R_GB, const Vec3<S>& p_G
   using std::fmin;
   using std::pow;
   using std::sqrt;
-  using std::tanh;
   const Vec3<S> n{S(normal.x), S(normal.y), S(normal.z)};
   const Vec3<S> c_G = p_GB + R_GB * Vec3<S>{S(p_BC_B.x), S(p_BC_B.y), S(p_BC_B.z)};
   const Vec3<S> P0 = c_G - S(radius) * n;
@@ -80,9 +81,9 @@ ContactForce<S> smooth_sphere_half_space(const Mat3<S>& R_GB, const Vec3<S>& p_G
 
   const double kk = 0.5 * std::pow(k.stiffness, 2.0 / 3.0);
   const S f_hertz = S(4.0 / 3.0 * kk * std::sqrt(radius * kk)) * pow(delta * delta + S(k.epsilon), S(0.75));
-  const S f_hertz_smooth = f_hertz * (S(0.5) + S(0.5) * tanh(S(k.hertz_smoothing) * delta));
+  const S f_hertz_smooth = f_hertz * (S(0.5) + S(0.5) * stable_tanh<S>(S(k.hertz_smoothing) * delta));
   const S f_hc = f_hertz_smooth * (S(1.0) + S(1.5 * k.dissipation) * delta_dot);
-  const S f_n = f_hc * (S(0.5) + S(0.5) * tanh(S(k.hunt_crossley_smoothing) *
+  const S f_n = f_hc * (S(0.5) + S(0.5) * stable_tanh<S>(S(k.hunt_crossley_smoothing) *
                                                  (delta_dot + S(2.0 / (3.0 * k.dissipation)))));
 
   const S v_slip = sqrt(dot(v_t, v_t) + S(k.epsilon));

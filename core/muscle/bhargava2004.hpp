@@ -10,6 +10,8 @@
 
 #include <cmath>
 
+#include "core/common/select.hpp"
+
 namespace gaitopt {
 
 struct Bhargava2004Constants {
@@ -50,9 +52,8 @@ MetabolicRate<S> bhargava2004_smooth(const S& excitation, const S& activation,
                                      const Bhargava2004Constants& c = {}) {
   using std::cos;
   using std::sin;
-  using std::tanh;
   const double b = c.smoothing;
-  auto step = [b](const S& x) { return S(0.5) + S(0.5) * tanh(S(b) * x); };  // ≈ (x > 0)
+  auto step = [b](const S& x) { return S(0.5) + S(0.5) * stable_tanh<S>(S(b) * x); };  // ≈ (x > 0)
   MetabolicRate<S> r;
   const S slow = S(slow_twitch) * sin(S(M_PI / 2) * excitation);
   const S fast = S(1.0 - slow_twitch) * (S(1.0) - cos(S(M_PI / 2) * excitation));

@@ -1,5 +1,9 @@
 #include "core/solve/ipopt_solver.hpp"
 
+#include <malloc.h>
+
+#include <limits>
+
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
@@ -233,8 +237,28 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> configured_application(const SolverOpti
 
 void check_ipopt_options(const SolverOptions& options) { configured_application(options); }
 
+namespace {
+
+// MUMPS allocates its factor workspace anew at every factorization. glibc serves large blocks
+// with fresh mmap pages that the kernel zero-fills and faults in each time, and unmaps them on
+// free: on the 2D walking problem that was half of the solve's wall time (page faults and
+// clearing; measured 8.0–8.9 s → 4.1 s for 60 iterations). Serving every block from the heap
+// and never trimming it lets each factorization reuse the previous one's memory. (Raising the
+// mmap threshold is not enough: glibc caps it at 32 MiB, below MUMPS's workspace.)
+void keep_freed_memory_for_reuse() {
+  static const bool done = [] {
+    mallopt(M_MMAP_MAX, 0);  // no block is served by mmap
+    mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+    return true;
+  }();
+  (void)done;
+}
+
+}  // namespace
+
 SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
                              const std::string& log_file, const ProgressCallback& progress) {
+  keep_freed_memory_for_reuse();
   SolveResult result;
   auto app = configured_application(options);
   if (!log_file.empty()) app->Options()->SetStringValue("output_file", log_file);

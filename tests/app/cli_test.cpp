@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/app/cli_support.hpp"
 #include "tests/test_support.hpp"
 
 namespace gaitopt {
@@ -20,20 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct CliRun {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-CliRun gaitopt(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " " + GAITOPT_BINARY + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using testing::CliRun;
+using testing::gaitopt;
 
 std::string spec(int n) { return testing::source_dir() + "/specs/pendulum/pendulum" + std::to_string(n) + ".yaml"; }
 std::string tmp(const std::string& name) { return (fs::temp_directory_path() / "gaitopt_cli_test" / name).string(); }

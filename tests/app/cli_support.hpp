@@ -1,0 +1,26 @@
+#pragma once
+// Running the gaitopt executable from tests.
+
+#include <array>
+#include <cstdio>
+#include <string>
+#include <sys/wait.h>
+
+namespace gaitopt::testing {
+
+struct CliRun {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+inline CliRun gaitopt(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + " " + GAITOPT_BINARY + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+}  // namespace gaitopt::testing
