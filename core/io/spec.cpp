@@ -209,8 +209,8 @@ void read_predictive2d(MapReader& top, Spec& spec) {
   weights.finish();
   MapReader metabolics = ocp.map("metabolics");
   const bool metabolic_on = metabolics.boolean("enabled", false);
-  const double metabolic_weight = metabolics.number("weight", 1e-4, 0, 1e6);
-  o.weights.metabolic = metabolic_on ? metabolic_weight : 0.0;
+  p.metabolic_weight = metabolics.number("weight", 1e-4, 0, 1e6);
+  o.weights.metabolic = metabolic_on ? p.metabolic_weight : 0.0;
   p.metabolics_file =
       metabolics.existing_file("parameters", (data / "muscle" / "gait2d_metabolics.csv").string());
   const ModelFile m = load_model(p.model_file);
@@ -376,7 +376,7 @@ void emit_predictive2d(YAML::Emitter& e, const Spec& s) {
     << YAML::EndMap;
   e << YAML::Key << "metabolics" << YAML::Value << YAML::BeginMap << YAML::Key << "enabled"
     << YAML::Value << (o.weights.metabolic > 0) << YAML::Key << "weight" << YAML::Value
-    << o.weights.metabolic << YAML::Key << "parameters" << YAML::Value << p.metabolics_file
+    << p.metabolic_weight << YAML::Key << "parameters" << YAML::Value << p.metabolics_file
     << YAML::EndMap;
   e << YAML::EndMap;
 }

@@ -26,6 +26,7 @@ struct Predictive2dSpec {
   std::string model_file, surrogate_file;
   std::string metabolics_file;  ///< specific tensions and slow-twitch fractions per muscle type
   Predictive2dOptions options;  ///< metabolics filled from metabolics_file
+  double metabolic_weight = 1e-4;  ///< ocp.metabolics.weight (options.weights.metabolic is 0 when off)
   MotionGuessOptions guess;
 };
 

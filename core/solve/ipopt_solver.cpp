@@ -2,7 +2,9 @@
 
 #include <malloc.h>
 
+#include <cstdlib>
 #include <limits>
+#include <string>
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -245,8 +247,11 @@ namespace {
 // clearing; measured 8.0–8.9 s → 4.1 s for 60 iterations). Serving every block from the heap
 // and never trimming it lets each factorization reuse the previous one's memory. (Raising the
 // mmap threshold is not enough: glibc caps it at 32 MiB, below MUMPS's workspace.)
+// GAITOPT_REUSE_FREED_MEMORY=0 keeps glibc's defaults (for comparisons).
 void keep_freed_memory_for_reuse() {
   static const bool done = [] {
+    const char* env = std::getenv("GAITOPT_REUSE_FREED_MEMORY");  // "0": glibc's defaults
+    if (env != nullptr && std::string(env) == "0") return false;
     mallopt(M_MMAP_MAX, 0);  // no block is served by mmap
     mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
     return true;

@@ -66,6 +66,36 @@ TEST(Predictive2d, ObjectiveAndSpeedAtTheQuasiRandomGuess) {
   for (int i = 0; i + 1 < n_boundary; ++i) EXPECT_NEAR(c[i], 0.0, 1e-14) << i;
 }
 
+TEST(Predictive2d, MetabolicTermEntersAtMeshPointsTimesIntervalPerDistance) {
+  // J_on − J_off = (1/d) Σ_k h · w · Σ_m Ė_m(x_k, u_k) at the mesh points k = 0..N−1.
+  const Gait2d g;
+  Predictive2dOptions on;
+  on.metabolics.assign(g.model.muscles.size(), MetabolicMuscle{0.6, 0.5});
+  on.weights.metabolic = 1e-4;
+  const Predictive2dProblem with(g.model, read_surrogates_yaml(testing::source_dir() + "/data/surrogates/gait2d.yaml", g.model.model), on);
+  const int N = 4;
+  const MotionTable motion =
+      read_motion_table(testing::source_dir() + "/data/predictive2d/ik_walking_half_cycle.mot");
+  std::vector<std::string> notes;
+  const OcpGuess guess = predictive2d_guess(with, motion_guess(with, motion, N, {}, notes));
+  const Nlp nlp_on = transcribe_radau(with, N, guess);
+  const Nlp nlp_off = transcribe_radau(g.problem, N, guess);
+  auto backend = make_derivative_backend("vm", {});
+  NlpEvaluator ev_on(nlp_on, *backend), ev_off(nlp_off, *backend);
+  const double T = 0.6, h = T / N;
+  const int fwd = g.problem.x_q(g.problem.forward_dof());
+  const double d = guess.states[4 * N][fwd] - guess.states[0][fwd];
+  double energy = 0;
+  std::vector<MetabolicRate<double>> rates(g.model.muscles.size());
+  for (int k = 0; k < N; ++k) {
+    with.metabolic_rates(guess.states[4 * k].data(), guess.controls[k].data(), rates.data());
+    for (const auto& r : rates) energy += h * r.total;
+  }
+  EXPECT_GT(energy, 0.0);
+  EXPECT_NEAR(ev_on.f(nlp_on.x_start().data()) - ev_off.f(nlp_off.x_start().data()),
+              1e-4 * energy / d, 1e-12);
+}
+
 TEST(Predictive2d, WalkingGuessFromMeasuredHalfCycle) {
   const Gait2d g;
   const MotionTable motion =

@@ -86,5 +86,71 @@ TEST(SkeletonMuscleKernel, Gait2dBackendsAgree) {
   }
 }
 
+// The 3D subject (29 DOF, 92 muscles) with two contact spheres per foot borrowed from the 2D
+// model: codegen (compiled in memory by libtcc, seconds instead of gcc's half minute) and ADOL-C
+// equal the interpreter, forward differences agree to their truncation error.
+TEST(SkeletonMuscleKernel, Subject3dWithContactBackendsAgree) {
+  ModelFile model = read_model_file(testing::source_dir() + "/data/models/subject1_3d.yaml");
+  const ModelFile gait2d = read_model_file(testing::source_dir() + "/data/models/gait2d.yaml");
+  auto body_index = [](const MultibodyModel& m, const std::string& name) {
+    for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+      if (m.bodies[b].name == name) return static_cast<int>(b);
+    }
+    return -1;
+  };
+  for (ContactSphere c : gait2d.contacts) {
+    c.body = body_index(model.model, gait2d.model.bodies[c.body].name);
+    ASSERT_GE(c.body, 0);
+    model.contacts.push_back(c);
+  }
+  const SkeletonMuscleKernel kernel(
+      "subject1_3d_dynamics", model,
+      read_surrogates_yaml(testing::source_dir() + "/data/surrogates/subject1_3d.yaml", model.model));
+  const int nd = static_cast<int>(model.model.dofs().size()), nm = static_cast<int>(model.muscles.size());
+  ASSERT_EQ(nd, 29);
+  ASSERT_EQ(nm, 92);
+  const KernelStructure s = analyze_structure(kernel);
+  BackendOptions o;
+  o.compiler = "libtcc";
+  o.cache_dir = (std::filesystem::temp_directory_path() / "gaitopt_msk_cache").string();
+  std::vector<std::string> names{"vm", "codegen", "fd"};
+  if (adolc_available()) names.push_back("adolc");
+  std::vector<std::unique_ptr<DerivativeBackend>> backends;
+  std::vector<std::unique_ptr<KernelDerivatives>> d;
+  for (const auto& n : names) {
+    backends.push_back(make_derivative_backend(n, o));
+    d.push_back(backends.back()->prepare(kernel, s));
+  }
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<double> x(kernel.n_in());
+  for (int k = 0; k < 3 * nd; ++k) x[k] = 0.2 * u(rng);
+  for (int k = 0; k < nd; ++k) {
+    if (model.model.coordinates[model.model.dofs()[k]].name == "pelvis_ty") x[k] = 0.93;
+  }
+  for (int k = 3 * nd; k < 3 * nd + 2 * nm; ++k) x[k] = 0.5 + 0.4 * u(rng);  // a, F̃_T
+  for (int k = 3 * nd + 2 * nm; k < kernel.n_in(); ++k) x[k] = 2 * u(rng);     // dF̃_T/dt
+  std::vector<std::vector<double>> g(names.size(), std::vector<double>(kernel.n_out())),
+      j(names.size(), std::vector<double>(s.jacobian.nnz()));
+  for (std::size_t b = 0; b < names.size(); ++b) {
+    double f;
+    d[b]->values(x.data(), nullptr, g[b].data(), &f);
+    d[b]->jacobian(x.data(), nullptr, j[b].data());
+  }
+  double contact_load = 0;
+  for (int i = 0; i < nd; ++i) contact_load = std::max(contact_load, std::abs(g[0][i]));
+  EXPECT_GT(contact_load, 10.0);  // forces and torques of a loaded skeleton, not zeros
+  double jscale = 1;
+  for (double v : j[0]) jscale = std::max(jscale, std::abs(v));
+  for (std::size_t b = 1; b < names.size(); ++b) {
+    for (int i = 0; i < kernel.n_out(); ++i) {
+      EXPECT_NEAR(g[b][i], g[0][i], 1e-10 * std::max(1.0, std::abs(g[0][i]))) << names[b] << " out " << i;
+    }
+    double worst = 0;
+    for (int k = 0; k < s.jacobian.nnz(); ++k) worst = std::max(worst, std::abs(j[b][k] - j[0][k]));
+    EXPECT_LT(worst / jscale, names[b] == "fd" ? 1e-5 : 1e-11) << names[b] << " jacobian (normwise)";
+  }
+}
+
 }  // namespace
 }  // namespace gaitopt

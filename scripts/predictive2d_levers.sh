@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Where the time of a 2D walking solve goes, lever by lever (guess 2, codegen, mumps, L-BFGS,
+# N = 50), each setting repeated R times; medians of CPU time, iterations and CPU per
+# iteration side by side in reports/predictive2d_levers/table.md. Levers: the heap reuse for
+# MUMPS's workspace (GAITOPT_REUSE_FREED_MEMORY=0 turns it off), BLAS (reference vs OpenBLAS,
+# when libopenblas0-serial is installed), MUMPS orderings, the codegen compiler and flags.
+#
+# Usage: scripts/predictive2d_levers.sh [REPEATS]      TABLE_ONLY=1 re-tabulates.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+repeats=${1:-3}
+[ -x build/release/app/gaitopt ] || { scripts/setup.sh && scripts/build.sh release; }
+out=reports/predictive2d_levers
+mkdir -p "$out"
+openblas=/usr/lib/x86_64-linux-gnu/openblas-serial
+reference=/usr/lib/x86_64-linux-gnu/blas
+# name|environment|--set arguments
+levers=(
+  "baseline (heap reuse, reference BLAS, auto ordering, cc -O1)|LD_LIBRARY_PATH=$reference|"
+  "glibc default allocation|GAITOPT_REUSE_FREED_MEMORY=0 LD_LIBRARY_PATH=$reference|"
+  "OpenBLAS (serial)|LD_LIBRARY_PATH=$openblas|"
+  "MUMPS ordering METIS|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_pivot_order=5"
+  "MUMPS ordering AMF (reproducible)|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_pivot_order=2"
+  "MUMPS ordering AMD (reproducible)|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_pivot_order=0"
+  "codegen cc -O2|LD_LIBRARY_PATH=$reference|--set codegen.flags=-O2"
+  "codegen cc -O3 -march=native|LD_LIBRARY_PATH=$reference|--set codegen.flags=-O3 -march=native"
+  "codegen libtcc|LD_LIBRARY_PATH=$reference|--set codegen.compiler=libtcc"
+)
+if [ "${TABLE_ONLY:-0}" != 1 ]; then
+  for r in $(seq 1 "$repeats"); do
+    for i in "${!levers[@]}"; do
+      IFS='|' read -r name env sets <<< "${levers[$i]}"
+      if [[ $env == *openblas-serial* && ! -d $openblas ]]; then continue; fi
+      dir="$out/lever${i}_r$r"
+      # shellcheck disable=SC2086
+      env $env build/release/app/gaitopt solve specs/predictive2d/walk_ig2.yaml -q -o "$dir" \
+        ${sets:+"${sets%% *}" "${sets#* }"} > "$dir.log" 2>&1 || true
+      echo "$name: $(tail -1 "$dir.log")" >&2
+    done
+  done
+fi
+printf '%s\n' "${levers[@]}" | cut -d'|' -f1 > "$out/names.txt"
+python3 - "$out" <<'PY' | tee "$out/table.md"
+import json, os, statistics, sys
+out = sys.argv[1]
+names = open(os.path.join(out, "names.txt")).read().splitlines()
+print("Guess 2, N = 50, codegen + mumps + L-BFGS; medians over repeats (successful runs).\n")
+print("| lever | n | CPU s | iterations (range) | CPU per iteration ms | IPOPT/other s | callbacks s | vs baseline (per iteration) |")
+print("|---|---|---|---|---|---|---|---|")
+base = None
+for i, name in enumerate(names):
+    ms = []
+    for r in range(1, 20):
+        p = os.path.join(out, f"lever{i}_r{r}", "metrics.json")
+        if os.path.exists(p):
+            m = json.load(open(p))
+            if m["solver"]["success"]: ms.append(m)
+    if not ms:
+        print(f"| {name} | 0 | not run or failed | | | | | |"); continue
+    cpu = statistics.median(m["timing_s"]["total"] for m in ms)
+    it = [m["solver"]["iterations"] for m in ms]
+    per = statistics.median(1000 * m["timing_s"]["total"] / m["solver"]["iterations"] for m in ms)
+    other = statistics.median(m["timing_s"]["ipopt_other"] for m in ms)
+    cb = cpu - other
+    if base is None: base = per
+    print(f"| {name} | {len(ms)} | {cpu:.2f} | {statistics.median(it):.0f} ({min(it)}–{max(it)}) | {per:.1f} | {other:.2f} | {cb:.3f} | {per / base:.2f} |")
+PY
