@@ -3,7 +3,8 @@
 # N = 50), each setting repeated R times; medians of CPU time, iterations and CPU per
 # iteration side by side in reports/predictive2d_levers/table.md. Levers: the heap reuse for
 # MUMPS's workspace (GAITOPT_REUSE_FREED_MEMORY=0 turns it off), BLAS (reference vs OpenBLAS,
-# when libopenblas0-serial is installed), MUMPS orderings, the codegen compiler and flags.
+# when libopenblas0-serial is installed), MUMPS orderings, the codegen compiler and flags, and
+# the kernel evaluations on two threads (compare wall times: CPU sums over threads).
 #
 # Usage: scripts/predictive2d_levers.sh [REPEATS]      TABLE_ONLY=1 re-tabulates.
 set -euo pipefail
@@ -25,6 +26,7 @@ levers=(
   "codegen cc -O2|LD_LIBRARY_PATH=$reference|--set codegen.flags=-O2"
   "codegen cc -O3 -march=native|LD_LIBRARY_PATH=$reference|--set codegen.flags=-O3 -march=native"
   "codegen libtcc|LD_LIBRARY_PATH=$reference|--set codegen.compiler=libtcc"
+  "kernels on two threads|LD_LIBRARY_PATH=$reference|--set solver.threads=2"
 )
 if [ "${TABLE_ONLY:-0}" != 1 ]; then
   for r in $(seq 1 "$repeats"); do
@@ -45,8 +47,8 @@ import json, os, statistics, sys
 out = sys.argv[1]
 names = open(os.path.join(out, "names.txt")).read().splitlines()
 print("Guess 2, N = 50, codegen + mumps + L-BFGS; medians over repeats (successful runs).\n")
-print("| lever | n | CPU s | iterations (range) | CPU per iteration ms | IPOPT/other s | callbacks s | vs baseline (per iteration) |")
-print("|---|---|---|---|---|---|---|---|")
+print("| lever | n | CPU s | wall s | iterations (range) | CPU per iteration ms | wall per iteration ms | IPOPT/other s | callbacks s | vs baseline (wall per iteration) |")
+print("|---|---|---|---|---|---|---|---|---|---|")
 base = None
 for i, name in enumerate(names):
     ms = []
@@ -56,12 +58,14 @@ for i, name in enumerate(names):
             m = json.load(open(p))
             if m["solver"]["success"]: ms.append(m)
     if not ms:
-        print(f"| {name} | 0 | not run or failed | | | | | |"); continue
+        print(f"| {name} | 0 | not run or failed | | | | | | | |"); continue
     cpu = statistics.median(m["timing_s"]["total"] for m in ms)
     it = [m["solver"]["iterations"] for m in ms]
     per = statistics.median(1000 * m["timing_s"]["total"] / m["solver"]["iterations"] for m in ms)
+    wall = statistics.median(m["timing_s"]["wall"] for m in ms)
+    wper = statistics.median(1000 * m["timing_s"]["wall"] / m["solver"]["iterations"] for m in ms)
     other = statistics.median(m["timing_s"]["ipopt_other"] for m in ms)
     cb = cpu - other
-    if base is None: base = per
-    print(f"| {name} | {len(ms)} | {cpu:.2f} | {statistics.median(it):.0f} ({min(it)}–{max(it)}) | {per:.1f} | {other:.2f} | {cb:.3f} | {per / base:.2f} |")
+    if base is None: base = wper
+    print(f"| {name} | {len(ms)} | {cpu:.2f} | {wall:.2f} | {statistics.median(it):.0f} ({min(it)}–{max(it)}) | {per:.1f} | {wper:.1f} | {other:.2f} | {cb:.3f} | {wper / base:.2f} |")
 PY

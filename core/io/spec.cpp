@@ -271,6 +271,7 @@ void read_solver(MapReader& top, Spec& spec) {
   o.max_iter = s.integer("max_iter", spec.problem == "pendulum" ? 3000 : 10000, 0, 100000000);
   o.mu_strategy = s.choice("mu_strategy", "adaptive", mu_strategy_names());
   o.print_level = s.integer("print_level", 5, 0, 12);
+  o.threads = s.integer("threads", 1, 1, 64);
   // Options with their own spec key, or that gaitopt manages, cannot be passed through.
   const std::vector<std::pair<std::string, std::string>> reserved{
       {"linear_solver", "solver.linear_solver"}, {"hessian_approximation", "solver.hessian"},
@@ -461,6 +462,7 @@ std::string effective_spec_yaml(const Spec& s) {
   e << YAML::Key << "max_iter" << YAML::Value << o.max_iter;
   e << YAML::Key << "mu_strategy" << YAML::Value << o.mu_strategy;
   e << YAML::Key << "print_level" << YAML::Value << o.print_level;
+  e << YAML::Key << "threads" << YAML::Value << o.threads;
   if (!o.extra.empty()) {
     e << YAML::Key << "ipopt" << YAML::Value << YAML::BeginMap;
     for (const auto& x : o.extra) e << YAML::Key << x.name << YAML::Value << x.text;

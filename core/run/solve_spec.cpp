@@ -38,8 +38,16 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   const Nlp& nlp = session->nlp();
   record.notes = session->notes();
   auto backend = make_derivative_backend(spec.derivatives, backend_options(spec));
-  NlpEvaluator evaluator(nlp, *backend);
+  NlpEvaluator evaluator(nlp, *backend, spec.solver.threads);
   for (const auto& note : backend->notes()) record.notes.push_back(note);
+  if (evaluator.threads() < spec.solver.threads) {
+    record.notes.push_back(fmt::format("solver.threads: {} requested, {} used ({} kernels cannot "
+                                       "be evaluated concurrently)",
+                                       spec.solver.threads, evaluator.threads(), backend->name()));
+  } else if (evaluator.threads() > 1) {
+    record.notes.push_back(fmt::format("kernel instances evaluated on {} threads (CPU times "
+                                       "sum over threads)", evaluator.threads()));
+  }
 
   std::error_code ec;
   fs::create_directories(output_dir, ec);

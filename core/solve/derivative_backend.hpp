@@ -33,6 +33,10 @@ class KernelDerivatives {
   /// Its nonzeros at (in, param) for weights σ and λ (dim n_out).
   virtual void hessian(const double* in, const double* param, double sigma,
                        const double* lambda, double* hess_nz);
+
+  /// An independent copy (own work memory, shared read-only code) for another thread, or
+  /// nullptr when evaluations cannot run concurrently (ADOL-C's tapes are global state).
+  virtual std::unique_ptr<KernelDerivatives> clone() const { return nullptr; }
 };
 
 class DerivativeBackend {

@@ -37,6 +37,10 @@ class FiniteDifferenceKernel : public KernelDerivatives {
     }
   }
 
+  std::unique_ptr<KernelDerivatives> clone() const override {
+    return std::make_unique<FiniteDifferenceKernel>(*this);
+  }
+
   void values(const double* in, const double* param, double* out, double* objective) override {
     kernel_.eval(in, param, out, objective);
   }

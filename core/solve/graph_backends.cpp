@@ -16,7 +16,7 @@ enum Which { kValues, kJacobian, kGradient, kHessian, kWhichCount };
 class GraphKernel : public KernelDerivatives {
  public:
   GraphKernel(const Kernel& kernel, TracedKernel traced)
-      : kernel_(kernel), traced_(std::move(traced)),
+      : kernel_(kernel), traced_(std::make_shared<const TracedKernel>(std::move(traced))),
         args_(kernel.n_in() + kernel.n_param() + 1 + kernel.n_out()),
         values_(kernel.n_out() + 1) {}
 
@@ -32,11 +32,11 @@ class GraphKernel : public KernelDerivatives {
     call(kGradient, pack(in, param), grad);
   }
   const Sparsity* hessian_structure() const override {
-    return traced_.hessian ? &traced_.hessian_pattern : nullptr;
+    return traced_->hessian ? &traced_->hessian_pattern : nullptr;
   }
   void hessian(const double* in, const double* param, double sigma, const double* lambda,
                double* hess_nz) override {
-    GAITOPT_ASSERT(traced_.hessian != nullptr, "{}: Hessian not prepared", kernel_.name());
+    GAITOPT_ASSERT(traced_->hessian != nullptr, "{}: Hessian not prepared", kernel_.name());
     double* a = pack(in, param);
     a[kernel_.n_in() + kernel_.n_param()] = sigma;
     std::copy_n(lambda, kernel_.n_out(), a + kernel_.n_in() + kernel_.n_param() + 1);
@@ -47,13 +47,12 @@ class GraphKernel : public KernelDerivatives {
   virtual void call(Which which, const double* args, double* out) = 0;
   const ad::Function* function(Which which) const {
     switch (which) {
-      case kValues: return traced_.values.get();
-      case kJacobian: return traced_.jacobian.get();
-      case kGradient: return traced_.gradient.get();
-      default: return traced_.hessian.get();
+      case kValues: return traced_->values.get();
+      case kJacobian: return traced_->jacobian.get();
+      case kGradient: return traced_->gradient.get();
+      default: return traced_->hessian.get();
     }
   }
-  const TracedKernel& traced() const { return traced_; }
 
  private:
   double* pack(const double* in, const double* param) {
@@ -62,13 +61,16 @@ class GraphKernel : public KernelDerivatives {
     return args_.data();
   }
   const Kernel& kernel_;
-  TracedKernel traced_;
+  std::shared_ptr<const TracedKernel> traced_;  // shared by clones (read-only)
   std::vector<double> args_, values_;
 };
 
 class VmKernel : public GraphKernel {
  public:
   using GraphKernel::GraphKernel;
+  std::unique_ptr<KernelDerivatives> clone() const override {
+    return std::make_unique<VmKernel>(*this);
+  }
 
  protected:
   void call(Which which, const double* args, double* out) override {
@@ -93,6 +95,9 @@ class CompiledKernel : public GraphKernel {
       auto work = reinterpret_cast<int (*)()>(library_->symbol(f->name() + "_work"));
       work_.resize(std::max<std::size_t>(work_.size(), static_cast<std::size_t>(work())));
     }
+  }
+  std::unique_ptr<KernelDerivatives> clone() const override {
+    return std::make_unique<CompiledKernel>(*this);
   }
 
  protected:

@@ -2,30 +2,49 @@
 
 #include <algorithm>
 #include <numeric>
+#include <thread>
 
 #include "core/common/cpu_timer.hpp"
 #include "core/common/error.hpp"
 
 namespace gaitopt {
 
-NlpEvaluator::NlpEvaluator(const Nlp& nlp, DerivativeBackend& backend)
+NlpEvaluator::NlpEvaluator(const Nlp& nlp, DerivativeBackend& backend, int threads)
     : nlp_(nlp), backend_name_(backend.name()) {
   // Wall time: compiling generated code runs in a child process, invisible to CPU timers.
   const double start = wall_seconds();
   structures_.reserve(nlp.kernels().size());
+  workers_.resize(1);
   std::size_t max_in = 0, max_out = 0, max_nnz = 0;
   for (const auto& kernel : nlp.kernels()) {
     structures_.push_back(analyze_structure(*kernel));
-    derivs_.push_back(backend.prepare(*kernel, structures_.back()));
+    workers_[0].derivs.push_back(backend.prepare(*kernel, structures_.back()));
     max_in = std::max<std::size_t>(max_in, kernel->n_in());
     max_out = std::max<std::size_t>(max_out, kernel->n_out());
     max_nnz = std::max<std::size_t>(
         {max_nnz, static_cast<std::size_t>(structures_.back().jacobian.nnz()),
          structures_.back().gradient_deps.size()});
   }
-  in_.resize(max_in);
-  out_.resize(max_out);
-  block_.resize(max_nnz);
+  const std::size_t n_instances = nlp.instances().size();
+  const int wanted = static_cast<int>(std::min<std::size_t>(std::max(1, threads), std::max<std::size_t>(1, n_instances)));
+  for (int t = 1; t < wanted; ++t) {
+    Worker w;
+    for (const auto& d : workers_[0].derivs) {
+      auto copy = d->clone();
+      if (!copy) break;
+      w.derivs.push_back(std::move(copy));
+    }
+    if (w.derivs.size() != workers_[0].derivs.size()) break;  // not copyable: one thread
+    workers_.push_back(std::move(w));
+  }
+  for (std::size_t t = 0; t < workers_.size(); ++t) {
+    Worker& w = workers_[t];
+    w.in.resize(max_in);
+    w.out.resize(max_out);
+    w.block.resize(max_nnz);
+    w.first = n_instances * t / workers_.size();
+    w.last = n_instances * (t + 1) / workers_.size();
+  }
 
   // Global Jacobian pattern: every instance's local pattern mapped through its input map,
   // sorted row-major; entries that coincide (a variable read twice) are summed.
@@ -60,8 +79,9 @@ NlpEvaluator::NlpEvaluator(const Nlp& nlp, DerivativeBackend& backend)
 }
 
 void NlpEvaluator::build_hessian_structure() {
-  has_hessian_ = !derivs_.empty();
-  for (const auto& d : derivs_) has_hessian_ = has_hessian_ && d->hessian_structure() != nullptr;
+  const auto& derivs = workers_[0].derivs;
+  has_hessian_ = !derivs.empty();
+  for (const auto& d : derivs) has_hessian_ = has_hessian_ && d->hessian_structure() != nullptr;
   if (!has_hessian_) return;
   // Local lower-triangular patterns mapped to NLP variables; an entry that lands above the
   // diagonal (inputs in another order than the variables) is mirrored below it.
@@ -72,7 +92,7 @@ void NlpEvaluator::build_hessian_structure() {
   };
   std::vector<long long> keys;
   for (const auto& inst : nlp_.instances()) {
-    const Sparsity& local = *derivs_[inst.kernel]->hessian_structure();
+    const Sparsity& local = *derivs[inst.kernel]->hessian_structure();
     for (int k = 0; k < local.nnz(); ++k) keys.push_back(key_of(inst, local, k));
   }
   std::sort(keys.begin(), keys.end());
@@ -82,9 +102,9 @@ void NlpEvaluator::build_hessian_structure() {
     hessian_.row.push_back(static_cast<int>(key / n));
     hessian_.col.push_back(static_cast<int>(key % n));
   }
-  std::size_t max_nnz = block_.size();
+  std::size_t max_nnz = workers_[0].block.size();
   for (const auto& inst : nlp_.instances()) {
-    const Sparsity& local = *derivs_[inst.kernel]->hessian_structure();
+    const Sparsity& local = *derivs[inst.kernel]->hessian_structure();
     std::vector<int> scatter(local.nnz()), doubled;
     for (int k = 0; k < local.nnz(); ++k) {
       const auto it = std::lower_bound(keys.begin(), keys.end(), key_of(inst, local, k));
@@ -97,46 +117,73 @@ void NlpEvaluator::build_hessian_structure() {
     hess_scatter_.push_back(std::move(scatter));
     hess_doubled_.push_back(std::move(doubled));
   }
-  block_.resize(max_nnz);
+  for (Worker& w : workers_) w.block.resize(max_nnz);
 }
 
-const double* NlpEvaluator::gather(const KernelInstance& inst, const double* x) {
-  for (std::size_t i = 0; i < inst.inputs.size(); ++i) in_[i] = x[inst.inputs[i]];
-  return in_.data();
+const double* NlpEvaluator::Worker::gather(const KernelInstance& inst, const double* x) {
+  for (std::size_t i = 0; i < inst.inputs.size(); ++i) in[i] = x[inst.inputs[i]];
+  return in.data();
+}
+
+template <class Fn>
+void NlpEvaluator::for_each_instance(Fn&& fn) {
+  auto run = [&](Worker& w) {
+    for (std::size_t i = w.first; i < w.last; ++i) fn(w, i);
+  };
+  if (workers_.size() == 1) {
+    run(workers_[0]);
+    return;
+  }
+  std::vector<std::thread> others;
+  for (std::size_t t = 1; t < workers_.size(); ++t) others.emplace_back(run, std::ref(workers_[t]));
+  run(workers_[0]);
+  for (auto& t : others) t.join();
 }
 
 double NlpEvaluator::f(const double* x) {
   ScopedCpuTimer timer(times_.nlp_f);
   ++times_.n_f;
-  double total = 0;
-  for (const auto& inst : nlp_.instances()) {
-    if (!nlp_.kernels()[inst.kernel]->has_objective()) continue;
+  for (Worker& w : workers_) w.accumulator.assign(1, 0.0);
+  const auto& instances = nlp_.instances();
+  for_each_instance([&](Worker& w, std::size_t i) {
+    const auto& inst = instances[i];
+    if (!nlp_.kernels()[inst.kernel]->has_objective()) return;
     double objective = 0;
-    derivs_[inst.kernel]->values(gather(inst, x), inst.param.data(), out_.data(), &objective);
-    total += objective;
-  }
+    w.derivs[inst.kernel]->values(w.gather(inst, x), inst.param.data(), w.out.data(), &objective);
+    w.accumulator[0] += objective;
+  });
+  double total = 0;
+  for (const Worker& w : workers_) total += w.accumulator[0];
   return total;
 }
 
 void NlpEvaluator::g(const double* x, double* g) {
   ScopedCpuTimer timer(times_.nlp_g);
   ++times_.n_g;
-  for (const auto& inst : nlp_.instances()) {
+  const auto& instances = nlp_.instances();
+  for_each_instance([&](Worker& w, std::size_t i) {  // instances own disjoint rows
+    const auto& inst = instances[i];
     double objective = 0;
-    derivs_[inst.kernel]->values(gather(inst, x), inst.param.data(), g + inst.first_row,
-                                 &objective);
-  }
+    w.derivs[inst.kernel]->values(w.gather(inst, x), inst.param.data(), g + inst.first_row, &objective);
+  });
 }
 
 void NlpEvaluator::grad_f(const double* x, double* grad) {
   ScopedCpuTimer timer(times_.grad_f);
   ++times_.n_grad_f;
-  std::fill(grad, grad + nlp_.n_variables(), 0.0);
-  for (const auto& inst : nlp_.instances()) {
-    if (!nlp_.kernels()[inst.kernel]->has_objective()) continue;
+  const int n = nlp_.n_variables();
+  for (Worker& w : workers_) w.accumulator.assign(n, 0.0);
+  const auto& instances = nlp_.instances();
+  for_each_instance([&](Worker& w, std::size_t i) {
+    const auto& inst = instances[i];
+    if (!nlp_.kernels()[inst.kernel]->has_objective()) return;
     const auto& deps = structures_[inst.kernel].gradient_deps;
-    derivs_[inst.kernel]->gradient(gather(inst, x), inst.param.data(), block_.data());
-    for (std::size_t k = 0; k < deps.size(); ++k) grad[inst.inputs[deps[k]]] += block_[k];
+    w.derivs[inst.kernel]->gradient(w.gather(inst, x), inst.param.data(), w.block.data());
+    for (std::size_t k = 0; k < deps.size(); ++k) w.accumulator[inst.inputs[deps[k]]] += w.block[k];
+  });
+  std::copy_n(workers_[0].accumulator.data(), n, grad);
+  for (std::size_t t = 1; t < workers_.size(); ++t) {
+    for (int i = 0; i < n; ++i) grad[i] += workers_[t].accumulator[i];
   }
 }
 
@@ -145,27 +192,33 @@ void NlpEvaluator::jac_g(const double* x, double* values) {
   ++times_.n_jac_g;
   std::fill(values, values + jacobian_.nnz(), 0.0);
   const auto& instances = nlp_.instances();
-  for (std::size_t i = 0; i < instances.size(); ++i) {
+  // Instances own disjoint rows, so their entries never coincide: no accumulator needed.
+  for_each_instance([&](Worker& w, std::size_t i) {
     const auto& inst = instances[i];
-    derivs_[inst.kernel]->jacobian(gather(inst, x), inst.param.data(), block_.data());
+    w.derivs[inst.kernel]->jacobian(w.gather(inst, x), inst.param.data(), w.block.data());
     const auto& scatter = jac_scatter_[i];
-    for (std::size_t k = 0; k < scatter.size(); ++k) values[scatter[k]] += block_[k];
-  }
+    for (std::size_t k = 0; k < scatter.size(); ++k) values[scatter[k]] += w.block[k];
+  });
 }
 
 void NlpEvaluator::hess_l(const double* x, double sigma, const double* lambda, double* values) {
   ScopedCpuTimer timer(times_.hess_l);
   ++times_.n_hess_l;
   GAITOPT_ASSERT(has_hessian_, "hess_l without second derivatives ({})", backend_name_);
-  std::fill(values, values + hessian_.nnz(), 0.0);
+  const int nnz = hessian_.nnz();
+  for (Worker& w : workers_) w.accumulator.assign(nnz, 0.0);
   const auto& instances = nlp_.instances();
-  for (std::size_t i = 0; i < instances.size(); ++i) {
+  for_each_instance([&](Worker& w, std::size_t i) {
     const auto& inst = instances[i];
-    derivs_[inst.kernel]->hessian(gather(inst, x), inst.param.data(), sigma,
-                                  lambda + inst.first_row, block_.data());
+    w.derivs[inst.kernel]->hessian(w.gather(inst, x), inst.param.data(), sigma,
+                                   lambda + inst.first_row, w.block.data());
     const auto& scatter = hess_scatter_[i];
-    for (int k : hess_doubled_[i]) block_[k] *= 2.0;
-    for (std::size_t k = 0; k < scatter.size(); ++k) values[scatter[k]] += block_[k];
+    for (int k : hess_doubled_[i]) w.block[k] *= 2.0;
+    for (std::size_t k = 0; k < scatter.size(); ++k) w.accumulator[scatter[k]] += w.block[k];
+  });
+  std::copy_n(workers_[0].accumulator.data(), nnz, values);
+  for (std::size_t t = 1; t < workers_.size(); ++t) {
+    for (int k = 0; k < nnz; ++k) values[k] += workers_[t].accumulator[k];
   }
 }
 

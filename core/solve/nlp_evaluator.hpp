@@ -22,8 +22,11 @@ struct CallbackTimes {
 class NlpEvaluator {
  public:
   /// Analyzes every kernel's structure and prepares the backend (timed as setup, wall
-  /// clock: it includes compiling generated code).
-  NlpEvaluator(const Nlp& nlp, DerivativeBackend& backend);
+  /// clock: it includes compiling generated code). With `threads` > 1 the kernel instances
+  /// are split into that many contiguous ranges evaluated concurrently, each with its own
+  /// copy of the kernels' derivatives; backends whose kernels cannot be copied (adolc) use
+  /// one thread (see threads()).
+  NlpEvaluator(const Nlp& nlp, DerivativeBackend& backend, int threads = 1);
 
   const Nlp& nlp() const { return nlp_; }
   const std::string& backend_name() const { return backend_name_; }
@@ -32,6 +35,7 @@ class NlpEvaluator {
   /// Lower triangle of the Hessian of the Lagrangian (empty without second derivatives).
   const Sparsity& hessian_sparsity() const { return hessian_; }
   bool has_hessian() const { return has_hessian_; }
+  int threads() const { return static_cast<int>(workers_.size()); }
 
   double f(const double* x);
   void g(const double* x, double* g);
@@ -44,13 +48,23 @@ class NlpEvaluator {
   void reset_times() { times_ = {}; }
 
  private:
-  const double* gather(const KernelInstance& inst, const double* x);
+  /// What one thread evaluates with: its copy of every kernel's derivatives, work memory,
+  /// and a private accumulator for the sums that instances share (gradient, Hessian).
+  struct Worker {
+    std::vector<std::unique_ptr<KernelDerivatives>> derivs;  // per kernel
+    std::vector<double> in, out, block, accumulator;
+    std::size_t first = 0, last = 0;  // instance range
+    const double* gather(const KernelInstance& inst, const double* x);
+  };
+  /// Runs fn(worker, instance index) over every instance, the workers concurrently.
+  template <class Fn>
+  void for_each_instance(Fn&& fn);
   void build_hessian_structure();
 
   const Nlp& nlp_;
   std::string backend_name_;
   std::vector<KernelStructure> structures_;                  // per kernel
-  std::vector<std::unique_ptr<KernelDerivatives>> derivs_;   // per kernel
+  std::vector<Worker> workers_;
   Sparsity jacobian_;                                        // of g, global
   std::vector<std::vector<int>> jac_scatter_;                // per instance: local nz → global
   Sparsity hessian_;                                         // lower triangle, global
@@ -59,7 +73,6 @@ class NlpEvaluator {
   // land on its diagonal twice (∂²/∂v² = H_rr + H_cc + 2·H_rc), so their value counts double.
   std::vector<std::vector<int>> hess_doubled_;
   bool has_hessian_ = false;
-  std::vector<double> in_, out_, block_;                     // work memory
   double setup_seconds_ = 0;
   CallbackTimes times_;
 };

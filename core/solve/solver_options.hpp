@@ -21,6 +21,7 @@ struct SolverOptions {
   int max_iter = 3000;                     ///< IPOPT's default, as the paper's pendulum runs
   std::string mu_strategy = "adaptive";
   int print_level = 5;                     ///< detail of ipopt.log (0–12)
+  int threads = 1;                         ///< threads evaluating the kernel instances
   std::vector<IpoptOption> extra;
 };
 

@@ -51,6 +51,40 @@ TEST(NlpEvaluator, JacobianAndGradientMatchDenseDifferences) {
   EXPECT_GT(ev.times().n_jac_g, 0);
 }
 
+// Two threads evaluate the same NLP as one: constraint values and Jacobian bit for bit, the
+// sums (objective, gradient, Hessian) up to the order of additions.
+TEST(NlpEvaluator, TwoThreadsEvaluateLikeOne) {
+  const int n = 3, N = 7;
+  const PendulumProblem problem(testing::pendulum_options(n, PendulumScaling::kIntended));
+  const Nlp nlp = transcribe_radau(problem, N, pendulum_guess(problem, zero_trajectories(n, N)));
+  BackendOptions options;
+  options.exact_hessian = true;
+  auto backend = make_derivative_backend("vm", options);
+  NlpEvaluator one(nlp, *backend), two(nlp, *backend, 2);
+  EXPECT_EQ(one.threads(), 1);
+  EXPECT_EQ(two.threads(), 2);
+  std::mt19937 rng(4);
+  const std::vector<double> x = testing::random_vector(nlp.n_variables(), rng, -0.5, 0.5);
+  const std::vector<double> lambda = testing::random_vector(nlp.n_constraints(), rng);
+  EXPECT_NEAR(one.f(x.data()), two.f(x.data()), 1e-14);
+  std::vector<double> g1(nlp.n_constraints()), g2(g1.size());
+  one.g(x.data(), g1.data());
+  two.g(x.data(), g2.data());
+  EXPECT_EQ(g1, g2);
+  std::vector<double> j1(one.jacobian_sparsity().nnz()), j2(j1.size());
+  one.jac_g(x.data(), j1.data());
+  two.jac_g(x.data(), j2.data());
+  EXPECT_EQ(j1, j2);
+  std::vector<double> d1(nlp.n_variables()), d2(d1.size());
+  one.grad_f(x.data(), d1.data());
+  two.grad_f(x.data(), d2.data());
+  for (std::size_t i = 0; i < d1.size(); ++i) EXPECT_NEAR(d1[i], d2[i], 1e-13 * std::max(1.0, std::abs(d1[i])));
+  std::vector<double> h1(one.hessian_sparsity().nnz()), h2(h1.size());
+  one.hess_l(x.data(), 0.7, lambda.data(), h1.data());
+  two.hess_l(x.data(), 0.7, lambda.data(), h2.data());
+  for (std::size_t i = 0; i < h1.size(); ++i) EXPECT_NEAR(h1[i], h2[i], 1e-12 * std::max(1.0, std::abs(h1[i])));
+}
+
 // A kernel whose instances may read one variable through two inputs.
 class CrossTermKernel : public KernelFor<CrossTermKernel> {
  public:
