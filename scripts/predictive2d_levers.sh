@@ -3,7 +3,8 @@
 # N = 50), each setting repeated R times; medians of CPU time, iterations and CPU per
 # iteration side by side in reports/predictive2d_levers/table.md. Levers: the heap reuse for
 # MUMPS's workspace (GAITOPT_REUSE_FREED_MEMORY=0 turns it off), BLAS (reference vs OpenBLAS,
-# when libopenblas0-serial is installed), MUMPS orderings, the codegen compiler and flags, and
+# when libopenblas0-serial is installed), MUMPS orderings (Debian's MUMPS has SCOTCH, AMD, AMF,
+# PORD, QAMD; no METIS), the codegen compiler and flags, IPOPT's L-BFGS history, and
 # the kernel evaluations on two threads (compare wall times: CPU sums over threads).
 #
 # Usage: scripts/predictive2d_levers.sh [REPEATS]      TABLE_ONLY=1 re-tabulates.
@@ -17,16 +18,21 @@ openblas=/usr/lib/x86_64-linux-gnu/openblas-serial
 reference=/usr/lib/x86_64-linux-gnu/blas
 # name|environment|--set arguments
 levers=(
-  "baseline (heap reuse, reference BLAS, auto ordering, cc -O1)|LD_LIBRARY_PATH=$reference|"
+  "baseline (heap reuse, reference BLAS, SCOTCH ordering on 1 thread, cc -O1)|LD_LIBRARY_PATH=$reference|"
   "glibc default allocation|GAITOPT_REUSE_FREED_MEMORY=0 LD_LIBRARY_PATH=$reference|"
   "OpenBLAS (serial)|LD_LIBRARY_PATH=$openblas|"
-  "MUMPS ordering METIS|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_pivot_order=5"
-  "MUMPS ordering AMF (reproducible)|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_pivot_order=2"
-  "MUMPS ordering AMD (reproducible)|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_pivot_order=0"
+  "SCOTCH ordering on 2 threads (not reproducible)|SCOTCH_PTHREAD_NUMBER=2 LD_LIBRARY_PATH=$reference|"
+  "MUMPS ordering AMF|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_pivot_order=2"
+  "MUMPS ordering AMD|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_pivot_order=0"
+  "MUMPS ordering PORD|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_pivot_order=4"
   "codegen cc -O2|LD_LIBRARY_PATH=$reference|--set codegen.flags=-O2"
   "codegen cc -O3 -march=native|LD_LIBRARY_PATH=$reference|--set codegen.flags=-O3 -march=native"
   "codegen libtcc|LD_LIBRARY_PATH=$reference|--set codegen.compiler=libtcc"
   "kernels on two threads|LD_LIBRARY_PATH=$reference|--set solver.threads=2"
+  "MUMPS without scaling (mumps_scaling 0)|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_scaling=0"
+  "MUMPS without permuting scaling|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_permuting_scaling=0"
+  "L-BFGS history 3 (IPOPT default 6)|LD_LIBRARY_PATH=$reference|--set solver.ipopt.limited_memory_max_history=3"
+  "L-BFGS history 12|LD_LIBRARY_PATH=$reference|--set solver.ipopt.limited_memory_max_history=12"
 )
 if [ "${TABLE_ONLY:-0}" != 1 ]; then
   for r in $(seq 1 "$repeats"); do

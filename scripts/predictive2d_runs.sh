@@ -10,6 +10,8 @@
 #
 # Usage: scripts/predictive2d_runs.sh [REPEATS] [SETTINGS]     (defaults 3 and all four)
 #        TABLE_ONLY=1 scripts/predictive2d_runs.sh             (re-tabulate existing runs)
+# Runs whose report exists are not repeated (RERUN=1 repeats them); exact-Hessian runs stop
+# after EXACT_CPU_LIMIT CPU seconds (default 900).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repeats=${1:-3}
@@ -24,8 +26,13 @@ if [ "${TABLE_ONLY:-0}" != 1 ]; then
       for s in $settings; do
         d=${s%%:*} h=${s#*:}
         dir="$out/ig${g}_${d}_${h}_r$r"
+        [ -f "$dir/metrics.json" ] && [ "${RERUN:-0}" != 1 ] && continue  # done before
+        # The exact Hessian is given a CPU budget: far from the optimum MUMPS needs seconds per
+        # iteration on its denser KKT system.
+        limit=()
+        [ "$h" = exact ] && limit=(--set "solver.ipopt.max_cpu_time=${EXACT_CPU_LIMIT:-900}")
         build/release/app/gaitopt solve "specs/predictive2d/walk_ig$g.yaml" -q -o "$dir" \
-          --set "derivatives=$d" --set "solver.hessian=$h" > "$dir.log" 2>&1 || true
+          --set "derivatives=$d" --set "solver.hessian=$h" "${limit[@]}" > "$dir.log" 2>&1 || true
         echo "$(tail -1 "$dir.log")" >&2
       done
     done

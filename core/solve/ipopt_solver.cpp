@@ -259,11 +259,19 @@ void keep_freed_memory_for_reuse() {
   (void)done;
 }
 
+// MUMPS orders the KKT matrix with SCOTCH (Debian's MUMPS has no METIS), and SCOTCH 7 splits
+// the ordering over threads, which makes the ordering — and from a few iterations on, the
+// whole solve — differ from run to run (185–235 iterations from one guess, or a different
+// outcome). One SCOTCH thread gives identical runs at the same speed. A value the user set is
+// kept.
+void make_orderings_reproducible() { setenv("SCOTCH_PTHREAD_NUMBER", "1", /*overwrite=*/0); }
+
 }  // namespace
 
 SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
                              const std::string& log_file, const ProgressCallback& progress) {
   keep_freed_memory_for_reuse();
+  make_orderings_reproducible();
   SolveResult result;
   auto app = configured_application(options);
   if (!log_file.empty()) app->Options()->SetStringValue("output_file", log_file);

@@ -30,11 +30,10 @@ std::string read_file(const fs::path& p) {
 TEST(Predictive2dCli, CoarseWalkSolvesWalksAndWritesTheGaitReport) {
   const std::string out = (fs::temp_directory_path() / "gaitopt_predictive2d_cli" / "walk25").string();
   fs::remove_all(out);
-  // 25 intervals; AMF ordering in MUMPS so that the iterates are the same on every run
-  // (MUMPS's METIS/SCOTCH orderings are not reproducible run to run).
+  // 25 intervals (the paper's mesh is 50).
   const testing::CliRun r = testing::gaitopt(
       "solve " + testing::source_dir() + "/specs/predictive2d/walk.yaml -o " + out +
-      " -q --set transcription.intervals=25 --set solver.ipopt.mumps_pivot_order=2");
+      " -q --set transcription.intervals=25");
   ASSERT_EQ(r.code, 0) << r.output;
   const auto m = nlohmann::json::parse(read_file(fs::path(out) / "metrics.json"));
   EXPECT_EQ(m["solver"]["status"], "Solve_Succeeded");
@@ -79,6 +78,26 @@ TEST(Predictive2dCli, CoarseWalkSolvesWalksAndWritesTheGaitReport) {
   const std::string summary = read_file(fs::path(out) / "summary.md");
   EXPECT_THAT(summary, HasSubstr("## Gait"));
   EXPECT_THAT(summary, HasSubstr("stride length"));
+}
+
+TEST(Predictive2dCli, IdenticalRunsGiveIdenticalIterates) {
+  // MUMPS's SCOTCH ordering is threaded; gaitopt runs it on one thread so that a spec solved
+  // twice takes the same path (without it, runs diverged after 3 iterations).
+  std::vector<std::string> logs;
+  for (int run = 0; run < 2; ++run) {
+    const std::string out = (fs::temp_directory_path() / "gaitopt_predictive2d_cli" /
+                             ("repeat" + std::to_string(run))).string();
+    const testing::CliRun r = testing::gaitopt(
+        "solve " + testing::source_dir() + "/specs/predictive2d/walk.yaml -o " + out +
+        " -q --set transcription.intervals=25 --set solver.max_iter=40");
+    EXPECT_EQ(r.code, 1) << r.output;  // stopped by max_iter
+    const std::string log = read_file(fs::path(out) / "ipopt.log");
+    const auto first = log.find("iter    objective");
+    const auto last = log.find("Number of Iterations");
+    ASSERT_NE(first, std::string::npos);
+    logs.push_back(log.substr(first, last - first));
+  }
+  EXPECT_EQ(logs[0], logs[1]);
 }
 
 TEST(Predictive2dCli, CheckDerivativesPassesOnTheWalkingKernels) {
