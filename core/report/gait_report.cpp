@@ -183,7 +183,9 @@ std::vector<GaitCurve> gait_curves(const Predictive2dProblem& p, const GaitCycle
     std::vector<double> a;
     for (const auto& row : s.activation) a.push_back(row[m]);
     const auto channel = emg_channels().find(strip_side(name));
-    GaitCurve c = make_curve("activation_" + name, strip_side(name), "-", "activations");
+    std::string title = strip_side(name);
+    for (char& ch : title) ch = ch == '_' ? ' ' : ch;  // '_' would be a subscript in gnuplot
+    GaitCurve c = make_curve("activation_" + name, title, "-", "activations");
     if (channel != emg_channels().end() && emg.has(channel->second)) {
       // EMG envelopes are in arbitrary units: scale the measured mean to the simulated peak.
       const std::vector<double> mean = emg.column(channel->second + "_mean");

@@ -71,6 +71,11 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   record.result =
       solve_with_ipopt(evaluator, spec.solver, (fs::path(output_dir) / "ipopt.log").string(), progress);
   record.files.push_back("ipopt.log — IPOPT's own output");
+  if (record.result.x_is_start) {
+    record.notes.push_back(fmt::format("IPOPT returned no final point ({}): the result files "
+                                       "show the initial guess; the objective is the last "
+                                       "iterate's", record.result.status));
+  }
   try {
     session->write_results(output_dir, record.result.x, record);
   } catch (const Error& e) {

@@ -124,6 +124,7 @@ class GaitoptTnlp : public Ipopt::TNLP {
                              Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     result_.iterations = iter;
+    if (mode == Ipopt::RegularMode) result_.objective = obj_value;  // until finalize_solution
     result_.inf_pr = inf_pr;
     result_.inf_du = inf_du;
     if (progress_) {
@@ -298,7 +299,10 @@ SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
   if (Ipopt::IsValid(app->Statistics())) {
     result.iterations = app->Statistics()->IterationCount();
   }
-  if (result.x.empty()) result.x = ev.nlp().x_start();
+  if (result.x.empty()) {  // IPOPT 3.11 skips finalize_solution for some statuses
+    result.x = ev.nlp().x_start();
+    result.x_is_start = true;
+  }
   return result;
 }
 

@@ -21,9 +21,10 @@ struct SolveResult {
   std::string status;   ///< IPOPT's return status, e.g. "Solve_Succeeded"
   bool success = false; ///< converged to the requested (or acceptable) tolerance
   int iterations = 0;
-  double objective = 0;
+  double objective = 0;   ///< at x; the last iterate's when IPOPT returned no point
   double inf_pr = 0, inf_du = 0;
   std::vector<double> x;  ///< final (scaled) variables, the last iterate if not converged
+  bool x_is_start = false;  ///< IPOPT returned no point (e.g. CPU time exceeded): x = the start
   CallbackTimes times;
   double cpu_total = 0;   ///< CPU seconds in IPOPT's optimize call, callbacks included
   double wall_total = 0;
