@@ -16,6 +16,19 @@
 namespace gaitopt {
 namespace {
 
+// One prepared KernelDerivatives per backend name (fd always with default options).
+struct PreparedBackends {
+  std::vector<std::unique_ptr<DerivativeBackend>> backends;
+  std::vector<std::unique_ptr<KernelDerivatives>> d;
+  PreparedBackends(const std::vector<std::string>& names, const Kernel& kernel,
+                   const KernelStructure& s, const BackendOptions& o) {
+    for (const auto& n : names) {
+      backends.push_back(make_derivative_backend(n, n == "fd" ? BackendOptions{} : o));
+      d.push_back(backends.back()->prepare(kernel, s));
+    }
+  }
+};
+
 TEST(SkeletonMuscleKernel, Gait2dBackendsAgree) {
   const ModelFile model = read_model_file(testing::source_dir() + "/data/models/gait2d.yaml");
   const SkeletonMuscleKernel kernel(
@@ -29,12 +42,8 @@ TEST(SkeletonMuscleKernel, Gait2dBackendsAgree) {
   o.cache_dir = (std::filesystem::temp_directory_path() / "gaitopt_msk_cache").string();
   std::vector<std::string> names{"codegen", "vm", "fd"};
   if (adolc_available()) names.push_back("adolc");
-  std::vector<std::unique_ptr<DerivativeBackend>> backends;
-  std::vector<std::unique_ptr<KernelDerivatives>> d;
-  for (const auto& n : names) {
-    backends.push_back(make_derivative_backend(n, n == "fd" ? BackendOptions{} : o));
-    d.push_back(backends.back()->prepare(kernel, s));
-  }
+  PreparedBackends prepared(names, kernel, s, o);
+  auto& d = prepared.d;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int trial = 0; trial < 3; ++trial) {
@@ -81,7 +90,7 @@ TEST(SkeletonMuscleKernel, Gait2dBackendsAgree) {
       EXPECT_LT(worst / scale, 1e-10) << "adolc hessian (normwise)";
     }
   }
-  for (const auto& b : backends) {
+  for (const auto& b : prepared.backends) {
     for (const auto& note : b->notes()) RecordProperty(b->name(), note);
   }
 }
@@ -115,12 +124,8 @@ TEST(SkeletonMuscleKernel, Subject3dWithContactBackendsAgree) {
   o.cache_dir = (std::filesystem::temp_directory_path() / "gaitopt_msk_cache").string();
   std::vector<std::string> names{"vm", "codegen", "fd"};
   if (adolc_available()) names.push_back("adolc");
-  std::vector<std::unique_ptr<DerivativeBackend>> backends;
-  std::vector<std::unique_ptr<KernelDerivatives>> d;
-  for (const auto& n : names) {
-    backends.push_back(make_derivative_backend(n, o));
-    d.push_back(backends.back()->prepare(kernel, s));
-  }
+  PreparedBackends prepared(names, kernel, s, o);
+  auto& d = prepared.d;
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<double> x(kernel.n_in());
