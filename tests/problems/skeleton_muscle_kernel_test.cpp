@@ -27,7 +27,37 @@ struct PreparedBackends {
       d.push_back(backends.back()->prepare(kernel, s));
     }
   }
+  /// Every backend's outputs g[b] and Jacobian nonzeros j[b] at x.
+  void evaluate(const std::vector<double>& x, int n_out, int nnz,
+                std::vector<std::vector<double>>& g, std::vector<std::vector<double>>& j) {
+    g.assign(d.size(), std::vector<double>(n_out));
+    j.assign(d.size(), std::vector<double>(nnz));
+    for (std::size_t b = 0; b < d.size(); ++b) {
+      double f;
+      d[b]->values(x.data(), nullptr, g[b].data(), &f);
+      d[b]->jacobian(x.data(), nullptr, j[b].data());
+    }
+  }
 };
+
+/// Outputs within 1e-10 relative of backend `ref`; Jacobians within tolerance(name),
+/// normwise against the reference's largest entry.
+template <class Tolerance>
+void expect_agreement(const std::vector<std::string>& names, std::size_t ref,
+                      const std::vector<std::vector<double>>& g,
+                      const std::vector<std::vector<double>>& j, Tolerance tolerance) {
+  double jscale = 1;
+  for (double v : j[ref]) jscale = std::max(jscale, std::abs(v));
+  for (std::size_t b = 0; b < names.size(); ++b) {
+    if (b == ref) continue;
+    for (std::size_t i = 0; i < g[ref].size(); ++i) {
+      EXPECT_NEAR(g[b][i], g[ref][i], 1e-10 * std::max(1.0, std::abs(g[ref][i]))) << names[b] << " out " << i;
+    }
+    double worst = 0;
+    for (std::size_t k = 0; k < j[ref].size(); ++k) worst = std::max(worst, std::abs(j[b][k] - j[ref][k]));
+    EXPECT_LT(worst / jscale, tolerance(names[b])) << names[b] << " jacobian (normwise)";
+  }
+}
 
 TEST(SkeletonMuscleKernel, Gait2dBackendsAgree) {
   const ModelFile model = read_model_file(testing::source_dir() + "/data/models/gait2d.yaml");
@@ -55,24 +85,11 @@ TEST(SkeletonMuscleKernel, Gait2dBackendsAgree) {
     for (int k = 30; k < 30 + 18; ++k) x[k] = 0.5 + 0.4 * u(rng);       // activations
     for (int k = 48; k < 48 + 18; ++k) x[k] = 0.5 + 0.4 * u(rng);       // tendon forces
     for (int k = 66; k < 66 + 18; ++k) x[k] = 2 * u(rng);               // their rates
-    std::vector<std::vector<double>> g(names.size(), std::vector<double>(kernel.n_out())),
-        j(names.size(), std::vector<double>(s.jacobian.nnz()));
-    for (std::size_t b = 0; b < names.size(); ++b) {
-      double f;
-      d[b]->values(x.data(), nullptr, g[b].data(), &f);
-      d[b]->jacobian(x.data(), nullptr, j[b].data());
-    }
-    double jscale = 1;
-    for (double v : j[1]) jscale = std::max(jscale, std::abs(v));
-    for (std::size_t b = 0; b < names.size(); ++b) {
-      for (int i = 0; i < kernel.n_out(); ++i) {
-        EXPECT_NEAR(g[b][i], g[1][i], 1e-10 * std::max(1.0, std::abs(g[1][i]))) << names[b] << " out " << i;
-      }
-      const double tol = names[b] == "fd" ? 1e-5 : (names[b] == "codegen" ? 1e-13 : 1e-11);
-      double worst = 0;
-      for (int k = 0; k < s.jacobian.nnz(); ++k) worst = std::max(worst, std::abs(j[b][k] - j[1][k]));
-      EXPECT_LT(worst / jscale, tol) << names[b] << " jacobian (normwise)";
-    }
+    std::vector<std::vector<double>> g, j;
+    prepared.evaluate(x, kernel.n_out(), s.jacobian.nnz(), g, j);
+    expect_agreement(names, 1, g, j, [](const std::string& n) {
+      return n == "fd" ? 1e-5 : (n == "codegen" ? 1e-13 : 1e-11);
+    });
     // Lagrangian Hessians of the exact backends.
     std::vector<double> lambda(kernel.n_out());
     for (double& l : lambda) l = u(rng);
@@ -125,7 +142,6 @@ TEST(SkeletonMuscleKernel, Subject3dWithContactBackendsAgree) {
   std::vector<std::string> names{"vm", "codegen", "fd"};
   if (adolc_available()) names.push_back("adolc");
   PreparedBackends prepared(names, kernel, s, o);
-  auto& d = prepared.d;
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<double> x(kernel.n_in());
@@ -135,26 +151,12 @@ TEST(SkeletonMuscleKernel, Subject3dWithContactBackendsAgree) {
   }
   for (int k = 3 * nd; k < 3 * nd + 2 * nm; ++k) x[k] = 0.5 + 0.4 * u(rng);  // a, F̃_T
   for (int k = 3 * nd + 2 * nm; k < kernel.n_in(); ++k) x[k] = 2 * u(rng);     // dF̃_T/dt
-  std::vector<std::vector<double>> g(names.size(), std::vector<double>(kernel.n_out())),
-      j(names.size(), std::vector<double>(s.jacobian.nnz()));
-  for (std::size_t b = 0; b < names.size(); ++b) {
-    double f;
-    d[b]->values(x.data(), nullptr, g[b].data(), &f);
-    d[b]->jacobian(x.data(), nullptr, j[b].data());
-  }
+  std::vector<std::vector<double>> g, j;
+  prepared.evaluate(x, kernel.n_out(), s.jacobian.nnz(), g, j);
   double contact_load = 0;
   for (int i = 0; i < nd; ++i) contact_load = std::max(contact_load, std::abs(g[0][i]));
   EXPECT_GT(contact_load, 10.0);  // forces and torques of a loaded skeleton, not zeros
-  double jscale = 1;
-  for (double v : j[0]) jscale = std::max(jscale, std::abs(v));
-  for (std::size_t b = 1; b < names.size(); ++b) {
-    for (int i = 0; i < kernel.n_out(); ++i) {
-      EXPECT_NEAR(g[b][i], g[0][i], 1e-10 * std::max(1.0, std::abs(g[0][i]))) << names[b] << " out " << i;
-    }
-    double worst = 0;
-    for (int k = 0; k < s.jacobian.nnz(); ++k) worst = std::max(worst, std::abs(j[b][k] - j[0][k]));
-    EXPECT_LT(worst / jscale, names[b] == "fd" ? 1e-5 : 1e-11) << names[b] << " jacobian (normwise)";
-  }
+  expect_agreement(names, 0, g, j, [](const std::string& n) { return n == "fd" ? 1e-5 : 1e-11; });
 }
 
 }  // namespace
