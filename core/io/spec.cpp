@@ -270,6 +270,13 @@ void read_solver(MapReader& top, Spec& spec) {
   // The seed paper: IPOPT's default 3000 for the pendulums, 10000 for walking (FORMULATION §0.2).
   o.max_iter = s.integer("max_iter", spec.problem == "pendulum" ? 3000 : 10000, 0, 100000000);
   o.mu_strategy = s.choice("mu_strategy", "adaptive", mu_strategy_names());
+  // With L-BFGS, IPOPT's default (Sherman–Morrison) pays 2·history extra back-solves per
+  // factorization; on the walking KKT system (30 k rows, 1.2 M factor entries) those were 43 %
+  // of the solve, and putting the low-rank columns into the matrix instead is faster overall
+  // (docs/design.md). The pendulums keep IPOPT's default, as the paper ran them.
+  o.lbfgs_system = s.choice("lbfgs_system",
+                            spec.problem == "pendulum" ? "sherman-morrison" : "extended",
+                            lbfgs_system_names());
   o.print_level = s.integer("print_level", 5, 0, 12);
   o.threads = s.integer("threads", 1, 1, 64);
   // Options with their own spec key, or that gaitopt manages, cannot be passed through.
@@ -277,6 +284,7 @@ void read_solver(MapReader& top, Spec& spec) {
       {"linear_solver", "solver.linear_solver"}, {"hessian_approximation", "solver.hessian"},
       {"tol", "solver.tol"}, {"max_iter", "solver.max_iter"},
       {"mu_strategy", "solver.mu_strategy"}, {"file_print_level", "solver.print_level"},
+      {"limited_memory_aug_solver", "solver.lbfgs_system"},
       {"print_level", "solver.print_level (the console shows gaitopt's progress)"},
       {"output_file", "gaitopt solve -o (the log is OUT_DIR/ipopt.log)"},
       {"option_file_name", "solver.ipopt (gaitopt never reads ipopt.opt)"}};
@@ -461,6 +469,7 @@ std::string effective_spec_yaml(const Spec& s) {
   e << YAML::Key << "tol" << YAML::Value << o.tol;
   e << YAML::Key << "max_iter" << YAML::Value << o.max_iter;
   e << YAML::Key << "mu_strategy" << YAML::Value << o.mu_strategy;
+  e << YAML::Key << "lbfgs_system" << YAML::Value << o.lbfgs_system;
   e << YAML::Key << "print_level" << YAML::Value << o.print_level;
   e << YAML::Key << "threads" << YAML::Value << o.threads;
   if (!o.extra.empty()) {

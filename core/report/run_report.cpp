@@ -23,6 +23,7 @@ void write_metrics_json(const std::string& path, const RunRecord& r) {
                  {"iterations", s.iterations}, {"objective", s.objective},
                  {"inf_pr", s.inf_pr},         {"inf_du", s.inf_du},
                  {"linear_solver", r.linear_solver}, {"hessian", r.hessian}};
+  if (r.hessian == "limited-memory") j["solver"]["lbfgs_system"] = r.lbfgs_system;
   j["derivatives"] = {{"backend", r.backend}};
   j["timing_s"] = {{"total", s.cpu_total},
                    {"ipopt_other", s.cpu_total - t.sum()},
@@ -63,7 +64,10 @@ void write_summary_md(const std::string& path, const RunRecord& r) {
                      s.iterations, s.objective);
   out << fmt::format("| primal / dual infeasibility | {:.3g} / {:.3g} |\n", s.inf_pr, s.inf_du);
   out << fmt::format("| derivatives | {} |\n| linear solver | {} |\n| Hessian | {} |\n\n",
-                     r.backend, r.linear_solver, r.hessian);
+                     r.backend, r.linear_solver,
+                     r.hessian == "limited-memory"
+                         ? fmt::format("limited-memory (L-BFGS, {} KKT system)", r.lbfgs_system)
+                         : r.hessian);
 
   for (const auto& section : r.sections) out << section << "\n";
 

@@ -20,6 +20,7 @@ struct RunRecord {
   int jacobian_nonzeros = 0;
   std::string backend;
   std::string linear_solver, hessian;
+  std::string lbfgs_system;  ///< with hessian limited-memory: extended | sherman-morrison
   double setup_seconds = 0;
   SolveResult result;
   std::vector<std::string> notes;  ///< things the user should know (regenerated guess, …)

@@ -66,6 +66,7 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   record.backend = backend->name();
   record.linear_solver = spec.solver.linear_solver;
   record.hessian = spec.solver.hessian;
+  record.lbfgs_system = spec.solver.lbfgs_system;
   record.setup_seconds = evaluator.setup_seconds();
 
   record.result =

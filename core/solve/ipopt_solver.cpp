@@ -229,6 +229,9 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> configured_application(const SolverOpti
   opts->SetStringValue("mu_strategy", o.mu_strategy);
   opts->SetStringValue("linear_solver", o.linear_solver);
   opts->SetStringValue("hessian_approximation", o.hessian);
+  if (o.hessian == "limited-memory") {
+    opts->SetStringValue("limited_memory_aug_solver", o.lbfgs_system);
+  }
   opts->SetIntegerValue("file_print_level", o.print_level);
   opts->SetIntegerValue("print_level", 0);  // the console shows gaitopt's progress instead
   opts->SetStringValue("sb", "yes");

@@ -22,6 +22,11 @@ const std::vector<std::string>& mu_strategy_names() {
   return names;
 }
 
+const std::vector<std::string>& lbfgs_system_names() {
+  static const std::vector<std::string> names{"extended", "sherman-morrison"};
+  return names;
+}
+
 std::string linear_solver_library(const std::string& linear_solver) {
   if (linear_solver == "mumps") return "";
   if (linear_solver == "pardiso") return "libpardiso.so";

@@ -20,6 +20,10 @@ struct SolverOptions {
   double tol = 1e-6;
   int max_iter = 3000;                     ///< IPOPT's default, as the paper's pendulum runs
   std::string mu_strategy = "adaptive";
+  /// How the L-BFGS Hessian enters IPOPT's linear system (IPOPT's limited_memory_aug_solver):
+  /// "extended" appends its low-rank columns to the KKT matrix, "sherman-morrison" (IPOPT's
+  /// default, the seed paper's) corrects a factorization without them by extra back-solves.
+  std::string lbfgs_system = "sherman-morrison";
   int print_level = 5;                     ///< detail of ipopt.log (0–12)
   int threads = 1;                         ///< threads evaluating the kernel instances
   std::vector<IpoptOption> extra;
@@ -29,6 +33,7 @@ struct SolverOptions {
 const std::vector<std::string>& linear_solver_names();
 const std::vector<std::string>& hessian_mode_names();
 const std::vector<std::string>& mu_strategy_names();
+const std::vector<std::string>& lbfgs_system_names();
 
 /// Shared library an IPOPT linear solver is loaded from at run time ("" if built in).
 std::string linear_solver_library(const std::string& linear_solver);

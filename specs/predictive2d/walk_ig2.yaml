@@ -14,6 +14,7 @@ derivatives: codegen
 solver:
   linear_solver: mumps
   hessian: limited-memory
+  lbfgs_system: sherman-morrison   # IPOPT's default, as the paper ran (gaitopt's default: extended)
   tol: 1e-6
   max_iter: 10000
 initial_guess:

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <dlfcn.h>
 #include <sys/wait.h>
@@ -81,6 +82,27 @@ TEST(Cli, NotConvergedExitsOneAndStillReports) {
   EXPECT_EQ(m["solver"]["success"], false);
   EXPECT_EQ(m["solver"]["iterations"], 3);
   EXPECT_TRUE(fs::exists(fs::path(out) / "summary.md"));
+}
+
+TEST(Cli, BothLbfgsSystemsReachIpoptAndTheSameOptimum) {
+  // The extended KKT system and Sherman–Morrison solve the same quasi-Newton step in exact
+  // arithmetic, so both must find the pendulum's optimum; the log proves IPOPT got the option.
+  std::map<std::string, double> objective;
+  for (const std::string system : {"extended", "sherman-morrison"}) {
+    const std::string out = tmp("lbfgs_" + system);
+    const CliRun r = gaitopt("solve " + spec(4) + " -o " + out + " -q --set solver.lbfgs_system=" +
+                             system + " --set solver.ipopt.print_user_options=yes");
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::ifstream in(fs::path(out) / "metrics.json");
+    const nlohmann::json m = nlohmann::json::parse(in);
+    EXPECT_EQ(m["solver"]["lbfgs_system"], system);
+    objective[system] = m["solver"]["objective"];
+    std::ifstream log(fs::path(out) / "ipopt.log");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    EXPECT_THAT(text, HasSubstr("limited_memory_aug_solver = " + system));
+  }
+  EXPECT_NEAR(objective["extended"], objective["sherman-morrison"],
+              1e-6 * std::abs(objective["sherman-morrison"]));
 }
 
 TEST(Cli, InterruptStopsCleanlyAndWritesTheReport) {

@@ -12,6 +12,7 @@ namespace gaitopt {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
 
@@ -44,6 +45,7 @@ TEST(Spec, DefaultsFollowThePaper) {
   EXPECT_EQ(s.solver.hessian, "limited-memory");
   EXPECT_DOUBLE_EQ(s.solver.tol, 1e-6);
   EXPECT_EQ(s.solver.mu_strategy, "adaptive");
+  EXPECT_EQ(s.solver.lbfgs_system, "sherman-morrison");  // IPOPT's default, as the paper ran
   EXPECT_EQ(s.pendulum.perturbation_time.size(), 100u);
   EXPECT_DOUBLE_EQ(s.pendulum.links[1].mass, 46.0);
   EXPECT_EQ(s.output_dir, "reports/minimal");
@@ -125,6 +127,25 @@ TEST(SpecErrors, ManagedIpoptOptionsHaveTheirOwnKeys) {
   EXPECT_THAT(error_of(f, {"solver.ipopt.linear_solver=ma27"}),
               HasSubstr("'linear_solver' is set through solver.linear_solver, not solver.ipopt"));
   EXPECT_THAT(error_of(f, {"solver.ipopt.output_file=x.log"}), HasSubstr("gaitopt solve -o"));
+}
+
+TEST(SpecErrors, LbfgsSystemIsAChoiceWithItsOwnKey) {
+  const std::string f = write_spec("lbfgs", kMinimal);
+  EXPECT_THAT(error_of(f, {"solver.lbfgs_system=woodbury"}),
+              AllOf(HasSubstr("solver.lbfgs_system"), HasSubstr("extended"),
+                    HasSubstr("sherman-morrison")));
+  EXPECT_THAT(error_of(f, {"solver.ipopt.limited_memory_aug_solver=extended"}),
+              HasSubstr("set through solver.lbfgs_system"));
+  EXPECT_EQ(load_spec(f, {"solver.lbfgs_system=extended"}).solver.lbfgs_system, "extended");
+}
+
+TEST(Spec, WalkingDefaultsToTheExtendedSystemAndThePaperSpecsPinIpoptsDefault) {
+  const std::string dir = testing::source_dir() + "/specs/predictive2d/";
+  EXPECT_EQ(load_spec(dir + "walk.yaml").solver.lbfgs_system, "extended");
+  for (int g = 1; g <= 3; ++g) {
+    EXPECT_EQ(load_spec(dir + "walk_ig" + std::to_string(g) + ".yaml").solver.lbfgs_system,
+              "sherman-morrison");
+  }
 }
 
 TEST(SpecErrors, InvalidYamlReportsItsPosition) {
