@@ -7,7 +7,8 @@
 # PORD, QAMD; no METIS), the codegen compiler and flags, IPOPT's L-BFGS history, and
 # the kernel evaluations on two threads (compare wall times: CPU sums over threads).
 #
-# Usage: scripts/predictive2d_levers.sh [REPEATS]      TABLE_ONLY=1 re-tabulates.
+# Usage: scripts/predictive2d_levers.sh [REPEATS]      TABLE_ONLY=1 re-tabulates;
+#        LEVERS="0 15" runs only those levers (indices in the list below, 0 = baseline).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repeats=${1:-3}
@@ -26,23 +27,27 @@ levers=(
   "MUMPS ordering AMD|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_pivot_order=0"
   "MUMPS ordering PORD|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_pivot_order=4"
   "codegen cc -O2|LD_LIBRARY_PATH=$reference|--set codegen.flags=-O2"
-  "codegen cc -O3 -march=native|LD_LIBRARY_PATH=$reference|--set codegen.flags=-O3 -march=native"
+  "codegen cc -O3 -march=native|LD_LIBRARY_PATH=$reference|--set 'codegen.flags=-O3 -march=native'"
   "codegen libtcc|LD_LIBRARY_PATH=$reference|--set codegen.compiler=libtcc"
   "kernels on two threads|LD_LIBRARY_PATH=$reference|--set solver.threads=2"
   "MUMPS without scaling (mumps_scaling 0)|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_scaling=0"
   "MUMPS without permuting scaling|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_permuting_scaling=0"
   "L-BFGS history 3 (IPOPT default 6)|LD_LIBRARY_PATH=$reference|--set solver.ipopt.limited_memory_max_history=3"
   "L-BFGS history 12|LD_LIBRARY_PATH=$reference|--set solver.ipopt.limited_memory_max_history=12"
+  "extended KKT system (lbfgs_system: extended, gaitopt's default)|LD_LIBRARY_PATH=$reference|--set solver.lbfgs_system=extended"
+  "extended KKT system, history 3|LD_LIBRARY_PATH=$reference|--set solver.lbfgs_system=extended --set solver.ipopt.limited_memory_max_history=3"
+  "extended KKT system, history 12|LD_LIBRARY_PATH=$reference|--set solver.lbfgs_system=extended --set solver.ipopt.limited_memory_max_history=12"
 )
 if [ "${TABLE_ONLY:-0}" != 1 ]; then
   for r in $(seq 1 "$repeats"); do
-    for i in "${!levers[@]}"; do
+    for i in ${LEVERS:-${!levers[@]}}; do
       IFS='|' read -r name env sets <<< "${levers[$i]}"
       if [[ $env == *openblas-serial* && ! -d $openblas ]]; then continue; fi
       dir="$out/lever${i}_r$r"
       # shellcheck disable=SC2086
+      eval "args=($sets)"  # the --set arguments, quotes honoured
       env $env build/release/app/gaitopt solve specs/predictive2d/walk_ig2.yaml -q -o "$dir" \
-        ${sets:+"${sets%% *}" "${sets#* }"} > "$dir.log" 2>&1 || true
+        "${args[@]}" > "$dir.log" 2>&1 || true
       echo "$name: $(tail -1 "$dir.log")" >&2
     done
   done

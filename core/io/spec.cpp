@@ -271,12 +271,10 @@ void read_solver(MapReader& top, Spec& spec) {
   o.max_iter = s.integer("max_iter", spec.problem == "pendulum" ? 3000 : 10000, 0, 100000000);
   o.mu_strategy = s.choice("mu_strategy", "adaptive", mu_strategy_names());
   // With L-BFGS, IPOPT's default (Sherman–Morrison) pays 2·history extra back-solves per
-  // factorization; on the walking KKT system (30 k rows, 1.2 M factor entries) those were 43 %
-  // of the solve, and putting the low-rank columns into the matrix instead is faster overall
-  // (docs/design.md). The pendulums keep IPOPT's default, as the paper ran them.
-  o.lbfgs_system = s.choice("lbfgs_system",
-                            spec.problem == "pendulum" ? "sherman-morrison" : "extended",
-                            lbfgs_system_names());
+  // factorization; on the walking KKT system (30 k rows, 1.2 M factor entries) those were half
+  // of MUMPS's time, and putting the low-rank columns into the matrix instead is faster overall
+  // (docs/design.md). The paper's specs pin IPOPT's default.
+  o.lbfgs_system = s.choice("lbfgs_system", "extended", lbfgs_system_names());
   o.print_level = s.integer("print_level", 5, 0, 12);
   o.threads = s.integer("threads", 1, 1, 64);
   // Options with their own spec key, or that gaitopt manages, cannot be passed through.

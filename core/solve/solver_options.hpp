@@ -23,7 +23,7 @@ struct SolverOptions {
   /// How the L-BFGS Hessian enters IPOPT's linear system (IPOPT's limited_memory_aug_solver):
   /// "extended" appends its low-rank columns to the KKT matrix, "sherman-morrison" (IPOPT's
   /// default, the seed paper's) corrects a factorization without them by extra back-solves.
-  std::string lbfgs_system = "sherman-morrison";
+  std::string lbfgs_system = "extended";
   int print_level = 5;                     ///< detail of ipopt.log (0–12)
   int threads = 1;                         ///< threads evaluating the kernel instances
   std::vector<IpoptOption> extra;

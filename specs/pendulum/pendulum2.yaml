@@ -26,6 +26,7 @@ derivatives: codegen             # fd, adolc, vm: the paper compared them (scrip
 solver:
   linear_solver: mumps
   hessian: limited-memory
+  lbfgs_system: sherman-morrison   # IPOPT's default, as the paper ran (gaitopt's default: extended)
   tol: 1.0e-6
   mu_strategy: adaptive
   max_iter: 3000            # IPOPT's default; the paper's pendulum scripts do not set it

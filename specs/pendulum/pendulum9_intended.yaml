@@ -15,6 +15,7 @@ derivatives: codegen             # fd, adolc, vm: the paper compared them (scrip
 solver:
   linear_solver: mumps
   hessian: limited-memory
+  lbfgs_system: sherman-morrison   # IPOPT's default, as the paper ran (gaitopt's default: extended)
 initial_guess:
   number: 1
 output:

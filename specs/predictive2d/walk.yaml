@@ -18,6 +18,7 @@ derivatives: codegen
 solver:
   linear_solver: mumps
   hessian: limited-memory
+  lbfgs_system: extended   # L-BFGS columns in the KKT matrix (IPOPT's sherman-morrison: 2·history extra solves per factorization)
   tol: 1e-6
 initial_guess:
   number: 2              # 1 quasi-random, 2 measured walking, 3 measured running

@@ -45,7 +45,7 @@ TEST(Spec, DefaultsFollowThePaper) {
   EXPECT_EQ(s.solver.hessian, "limited-memory");
   EXPECT_DOUBLE_EQ(s.solver.tol, 1e-6);
   EXPECT_EQ(s.solver.mu_strategy, "adaptive");
-  EXPECT_EQ(s.solver.lbfgs_system, "sherman-morrison");  // IPOPT's default, as the paper ran
+  EXPECT_EQ(s.solver.lbfgs_system, "extended");  // gaitopt's; the paper's specs pin IPOPT's
   EXPECT_EQ(s.pendulum.perturbation_time.size(), 100u);
   EXPECT_DOUBLE_EQ(s.pendulum.links[1].mass, 46.0);
   EXPECT_EQ(s.output_dir, "reports/minimal");
@@ -139,11 +139,17 @@ TEST(SpecErrors, LbfgsSystemIsAChoiceWithItsOwnKey) {
   EXPECT_EQ(load_spec(f, {"solver.lbfgs_system=extended"}).solver.lbfgs_system, "extended");
 }
 
-TEST(Spec, WalkingDefaultsToTheExtendedSystemAndThePaperSpecsPinIpoptsDefault) {
-  const std::string dir = testing::source_dir() + "/specs/predictive2d/";
-  EXPECT_EQ(load_spec(dir + "walk.yaml").solver.lbfgs_system, "extended");
+TEST(Spec, ThePaperSpecsPinIpoptsLbfgsSystemAndTheDefaultRunDoesNot) {
+  const std::string dir = testing::source_dir() + "/specs/";
+  EXPECT_EQ(load_spec(dir + "predictive2d/walk.yaml").solver.lbfgs_system, "extended");
   for (int g = 1; g <= 3; ++g) {
-    EXPECT_EQ(load_spec(dir + "walk_ig" + std::to_string(g) + ".yaml").solver.lbfgs_system,
+    EXPECT_EQ(load_spec(dir + "predictive2d/walk_ig" + std::to_string(g) + ".yaml")
+                  .solver.lbfgs_system,
+              "sherman-morrison");
+  }
+  for (int n = 2; n <= 10; ++n) {
+    EXPECT_EQ(load_spec(dir + "pendulum/pendulum" + std::to_string(n) + ".yaml")
+                  .solver.lbfgs_system,
               "sherman-morrison");
   }
 }
