@@ -44,8 +44,8 @@ if [ "${TABLE_ONLY:-0}" != 1 ]; then
       IFS='|' read -r name env sets <<< "${levers[$i]}"
       if [[ $env == *openblas-serial* && ! -d $openblas ]]; then continue; fi
       dir="$out/lever${i}_r$r"
-      # shellcheck disable=SC2086
       eval "args=($sets)"  # the --set arguments, quotes honoured
+      # shellcheck disable=SC2086
       env $env build/release/app/gaitopt solve specs/predictive2d/walk_ig2.yaml -q -o "$dir" \
         "${args[@]}" > "$dir.log" 2>&1 || true
       echo "$name: $(tail -1 "$dir.log")" >&2
