@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.hpp"
@@ -24,6 +25,11 @@ void write_metrics_json(const std::string& path, const RunRecord& r) {
                  {"inf_pr", s.inf_pr},         {"inf_du", s.inf_du},
                  {"linear_solver", r.linear_solver}, {"hessian", r.hessian}};
   if (r.hessian == "limited-memory") j["solver"]["lbfgs_system"] = r.lbfgs_system;
+  if (!r.ipopt_options.empty()) {
+    nlohmann::ordered_json options = nlohmann::ordered_json::object();
+    for (const auto& [name, value] : r.ipopt_options) options[name] = value;
+    j["solver"]["ipopt_options"] = options;
+  }
   j["derivatives"] = {{"backend", r.backend}};
   j["timing_s"] = {{"total", s.cpu_total},
                    {"ipopt_other", s.cpu_total - t.sum()},
@@ -63,11 +69,17 @@ void write_summary_md(const std::string& path, const RunRecord& r) {
   out << fmt::format("| status | {} |\n| iterations | {} |\n| objective | {:.10g} |\n", s.status,
                      s.iterations, s.objective);
   out << fmt::format("| primal / dual infeasibility | {:.3g} / {:.3g} |\n", s.inf_pr, s.inf_du);
-  out << fmt::format("| derivatives | {} |\n| linear solver | {} |\n| Hessian | {} |\n\n",
+  out << fmt::format("| derivatives | {} |\n| linear solver | {} |\n| Hessian | {} |\n",
                      r.backend, r.linear_solver,
                      r.hessian == "limited-memory"
                          ? fmt::format("limited-memory (L-BFGS, {} KKT system)", r.lbfgs_system)
                          : r.hessian);
+  if (!r.ipopt_options.empty()) {
+    std::vector<std::string> set;
+    for (const auto& [name, value] : r.ipopt_options) set.push_back(fmt::format("`{}: {}`", name, value));
+    out << fmt::format("| other IPOPT options (solver.ipopt) | {} |\n", fmt::join(set, ", "));
+  }
+  out << '\n';
 
   for (const auto& section : r.sections) out << section << "\n";
 

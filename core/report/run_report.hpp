@@ -2,6 +2,7 @@
 // The report of one solve (layout in docs/reports.md): summary.md and metrics.json.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -21,6 +22,7 @@ struct RunRecord {
   std::string backend;
   std::string linear_solver, hessian;
   std::string lbfgs_system;  ///< with hessian limited-memory: extended | sherman-morrison
+  std::vector<std::pair<std::string, std::string>> ipopt_options;  ///< passed through from solver.ipopt
   double setup_seconds = 0;
   SolveResult result;
   std::vector<std::string> notes;  ///< things the user should know (regenerated guess, …)

@@ -67,6 +67,7 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   record.linear_solver = spec.solver.linear_solver;
   record.hessian = spec.solver.hessian;
   record.lbfgs_system = spec.solver.lbfgs_system;
+  for (const IpoptOption& o : spec.solver.extra) record.ipopt_options.emplace_back(o.name, o.text);
   record.setup_seconds = evaluator.setup_seconds();
 
   record.result =

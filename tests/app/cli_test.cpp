@@ -96,6 +96,11 @@ TEST(Cli, BothLbfgsSystemsReachIpoptAndTheSameOptimum) {
     std::ifstream in(fs::path(out) / "metrics.json");
     const nlohmann::json m = nlohmann::json::parse(in);
     EXPECT_EQ(m["solver"]["lbfgs_system"], system);
+    // Options passed through solver.ipopt are part of the record of the run.
+    EXPECT_EQ(m["solver"]["ipopt_options"]["print_user_options"], "yes");
+    std::ifstream summary(fs::path(out) / "summary.md");
+    const std::string md((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+    EXPECT_THAT(md, HasSubstr("| other IPOPT options (solver.ipopt) | `print_user_options: yes` |"));
     objective[system] = m["solver"]["objective"];
     std::ifstream log(fs::path(out) / "ipopt.log");
     const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
