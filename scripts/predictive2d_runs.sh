@@ -10,6 +10,10 @@
 #
 # Usage: scripts/predictive2d_runs.sh [REPEATS] [SETTINGS]     (defaults 3 and all four)
 #        TABLE_ONLY=1 scripts/predictive2d_runs.sh             (re-tabulate existing runs)
+#        SPEC=specs/predictive2d/walk.yaml OUT=reports/predictive2d_walk \
+#          scripts/predictive2d_runs.sh 1 "codegen:limited-memory fd:limited-memory"
+#          (one spec for all three guesses, the guess set with --set; default: the paper's
+#          walk_ig{1,2,3}.yaml into reports/predictive2d_runs)
 # Runs whose report exists are not repeated (RERUN=1 repeats them); exact-Hessian runs stop
 # after EXACT_CPU_LIMIT CPU seconds (default 900).
 set -euo pipefail
@@ -17,7 +21,7 @@ cd "$(dirname "$0")/.."
 repeats=${1:-3}
 settings=${2:-"codegen:limited-memory fd:limited-memory adolc:limited-memory codegen:exact"}
 [ -x build/release/app/gaitopt ] || { scripts/setup.sh && scripts/build.sh release; }
-out=reports/predictive2d_runs
+out=${OUT:-reports/predictive2d_runs}
 mkdir -p "$out"
 
 if [ "${TABLE_ONLY:-0}" != 1 ]; then
@@ -31,7 +35,12 @@ if [ "${TABLE_ONLY:-0}" != 1 ]; then
         # iteration on its denser KKT system.
         limit=()
         [ "$h" = exact ] && limit=(--set "solver.ipopt.max_cpu_time=${EXACT_CPU_LIMIT:-900}")
-        build/release/app/gaitopt solve "specs/predictive2d/walk_ig$g.yaml" -q -o "$dir" \
+        if [ -n "${SPEC:-}" ]; then
+          spec=(solve "$SPEC" --set "initial_guess.number=$g")
+        else
+          spec=(solve "specs/predictive2d/walk_ig$g.yaml")
+        fi
+        build/release/app/gaitopt "${spec[@]}" -q -o "$dir" \
           --set "derivatives=$d" --set "solver.hessian=$h" "${limit[@]}" > "$dir.log" 2>&1 || true
         echo "$(tail -1 "$dir.log")" >&2
       done
@@ -39,16 +48,17 @@ if [ "${TABLE_ONLY:-0}" != 1 ]; then
   done
 fi
 
-python3 - "$out" "$repeats" <<'PY' | tee "$out/table.md"
+python3 - "$out" "$repeats" "${SPEC:-specs/predictive2d/walk_ig{1,2,3}.yaml}" <<'PY' | tee "$out/table.md"
 import json, os, statistics, sys, subprocess, glob
-out, repeats = sys.argv[1], int(sys.argv[2])
+out, repeats, spec = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 settings = ["codegen_limited-memory", "fd_limited-memory", "adolc_limited-memory", "codegen_exact"]
 def load(g, s, r):
     p = os.path.join(out, f"ig{g}_{s}_r{r}", "metrics.json")
     return json.load(open(p)) if os.path.exists(p) else None
 runs = {(g, s): [m for m in (load(g, s, r) for r in range(1, 20)) if m] for g in (1, 2, 3) for s in settings}
 cpu = subprocess.run(["sh", "-c", "grep -m1 'model name' /proc/cpuinfo | cut -d: -f2"], capture_output=True, text=True).stdout.strip()
-print(f"Machine: {cpu}, {os.cpu_count()} cores, one per solve. IPOPT 3.11.9 + MUMPS 5.5 (default ordering), reference BLAS, tol 1e-6.\n")
+print(f"Machine: {cpu}, {os.cpu_count()} cores, one per solve. IPOPT 3.11.9 + MUMPS 5.5 (default ordering), reference BLAS, tol 1e-6.")
+print(f"Spec: `{spec}` (the guess set per run).\n")
 print("Medians over the repeated runs of each setting (successful runs only; n = runs).\n")
 print("| guess | setting | n | iterations (median, range) | objective (median) | CPU s | IPOPT/other | nlp_f | nlp_g | grad_f | jac_g | hess_l | per iteration ms |")
 print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
