@@ -20,5 +20,10 @@ solver:
   hessian: limited-memory
   lbfgs_system: extended   # L-BFGS columns in the KKT matrix (IPOPT's sherman-morrison: 2·history extra solves per factorization)
   tol: 1e-6
+  ipopt:
+    # The equality-constraint multipliers take the bound multipliers' (dual) step instead of
+    # the primal one (IPOPT's default): with it all three initial guesses reach the same
+    # optimum (docs/design.md, "local optima"); with the default guess 3 ends in another gait.
+    alpha_for_y: bound-mult
 initial_guess:
   number: 2              # 1 quasi-random, 2 measured walking, 3 measured running

@@ -139,13 +139,19 @@ TEST(SpecErrors, LbfgsSystemIsAChoiceWithItsOwnKey) {
   EXPECT_EQ(load_spec(f, {"solver.lbfgs_system=extended"}).solver.lbfgs_system, "extended");
 }
 
-TEST(Spec, ThePaperSpecsPinIpoptsLbfgsSystemAndTheDefaultRunDoesNot) {
+TEST(Spec, ThePaperSpecsKeepIpoptsSolverPathAndTheDefaultRunDoesNot) {
+  // The paper ran IPOPT's defaults; gaitopt's walking run changes the L-BFGS linear system and
+  // the multiplier step (docs/design.md). A spec that loses one of these lines fails here.
   const std::string dir = testing::source_dir() + "/specs/";
-  EXPECT_EQ(load_spec(dir + "predictive2d/walk.yaml").solver.lbfgs_system, "extended");
+  const Spec walk = load_spec(dir + "predictive2d/walk.yaml");
+  EXPECT_EQ(walk.solver.lbfgs_system, "extended");
+  ASSERT_EQ(walk.solver.extra.size(), 1u);
+  EXPECT_EQ(walk.solver.extra[0].name, "alpha_for_y");
+  EXPECT_EQ(walk.solver.extra[0].text, "bound-mult");
   for (int g = 1; g <= 3; ++g) {
-    EXPECT_EQ(load_spec(dir + "predictive2d/walk_ig" + std::to_string(g) + ".yaml")
-                  .solver.lbfgs_system,
-              "sherman-morrison");
+    const Spec paper = load_spec(dir + "predictive2d/walk_ig" + std::to_string(g) + ".yaml");
+    EXPECT_EQ(paper.solver.lbfgs_system, "sherman-morrison");
+    EXPECT_TRUE(paper.solver.extra.empty()) << "walk_ig" << g << ".yaml";
   }
   for (int n = 2; n <= 10; ++n) {
     EXPECT_EQ(load_spec(dir + "pendulum/pendulum" + std::to_string(n) + ".yaml")
