@@ -48,7 +48,8 @@ if [ "${TABLE_ONLY:-0}" != 1 ]; then
   done
 fi
 
-python3 - "$out" "$repeats" "${SPEC:-specs/predictive2d/walk_ig{1,2,3}.yaml}" <<'PY' | tee "$out/table.md"
+paper_specs='specs/predictive2d/walk_ig{1,2,3}.yaml'  # braces: a default inside ${:-} would end it
+python3 - "$out" "$repeats" "${SPEC:-$paper_specs}" <<'PY' | tee "$out/table.md"
 import json, os, statistics, sys, subprocess, glob
 out, repeats, spec = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 settings = ["codegen_limited-memory", "fd_limited-memory", "adolc_limited-memory", "codegen_exact"]
