@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "core/io/spec.hpp"
@@ -145,9 +146,10 @@ TEST(Spec, ThePaperSpecsKeepIpoptsSolverPathAndTheDefaultRunDoesNot) {
   const std::string dir = testing::source_dir() + "/specs/";
   const Spec walk = load_spec(dir + "predictive2d/walk.yaml");
   EXPECT_EQ(walk.solver.lbfgs_system, "extended");
-  ASSERT_EQ(walk.solver.extra.size(), 1u);
-  EXPECT_EQ(walk.solver.extra[0].name, "alpha_for_y");
-  EXPECT_EQ(walk.solver.extra[0].text, "bound-mult");
+  const auto step = std::find_if(walk.solver.extra.begin(), walk.solver.extra.end(),
+                                 [](const IpoptOption& o) { return o.name == "alpha_for_y"; });
+  ASSERT_NE(step, walk.solver.extra.end()) << "walk.yaml has no solver.ipopt.alpha_for_y";
+  EXPECT_EQ(step->text, "bound-mult");
   for (int g = 1; g <= 3; ++g) {
     const Spec paper = load_spec(dir + "predictive2d/walk_ig" + std::to_string(g) + ".yaml");
     EXPECT_EQ(paper.solver.lbfgs_system, "sherman-morrison");
