@@ -17,10 +17,9 @@
 // here is a smooth minimum ½(r + 1 − √((r − 1)² + ε_min)), within √ε_min/2 of it.
 
 #include <cmath>
-
-#include "core/common/select.hpp"
 #include <string>
 
+#include "core/common/select.hpp"
 #include "core/dynamics/spatial.hpp"
 
 namespace gaitopt {
