@@ -15,7 +15,7 @@
 
 #include "core/common/cpu_timer.hpp"
 #include "core/common/error.hpp"
-#include "core/io/spec.hpp"
+#include "core/problems/registry.hpp"
 #include "core/io/model_file.hpp"
 #include "core/io/motion_file.hpp"
 #include "core/io/osim_import.hpp"
@@ -200,7 +200,11 @@ int main(int argc, char** argv) {
       "(docs/spec.md); each solve writes a report folder (docs/reports.md).",
       "gaitopt"};
   app.set_version_flag("--version", std::string("gaitopt ") + GAITOPT_VERSION);
-  app.footer(std::string("\nExamples:\n"
+  std::string problems = "\nProblems (the spec's `problem:`):\n";
+  for (const gaitopt::ProblemType& t : gaitopt::problem_types()) {
+    problems += fmt::format("  {:<13} {}\n", t.name, t.summary);
+  }
+  app.footer(problems + std::string("\nExamples:\n"
                          "  gaitopt solve specs/pendulum/pendulum3.yaml\n"
                          "  gaitopt solve specs/pendulum/pendulum3.yaml -o reports/p3_ig4 "
                          "--set initial_guess.number=4\n"

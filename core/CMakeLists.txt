@@ -17,11 +17,17 @@ add_library(gaitopt_core STATIC
   ocp/radau_transcription.cpp
   problems/musculoskeletal/musculoskeletal_dynamics.cpp
   problems/predictive2d/gait_cycle.cpp
+  problems/predictive2d/gait_files.cpp
   problems/predictive2d/predictive2d_guess.cpp
   problems/predictive2d/predictive2d_problem.cpp
+  problems/predictive2d/predictive2d_session.cpp
+  problems/predictive2d/predictive2d_spec.cpp
   problems/pendulum/pendulum_guess.cpp
   problems/pendulum/pendulum_osim.cpp
   problems/pendulum/pendulum_problem.cpp
+  problems/pendulum/pendulum_session.cpp
+  problems/pendulum/pendulum_spec.cpp
+  problems/registry.cpp
   solve/adolc_backend.cpp
   solve/derivative_backend.cpp
   solve/fd_backend.cpp
@@ -37,13 +43,11 @@ add_library(gaitopt_core STATIC
   io/spec.cpp
   io/surrogate_file.cpp
   io/yaml_reader.cpp
-  report/gait_report.cpp
+  report/curves.cpp
   report/run_report.cpp
   report/trajectory_files.cpp
   run/check_derivatives.cpp
   run/eval_paths.cpp
-  run/pendulum_session.cpp
-  run/predictive2d_session.cpp
   run/solve_spec.cpp
 )
 target_include_directories(gaitopt_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,42 +1,66 @@
 #pragma once
-// The YAML problem spec (documented in docs/spec.md): parsing, validation, --set overrides.
+// The YAML problem spec (documented in docs/spec.md): the keys every problem shares, --set
+// overrides, and the hand-over of the problem's own sections to the problem that owns them.
+//
+// A spec names its problem (`problem: pendulum`); everything else in it is either shared
+// (transcription, derivatives, codegen, solver, output) and read here, or the problem's own
+// (model, ocp, initial_guess) and read by the problem's `ProblemSpec`. core/io knows no
+// problem: the caller hands `load_spec` the list of problems it may name (core/problems/
+// registry.hpp has gaitopt's).
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "core/problems/pendulum/pendulum_problem.hpp"
-#include "core/problems/predictive2d/predictive2d_guess.hpp"
-#include "core/problems/predictive2d/predictive2d_problem.hpp"
+#include <yaml-cpp/yaml.h>
+
+#include "core/common/error.hpp"
+#include "core/io/yaml_reader.hpp"
 #include "core/solve/solver_options.hpp"
 
 namespace gaitopt {
 
-struct GuessSpec {
-  /// pendulum: 1 = zeros, 2..10 = the paper's frozen random guesses;
-  /// predictive2d: 1 = quasi-random, 2 = walking data, 3 = running data
-  int number = 1;
-  std::string file;        ///< guess table or motion; "" = none found (pendulum: regenerate)
-  bool file_was_default = true;
-  unsigned seed = 0;       ///< for regenerated guesses
-  double amplitude_deg = 20.0;
+struct Spec;
+
+/// The sections of a spec that belong to its problem. One subclass per problem; it reads,
+/// defaults, validates and echoes its keys, and may set the defaults of shared keys that
+/// depend on it.
+class ProblemSpec {
+ public:
+  virtual ~ProblemSpec() = default;
+
+  /// Reads the problem's sections that precede the shared ones (`model:`, `ocp:`). Called
+  /// once, right after `problem:` and the derivative keys.
+  virtual void read_problem(MapReader& top) = 0;
+  /// Reads `initial_guess:` (after transcription and solver, which it may consult).
+  virtual void read_guess(MapReader& top, const Spec& spec) = 0;
+
+  /// Defaults and lower bound of `transcription.intervals`, `solver.max_iter` (known once
+  /// read_problem has run).
+  virtual int default_intervals() const { return 50; }
+  virtual int min_intervals() const { return 3; }
+  virtual int default_max_iter() const { return 10000; }
+
+  /// The problem's sections of the effective spec, every default filled in: those before the
+  /// shared keys (model, ocp) and the guess after them.
+  virtual void emit_problem(YAML::Emitter& e) const = 0;
+  virtual void emit_guess(YAML::Emitter& e) const = 0;
 };
 
-/// The 2D predictive walking problem's inputs (docs/spec.md, FORMULATION §2).
-struct Predictive2dSpec {
-  std::string model_file, surrogate_file;
-  std::string metabolics_file;  ///< specific tensions and slow-twitch fractions per muscle type
-  Predictive2dOptions options;  ///< metabolics filled from metabolics_file
-  double metabolic_weight = 1e-4;  ///< ocp.metabolics.weight (options.weights.metabolic is 0 when off)
-  MotionGuessOptions guess;
+/// A problem a spec may name, as `load_spec` needs it: its name and a maker of its empty
+/// section reader.
+struct ProblemSpecMaker {
+  std::string name;
+  std::function<std::unique_ptr<ProblemSpec>()> make;
 };
 
 struct Spec {
   std::string file;     ///< the spec file as given
   std::string name;     ///< its stem, e.g. "pendulum3"
-  std::string problem;  ///< "pendulum" or "predictive2d"
-  PendulumOptions pendulum;
-  Predictive2dSpec predictive2d;
-  std::string perturbation_file;
+  std::string problem;  ///< the problem's registered name, e.g. "pendulum"
+  /// The problem's own sections; its type is the problem's (see `section<T>()`).
+  std::shared_ptr<const ProblemSpec> problem_spec;
   std::string scheme = "radau3";
   int intervals = 25;
   std::string derivatives = "codegen";
@@ -44,8 +68,18 @@ struct Spec {
   std::string compiler_flags = "-O1";  ///< codegen.flags
   std::string cache_dir;            ///< codegen.cache_dir ("" = default)
   SolverOptions solver;
-  GuessSpec guess;
   std::string output_dir;
+
+  /// The problem's sections as the problem's own type. Throws InternalError when the spec is
+  /// of another problem.
+  template <class T>
+  const T& section() const {
+    const T* s = dynamic_cast<const T*>(problem_spec.get());
+    if (s == nullptr) {
+      throw InternalError("the spec of problem '" + problem + "' was read as another problem's");
+    }
+    return *s;
+  }
 };
 
 /// Where gaitopt's own data folder is (GAITOPT_DATA_DIR, else the source tree's data/).
@@ -55,9 +89,10 @@ std::string gaitopt_data_dir();
 std::string shared_data_dir();
 
 /// Parses `file` after applying `overrides` ("key.path=value", YAML values), validates every
-/// key and loads the data files it names. Throws gaitopt::Error with file, line, column, key
-/// path, expectation and valid choices.
-Spec load_spec(const std::string& file, const std::vector<std::string>& overrides = {});
+/// key and loads the data files it names; `problems` are the values `problem:` may take.
+/// Throws gaitopt::Error with file, line, column, key path, expectation and valid choices.
+Spec load_spec(const std::string& file, const std::vector<std::string>& overrides,
+               const std::vector<ProblemSpecMaker>& problems);
 
 /// The spec with every default filled in, as YAML (echoed into reports).
 std::string effective_spec_yaml(const Spec& spec);

@@ -93,7 +93,7 @@ Blocks evaluate(KernelDerivatives& d, const Kernel& k, const KernelStructure& s,
 }  // namespace
 
 DerivativeCheck check_derivatives(const Spec& spec, int random_points, unsigned seed) {
-  const std::unique_ptr<ProblemSession> session = transcribe_spec(spec);
+  const std::unique_ptr<ProblemSession> session = make_session(spec);
   const Nlp& nlp = session->nlp();
   BackendOptions options = backend_options(spec);
   options.exact_hessian = true;

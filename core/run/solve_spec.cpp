@@ -34,7 +34,7 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   RunRecord& record = outcome.record;
   outcome.output_dir = output_dir;
 
-  const std::unique_ptr<ProblemSession> session = transcribe_spec(spec);
+  const std::unique_ptr<ProblemSession> session = make_session(spec);
   const Nlp& nlp = session->nlp();
   record.notes = session->notes();
   auto backend = make_derivative_backend(spec.derivatives, backend_options(spec));

@@ -7,7 +7,7 @@
 
 #include "core/io/spec.hpp"
 #include "core/ocp/nlp.hpp"
-#include "core/run/problem_session.hpp"
+#include "core/problems/registry.hpp"
 #include "core/solve/derivative_backend.hpp"
 #include "core/report/run_report.hpp"
 #include "core/solve/ipopt_solver.hpp"

@@ -6,7 +6,8 @@
 #include <algorithm>
 #include <fstream>
 
-#include "core/io/spec.hpp"
+#include "core/problems/pendulum/pendulum_spec.hpp"
+#include "core/problems/registry.hpp"
 #include "tests/test_support.hpp"
 
 namespace gaitopt {
@@ -39,7 +40,7 @@ const char* kMinimal = "problem: pendulum\nmodel:\n  dofs: 3\n";
 TEST(Spec, DefaultsFollowThePaper) {
   const Spec s = load_spec(write_spec("minimal", kMinimal));
   EXPECT_EQ(s.problem, "pendulum");
-  EXPECT_EQ(s.pendulum.dofs, 3);
+  EXPECT_EQ(s.section<PendulumSpec>().options.dofs, 3);
   EXPECT_EQ(s.intervals, 25);
   EXPECT_EQ(s.derivatives, "codegen");
   EXPECT_EQ(s.solver.linear_solver, "mumps");
@@ -47,8 +48,8 @@ TEST(Spec, DefaultsFollowThePaper) {
   EXPECT_DOUBLE_EQ(s.solver.tol, 1e-6);
   EXPECT_EQ(s.solver.mu_strategy, "adaptive");
   EXPECT_EQ(s.solver.lbfgs_system, "extended");  // gaitopt's; the paper's specs pin IPOPT's
-  EXPECT_EQ(s.pendulum.perturbation_time.size(), 100u);
-  EXPECT_DOUBLE_EQ(s.pendulum.links[1].mass, 46.0);
+  EXPECT_EQ(s.section<PendulumSpec>().options.perturbation_time.size(), 100u);
+  EXPECT_DOUBLE_EQ(s.section<PendulumSpec>().options.links[1].mass, 46.0);
   EXPECT_EQ(s.output_dir, "reports/minimal");
 }
 
@@ -58,8 +59,8 @@ TEST(Spec, SetOverridesAnyKey) {
                             "initial_guess.number=4", "ocp.bounds.q=1.0"});
   EXPECT_DOUBLE_EQ(s.solver.tol, 1e-8);
   EXPECT_EQ(s.intervals, 10);
-  EXPECT_EQ(s.guess.number, 4);
-  EXPECT_DOUBLE_EQ(s.pendulum.q_max, 1.0);
+  EXPECT_EQ(s.section<PendulumSpec>().guess.number, 4);
+  EXPECT_DOUBLE_EQ(s.section<PendulumSpec>().options.q_max, 1.0);
 }
 
 TEST(SpecErrors, UnknownKeyNamesLineColumnPathAndSuggestion) {
@@ -172,10 +173,12 @@ TEST(Spec, ShippedPerturbationMatchesTheSharedData) {
   if (!fs::exists(shared)) GTEST_SKIP() << "shared data not found at " << shared;
   const Spec ours = load_spec(write_spec("pert", kMinimal));
   const Spec theirs = load_spec(write_spec("pert2", std::string(kMinimal) + "  perturbation: " + shared + "\n"));
-  ASSERT_EQ(ours.pendulum.perturbation_value.size(), theirs.pendulum.perturbation_value.size());
-  for (std::size_t i = 0; i < ours.pendulum.perturbation_value.size(); ++i) {
-    EXPECT_DOUBLE_EQ(ours.pendulum.perturbation_value[i], theirs.pendulum.perturbation_value[i]);
-    EXPECT_NEAR(ours.pendulum.perturbation_time[i], 0.01 * i, 1e-12);
+  const PendulumOptions& a = ours.section<PendulumSpec>().options;
+  const PendulumOptions& b = theirs.section<PendulumSpec>().options;
+  ASSERT_EQ(a.perturbation_value.size(), b.perturbation_value.size());
+  for (std::size_t i = 0; i < a.perturbation_value.size(); ++i) {
+    EXPECT_DOUBLE_EQ(a.perturbation_value[i], b.perturbation_value[i]);
+    EXPECT_NEAR(a.perturbation_time[i], 0.01 * i, 1e-12);
   }
 }
 
@@ -183,9 +186,10 @@ TEST(Spec, PaperSpecsValidate) {
   for (int n = 2; n <= 10; ++n) {
     const std::string file = testing::source_dir() + "/specs/pendulum/pendulum" + std::to_string(n) + ".yaml";
     const Spec s = load_spec(file);
-    EXPECT_EQ(s.pendulum.dofs, n);
-    EXPECT_EQ(s.pendulum.scaling, PendulumScaling::kPaper);
-    EXPECT_NEAR(s.pendulum.q_max, n == 3 ? 3 * M_PI : M_PI / 2, 1e-12);
+    const PendulumOptions& p = s.section<PendulumSpec>().options;
+    EXPECT_EQ(p.dofs, n);
+    EXPECT_EQ(p.scaling, PendulumScaling::kPaper);
+    EXPECT_NEAR(p.q_max, n == 3 ? 3 * M_PI : M_PI / 2, 1e-12);
   }
 }
 

@@ -1,4 +1,4 @@
-#include "core/report/gait_report.hpp"
+#include "core/problems/predictive2d/gait_files.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -67,32 +67,6 @@ GaitCurve make_curve(std::string id, std::string title, std::string unit, std::s
   c.unit = std::move(unit);
   c.group = std::move(group);
   return c;
-}
-
-void compare(GaitCurve& c) {
-  if (!c.has_measurement()) return;
-  double mean_y = 0;
-  int n = 0;
-  for (double y : c.mean) {
-    if (std::isfinite(y)) {
-      mean_y += y;
-      ++n;
-    }
-  }
-  if (n == 0) {
-    c.mean.clear();
-    c.sd.clear();
-    return;
-  }
-  mean_y /= n;
-  double ss_res = 0, ss_tot = 0;
-  for (std::size_t i = 0; i < c.mean.size(); ++i) {
-    if (!std::isfinite(c.mean[i])) continue;
-    ss_res += (c.mean[i] - c.simulated[i]) * (c.mean[i] - c.simulated[i]);
-    ss_tot += (c.mean[i] - mean_y) * (c.mean[i] - mean_y);
-  }
-  c.r2 = ss_tot > 0 ? std::max(0.0, 1.0 - ss_res / ss_tot) : 0.0;
-  c.rmse = std::sqrt(ss_res / n);
 }
 
 // Measured EMG channels of the 2D model's muscle types (subject1's EMG; the hamstrings
@@ -198,7 +172,7 @@ std::vector<GaitCurve> gait_curves(const Predictive2dProblem& p, const GaitCycle
       add(std::move(c), a, Measured{}, "", 1.0);
     }
   }
-  for (GaitCurve& c : curves) compare(c);
+  for (GaitCurve& c : curves) compare_with_measurement(c);
   return curves;
 }
 
@@ -283,89 +257,6 @@ void write_grf_mot(const std::string& path, const GaitCycle& cycle) {
     column(t + "z", [&](std::size_t r) { return s.free_moment[r][side]; });
   }
   write_mot(path, "grf", s.time, columns, false);
-}
-
-std::vector<std::string> write_gait_plots(const std::string& dir, const std::vector<GaitCurve>& curves,
-                                          std::vector<std::string>& notes) {
-  const fs::path plots = fs::path(dir) / "plots";
-  fs::create_directories(plots / "data");
-  std::map<std::string, std::vector<const GaitCurve*>> sheets;
-  for (const GaitCurve& c : curves) {
-    sheets[c.group].push_back(&c);
-    std::ofstream out(plots / "data" / (c.id + ".dat"));
-    out << "# percent simulated measured_mean measured_minus_2sd measured_plus_2sd\n";
-    for (std::size_t i = 0; i < c.percent.size(); ++i) {
-      out << c.percent[i] << ' ' << c.simulated[i];
-      if (c.has_measurement() && std::isfinite(c.mean[i])) {
-        out << ' ' << c.mean[i] << ' ' << c.mean[i] - 2 * c.sd[i] << ' ' << c.mean[i] + 2 * c.sd[i];
-      } else {
-        out << " NaN NaN NaN";
-      }
-      out << '\n';
-    }
-  }
-  std::vector<std::string> files;
-  const fs::path script = plots / "gait.gp";
-  {
-    std::ofstream gp(script);
-    gp << "# gnuplot script written by gaitopt; run `gnuplot gait.gp` in this folder\n"
-          "set datafile missing 'NaN'\nset key off\nset grid\nset xrange [0:100]\n"
-          "set style fill transparent solid 0.35 noborder\n";
-    for (const auto& [sheet, members] : sheets) {
-      const int n = static_cast<int>(members.size());
-      const int cols = 3, rows = (n + cols - 1) / cols;
-      for (const auto& [term, ext] : {std::pair{"pngcairo size 1500," , "png"}, std::pair{"svg size 1500,", "svg"}}) {
-        gp << "set terminal " << term << 330 * rows << " font 'Sans,10'\n";
-        gp << "set output '" << sheet << '.' << ext << "'\n";
-        gp << "set multiplot layout " << rows << ',' << cols << " title 'gaitopt " << sheet
-           << " (red) vs measured mean ± 2 SD (grey), % gait cycle from right heel strike'\n";
-        for (const GaitCurve* c : members) {
-          std::string title = c->title;
-          if (c->has_measurement()) title += fmt::format("  R^2 = {:.2f}", c->r2);
-          gp << "set title \"" << title << "\"\nset ylabel \"" << c->unit << "\"\n";
-          gp << "plot 'data/" << c->id << ".dat' using 1:4:5 with filledcurves lc rgb '#888888', "
-             << "'' using 1:3 with lines dt 2 lc rgb '#444444', "
-             << "'' using 1:2 with lines lw 2 lc rgb '#c0392b'\n";
-        }
-        gp << "unset multiplot\nset output\n";
-      }
-    }
-  }
-  files.push_back("plots/gait.gp — the gnuplot script (data in plots/data/)");
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    notes.push_back("gnuplot not found (Debian: apt-get install gnuplot-nox): no PNG/SVG plots; "
-                    "the plot data and script are in plots/");
-    return files;
-  }
-  const std::string command = fmt::format("cd '{}' && gnuplot gait.gp 2> gnuplot.log", plots.string());
-  if (std::system(command.c_str()) != 0) {
-    notes.push_back(fmt::format("gnuplot failed (see {}); the plot data and script are in plots/",
-                                (plots / "gnuplot.log").string()));
-    return files;
-  }
-  for (const auto& [sheet, members] : sheets) {
-    files.push_back(fmt::format("plots/{0}.png, plots/{0}.svg — {1} curves", sheet, members.size()));
-  }
-  return files;
-}
-
-std::string gait_curves_table(const std::vector<GaitCurve>& curves) {
-  std::string s =
-      "| curve | unit | R² | RMSE | simulated range | measured |\n|---|---|---:|---:|---|---|\n";
-  for (const GaitCurve& c : curves) {
-    double lo = INFINITY, hi = -INFINITY;
-    for (double v : c.simulated) {
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-    if (c.has_measurement()) {
-      s += fmt::format("| {} | {} | {:.3f} | {:.3g} | {:.3g} … {:.3g} | {} |\n", c.title, c.unit,
-                       c.r2, c.rmse, lo, hi, c.measured_label.empty() ? "mean of 11 trials" : c.measured_label);
-    } else {
-      s += fmt::format("| {} | {} | – | – | {:.3g} … {:.3g} | none |\n", c.title, c.unit, lo, hi);
-    }
-  }
-  return s;
 }
 
 }  // namespace gaitopt

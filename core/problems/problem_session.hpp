@@ -1,12 +1,11 @@
 #pragma once
 // A spec's problem, transcribed: the problem object (which the NLP's kernels refer to), its
-// NLP, and what it writes beside the common report. One subclass per `problem:` of the spec.
+// NLP, and what it writes beside the common report. One subclass per problem, made by the
+// problem's registration (core/problems/registry.hpp).
 
-#include <memory>
 #include <string>
 #include <vector>
 
-#include "core/io/spec.hpp"
 #include "core/ocp/nlp.hpp"
 #include "core/report/run_report.hpp"
 
@@ -28,11 +27,5 @@ class ProblemSession {
   Nlp nlp_;
   std::vector<std::string> notes_;
 };
-
-std::unique_ptr<ProblemSession> make_pendulum_session(const Spec& spec);
-std::unique_ptr<ProblemSession> make_predictive2d_session(const Spec& spec);
-
-/// The session for `spec.problem`.
-std::unique_ptr<ProblemSession> transcribe_spec(const Spec& spec);
 
 }  // namespace gaitopt

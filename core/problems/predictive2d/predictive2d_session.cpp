@@ -9,11 +9,12 @@
 #include "core/io/surrogate_file.hpp"
 #include "core/ocp/radau_transcription.hpp"
 #include "core/problems/predictive2d/gait_cycle.hpp"
+#include "core/problems/predictive2d/gait_files.hpp"
 #include "core/problems/predictive2d/predictive2d_guess.hpp"
 #include "core/problems/predictive2d/predictive2d_problem.hpp"
-#include "core/report/gait_report.hpp"
+#include "core/problems/predictive2d/predictive2d_spec.hpp"
+#include "core/problems/predictive2d/predictive2d_type.hpp"
 #include "core/report/trajectory_files.hpp"
-#include "core/run/problem_session.hpp"
 
 namespace gaitopt {
 namespace fs = std::filesystem;
@@ -23,18 +24,19 @@ namespace {
 class Predictive2dSession : public ProblemSession {
  public:
   explicit Predictive2dSession(const Spec& spec)
-      : spec_(spec), model_(load_model(spec.predictive2d.model_file)),
-        problem_(model_, read_surrogates_yaml(spec.predictive2d.surrogate_file, model_.model),
-                 spec.predictive2d.options) {
+      : spec_(spec), section_(spec.section<Predictive2dSpec>()),
+        model_(load_model(section_.model_file)),
+        problem_(model_, read_surrogates_yaml(section_.surrogate_file, model_.model),
+                 section_.options) {
     const int N = spec.intervals;
     CoordinateGuess coords;
-    if (spec.guess.number == 1) {
+    if (section_.guess.number == 1) {
       coords = quasi_random_guess(problem_, N);
       notes_.push_back("initial guess 1: quasi-random (standing straight, moving forward at the "
                        "prescribed speed)");
     } else {
-      coords = motion_guess(problem_, read_motion_table(spec.guess.file), N,
-                            spec.predictive2d.guess, notes_);
+      coords = motion_guess(problem_, read_motion_table(section_.guess.file), N,
+                            section_.guess.motion, notes_);
     }
     nlp_ = transcribe_radau(problem_, N, predictive2d_guess(problem_, coords));
   }
@@ -69,7 +71,7 @@ class Predictive2dSession : public ProblemSession {
                            "(deg), speeds, generalized forces (per kg), GRFs (%BW), activations, "
                            "excitations, tendon forces (N)");
     record.files.push_back("motion.mot — the full gait cycle, every model coordinate (OpenSim "
-                           "motion, degrees): load it on " + spec_.predictive2d.model_file +
+                           "motion, degrees): load it on " + section_.model_file +
                            "'s .osim");
     record.files.push_back("grf.mot — ground reaction forces, centres of pressure and free "
                            "moments per foot (OpenSim external loads)");
@@ -128,14 +130,18 @@ class Predictive2dSession : public ProblemSession {
 
  private:
   const Spec& spec_;
+  const Predictive2dSpec& section_;
   ModelFile model_;
   Predictive2dProblem problem_;
 };
 
 }  // namespace
 
-std::unique_ptr<ProblemSession> make_predictive2d_session(const Spec& spec) {
-  return std::make_unique<Predictive2dSession>(spec);
+ProblemType predictive2d_type() {
+  return {"predictive2d",
+          "2D muscle-driven predictive simulation of walking (the paper's example 2)",
+          [] { return std::make_unique<Predictive2dSpec>(); },
+          [](const Spec& spec) { return std::make_unique<Predictive2dSession>(spec); }};
 }
 
 }  // namespace gaitopt

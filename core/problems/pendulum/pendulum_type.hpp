@@ -1,0 +1,10 @@
+#pragma once
+// The pendulum problem (FORMULATION §1) as gaitopt registers it: `problem: pendulum`.
+
+#include "core/problems/registry.hpp"
+
+namespace gaitopt {
+
+ProblemType pendulum_type();
+
+}  // namespace gaitopt

@@ -1,0 +1,35 @@
+#pragma once
+// The 2D predictive walking problem's sections of a spec (docs/spec.md, FORMULATION §2):
+// `model:` (model, surrogates, contact friction), `ocp:` (speed, duration, weights,
+// metabolics) and `initial_guess:`.
+
+#include <string>
+
+#include "core/io/spec.hpp"
+#include "core/problems/predictive2d/predictive2d_guess.hpp"
+#include "core/problems/predictive2d/predictive2d_problem.hpp"
+
+namespace gaitopt {
+
+struct Predictive2dGuessSpec {
+  int number = 2;    ///< 1 = quasi-random, 2 = walking data, 3 = running data
+  std::string file;  ///< the motion of guesses 2 and 3
+  bool file_was_default = true;
+  MotionGuessOptions motion;
+};
+
+class Predictive2dSpec : public ProblemSpec {
+ public:
+  std::string model_file, surrogate_file;
+  std::string metabolics_file;  ///< specific tensions and slow-twitch fractions per muscle type
+  Predictive2dOptions options;  ///< metabolics filled from metabolics_file
+  double metabolic_weight = 1e-4;  ///< ocp.metabolics.weight (options.weights.metabolic is 0 when off)
+  Predictive2dGuessSpec guess;
+
+  void read_problem(MapReader& top) override;
+  void read_guess(MapReader& top, const Spec& spec) override;
+  void emit_problem(YAML::Emitter& e) const override;
+  void emit_guess(YAML::Emitter& e) const override;
+};
+
+}  // namespace gaitopt

@@ -1,0 +1,11 @@
+#pragma once
+// The 2D predictive walking problem (FORMULATION §2) as gaitopt registers it:
+// `problem: predictive2d`.
+
+#include "core/problems/registry.hpp"
+
+namespace gaitopt {
+
+ProblemType predictive2d_type();
+
+}  // namespace gaitopt

@@ -1,0 +1,39 @@
+#pragma once
+// Curves of a simulation against measurements: R² and RMSE (FORMULATION §4.2), a Markdown
+// table, and plots drawn by gnuplot against the measured mean ± 2 SD.
+
+#include <string>
+#include <vector>
+
+namespace gaitopt {
+
+/// One simulated curve over the gait cycle and, when available, its measured counterpart
+/// (mean ± SD over trials on the same percent grid).
+struct GaitCurve {
+  std::string id;      ///< file-safe name, e.g. angle_knee_angle_r
+  std::string title;   ///< for plots, e.g. "knee angle"
+  std::string unit;    ///< e.g. "deg"
+  std::string group;   ///< plot sheet: "kinematics" or "activations"
+  std::vector<double> simulated;  ///< on the measured grid (or the cycle's own when none)
+  std::vector<double> percent;
+  std::vector<double> mean, sd;   ///< measured; empty when not available
+  std::string measured_label;     ///< e.g. "EMG Soleus (scaled to the simulated peak)"
+  double r2 = 0, rmse = 0;        ///< FORMULATION §4.2: R² = max(0, 1 − SS_res/SS_tot)
+  bool has_measurement() const { return !mean.empty(); }
+};
+
+/// Fills c.r2 and c.rmse from c.simulated and c.mean (NaN samples of the measurement are
+/// skipped); a measurement with no finite sample is dropped.
+void compare_with_measurement(GaitCurve& c);
+
+/// Writes plots/<sheet>.{png,svg} with gnuplot (and the data and script it used). Returns the
+/// files written; when gnuplot is missing or fails, a note says so and only the data and the
+/// script are written.
+std::vector<std::string> write_gait_plots(const std::string& dir,
+                                          const std::vector<GaitCurve>& curves,
+                                          std::vector<std::string>& notes);
+
+/// The R² / RMSE table (Markdown).
+std::string gait_curves_table(const std::vector<GaitCurve>& curves);
+
+}  // namespace gaitopt
