@@ -28,6 +28,7 @@ add_library(gaitopt_core STATIC
   problems/pendulum/pendulum_session.cpp
   problems/pendulum/pendulum_spec.cpp
   problems/registry.cpp
+  problems/tracking3d/tracked_trial.cpp
   solve/adolc_backend.cpp
   solve/derivative_backend.cpp
   solve/fd_backend.cpp

@@ -59,4 +59,19 @@ inline std::string shared_data() {
   return source_dir() + "/../shared/data";
 }
 
+/// True under CI (CI=true), where missing shared data is a failure, not a skip.
+inline bool running_under_ci() {
+  const char* ci = std::getenv("CI");
+  return ci != nullptr && std::string(ci) == "true";
+}
+
 }  // namespace gaitopt::testing
+
+/// Skips the test when `path` (shared reference data) does not exist — fails instead under CI.
+#define GAITOPT_REQUIRE_SHARED(path)                                                   \
+  do {                                                                                 \
+    if (!std::filesystem::exists(path)) {                                              \
+      if (::gaitopt::testing::running_under_ci()) FAIL() << "shared data missing: " << (path); \
+      GTEST_SKIP() << "shared data not found: " << (path);                             \
+    }                                                                                  \
+  } while (0)
