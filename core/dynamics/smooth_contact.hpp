@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <string>
+#include <type_traits>
 
 #include "core/common/select.hpp"
 #include "core/dynamics/spatial.hpp"
@@ -59,10 +60,12 @@ struct ContactForce {
 
 /// The contact force of a sphere (centre p_BC_B, radius) fixed in body B, whose pose is
 /// (R_GB, p_GB) and whose velocity is ω_G (angular) and v_GB (origin), on a ground half space.
+/// Centre and radius are scalars of the evaluation, so that a calibrated contact model can make
+/// them decision variables.
 template <class S>
 ContactForce<S> smooth_sphere_half_space(const Mat3<S>& R_GB, const Vec3<S>& p_GB,
                                          const Vec3<S>& w_G, const Vec3<S>& v_GB,
-                                         const Vec3<double>& p_BC_B, double radius,
+                                         const Vec3<S>& p_BC_B, const S& radius,
                                          const SmoothContactParameters& k,
                                          const Vec3<double>& normal = {0, 1, 0},
                                          double offset = 0.0) {
@@ -70,8 +73,8 @@ ContactForce<S> smooth_sphere_half_space(const Mat3<S>& R_GB, const Vec3<S>& p_G
   using std::pow;
   using std::sqrt;
   const Vec3<S> n{S(normal.x), S(normal.y), S(normal.z)};
-  const Vec3<S> c_G = p_GB + R_GB * Vec3<S>{S(p_BC_B.x), S(p_BC_B.y), S(p_BC_B.z)};
-  const Vec3<S> P0 = c_G - S(radius) * n;
+  const Vec3<S> c_G = p_GB + R_GB * p_BC_B;
+  const Vec3<S> P0 = c_G - radius * n;
   const S delta = S(offset) - dot(n, P0);
   const Vec3<S> P = P0 + (S(0.5) * delta) * n;
   const Vec3<S> v = v_GB + cross(w_G, P - p_GB);
@@ -79,7 +82,7 @@ ContactForce<S> smooth_sphere_half_space(const Mat3<S>& R_GB, const Vec3<S>& p_G
   const Vec3<S> v_t = v - dot(n, v) * n;
 
   const double kk = 0.5 * std::pow(k.stiffness, 2.0 / 3.0);
-  const S f_hertz = S(4.0 / 3.0 * kk * std::sqrt(radius * kk)) * pow(delta * delta + S(k.epsilon), S(0.75));
+  const S f_hertz = S(4.0 / 3.0 * kk) * sqrt(radius * S(kk)) * pow(delta * delta + S(k.epsilon), S(0.75));
   const S f_hertz_smooth = f_hertz * (S(0.5) + S(0.5) * stable_tanh<S>(S(k.hertz_smoothing) * delta));
   const S f_hc = f_hertz_smooth * (S(1.0) + S(1.5 * k.dissipation) * delta_dot);
   const S f_n = f_hc * (S(0.5) + S(0.5) * stable_tanh<S>(S(k.hunt_crossley_smoothing) *
@@ -101,6 +104,20 @@ ContactForce<S> smooth_sphere_half_space(const Mat3<S>& R_GB, const Vec3<S>& p_G
   out.point_B = transpose(R_GB) * (P - p_GB);
   out.indentation = delta;
   return out;
+}
+
+/// The same for a sphere of fixed centre and radius (for S = double the general form is this).
+// (A constraint in C++17 spelling: the Simbody oracle tests compile this header as C++17.)
+template <class S, std::enable_if_t<!std::is_same_v<S, double>, int> = 0>
+ContactForce<S> smooth_sphere_half_space(const Mat3<S>& R_GB, const Vec3<S>& p_GB,
+                                         const Vec3<S>& w_G, const Vec3<S>& v_GB,
+                                         const Vec3<double>& p_BC_B, double radius,
+                                         const SmoothContactParameters& k,
+                                         const Vec3<double>& normal = {0, 1, 0},
+                                         double offset = 0.0) {
+  return smooth_sphere_half_space<S>(R_GB, p_GB, w_G, v_GB,
+                                     Vec3<S>{S(p_BC_B.x), S(p_BC_B.y), S(p_BC_B.z)}, S(radius),
+                                     k, normal, offset);
 }
 
 }  // namespace gaitopt

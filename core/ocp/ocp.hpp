@@ -19,6 +19,10 @@
 //   template <class S> S mesh_lagrange(const S* x, const S* u, const S* p, const S* data) const;
 //       optional: an integrand evaluated at the mesh point that starts each interval (terms of
 //       mesh states and controls; it enters the objective as h·L, FORMULATION §0.1)
+//   template <class S> S path_and_mesh_lagrange(const S* x, const S* u, const S* p,
+//                                                const S* data, S* c) const;
+//       optional, replaces path and mesh_lagrange: both from one evaluation, for objectives
+//       that track quantities the path constraints compute (joint torques, contact forces)
 //   template <class S> S objective_factor(const S* x0, const S* xN, const S* p, const S& T) const;
 //       optional, used when OcpDescription::objective_endpoint_states is not empty: the whole
 //       integral is multiplied by it (e.g. 1/distance travelled); x0, xN hold only the listed
@@ -53,6 +57,9 @@ struct OcpDescription {
 
   std::vector<double> x_scale, u_scale;  ///< physical = scaled · scale (dims nx, nu)
   std::vector<double> p_scale;           ///< (dim n_parameters)
+  /// Parameters only: physical = scaled · p_scale + p_offset (empty = no offset), so that a
+  /// parameter can be centred on its range (the seed paper's [−0.5, 0.5] contact parameters).
+  std::vector<double> p_offset;
   Bounds x_bounds, u_bounds, p_bounds;   ///< physical units (dims nx, nu, n_parameters)
   Bounds x0_bounds;  ///< bounds of the first mesh state when they differ (empty = x_bounds)
   Bounds path_bounds, boundary_bounds;   ///< (dims n_path, n_boundary)
@@ -66,6 +73,8 @@ struct OcpDescription {
   std::vector<std::string> state_names, control_names;  ///< for reports
   std::vector<std::string> state_units, control_units;
   std::vector<std::string> parameter_names, parameter_units;
+
+  double parameter_offset(int i) const { return p_offset.empty() ? 0.0 : p_offset[i]; }
 };
 
 /// A starting point in physical units on the transcription grid: states at the 4N+1 points

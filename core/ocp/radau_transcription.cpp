@@ -28,7 +28,11 @@ void place_variables(const OcpDescription& d, const RadauLayout& layout, const O
     }
     place(layout.mesh_state(k + 1), d.nx, d.x_scale, d.x_bounds, guess.states[4 * (k + 1)]);
   }
-  place(layout.parameters(), d.n_parameters, d.p_scale, d.p_bounds, guess.parameters);
+  for (int i = 0; i < d.n_parameters; ++i) {
+    const double s = d.p_scale[i], o = d.parameter_offset(i);
+    nlp.set_variable(layout.parameters() + i, (d.p_bounds.lower[i] - o) / s,
+                     (d.p_bounds.upper[i] - o) / s, (guess.parameters[i] - o) / s);
+  }
   if (d.free_final_time) {
     const double s = d.final_time_scale;
     nlp.set_variable(layout.final_time(), d.final_time_lower / s, d.final_time_upper / s,
@@ -51,7 +55,7 @@ Trajectory extract_radau_trajectory(const OcpDescription& d, int intervals,
   Trajectory t;
   t.final_time = d.free_final_time ? x[layout.final_time()] * d.final_time_scale : d.duration;
   for (int i = 0; i < d.n_parameters; ++i) {
-    t.parameters.push_back(x[layout.parameters() + i] * d.p_scale[i]);
+    t.parameters.push_back(x[layout.parameters() + i] * d.p_scale[i] + d.parameter_offset(i));
   }
   const double h = t.final_time / intervals;
   const RadauScheme& rs = radau3();

@@ -50,7 +50,9 @@ struct TrailingInputs {
   S final_time;
   TrailingInputs(const OcpDescription& d, const S* in, Scratch<S>& scratch)
       : p(scratch.take(d.n_parameters)) {
-    for (int i = 0; i < d.n_parameters; ++i) p[i] = in[i] * d.p_scale[i];
+    for (int i = 0; i < d.n_parameters; ++i) {
+      p[i] = d.p_offset.empty() ? in[i] * d.p_scale[i] : in[i] * d.p_scale[i] + d.p_offset[i];
+    }
     final_time = d.free_final_time ? in[d.n_parameters] * d.final_time_scale : S(d.duration);
   }
   static int count(const OcpDescription& d) { return d.n_parameters + (d.free_final_time ? 1 : 0); }
@@ -110,7 +112,12 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
       }
       integral += rs.B[j] * h * problem_.lagrange(&X[j * nx], U, p, data);
     }
-    if constexpr (requires { problem_.mesh_lagrange(X, U, p, data); }) {
+    S* path = out + 3 * nx;
+    constexpr bool combined =
+        requires { problem_.path_and_mesh_lagrange(X, U, p, data, path); };
+    if constexpr (combined) {
+      integral += h * problem_.path_and_mesh_lagrange(X, U, p, data, path);
+    } else if constexpr (requires { problem_.mesh_lagrange(X, U, p, data); }) {
       integral += h * problem_.mesh_lagrange(X, U, p, data);
     }
     const int n_ends = static_cast<int>(d_.objective_endpoint_states.size());
@@ -127,7 +134,7 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
       }
     }
     *objective += integral;
-    problem_.path(X, U, p, data, out + 3 * nx);
+    if constexpr (!combined) problem_.path(X, U, p, data, path);
     S* continuity = out + 3 * nx + d_.n_path;
     for (int i = 0; i < nx; ++i) {
       continuity[i] = d_.continuity_in_scaled_units ? in_xc[2 * nx + i] - in_xn[i]
@@ -193,8 +200,8 @@ Nlp transcribe_radau(const Problem& problem, int intervals, const OcpGuess& gues
     for (int i = 0; i < count; ++i) into.push_back(first + i);
   };
 
-  const int boundary = nlp.add_kernel(std::make_unique<RadauBoundaryKernel<Problem>>(problem));
-  {
+  if (d.n_boundary > 0) {  // a problem without boundary constraints has no boundary kernel
+    const int boundary = nlp.add_kernel(std::make_unique<RadauBoundaryKernel<Problem>>(problem));
     std::vector<int> inputs;
     range(layout.mesh_state(0), d.nx, inputs);
     range(layout.mesh_state(N), d.nx, inputs);

@@ -21,6 +21,15 @@ struct MusculoskeletalDetails {
   std::vector<HillState<S>> hill;         ///< per muscle
   std::vector<ContactForce<S>> contacts;  ///< per contact sphere, model order
   std::vector<S> muscle_torques;          ///< Σ_m r_mk F_T,m per DOF
+  std::vector<S> generalized_forces;      ///< τ_k of the inverse dynamics with contact, per DOF
+};
+
+/// Centre (in its body) and radius of a contact sphere given at evaluation time, for contact
+/// models whose geometry is a decision variable (calibration).
+template <class S>
+struct SphereGeometry {
+  Vec3<S> center;
+  S radius;
 };
 
 class MusculoskeletalDynamics {
@@ -42,10 +51,12 @@ class MusculoskeletalDynamics {
 
   /// residual[k] = τ_k (inverse dynamics with contact) − Σ_m r_mk F_T,m for every DOF k;
   /// hill[m] = the Hill equilibrium residual of muscle m. Inputs per DOF (q, q̇, q̈) and per
-  /// muscle (a, F̃_T, dF̃_T/dt).
+  /// muscle (a, F̃_T, dF̃_T/dt). `spheres`, when given, replaces the centre and radius of every
+  /// contact sphere of the model (one entry per sphere, model order).
   template <class S>
   void evaluate(const S* q, const S* qd, const S* qdd, const S* a, const S* ft, const S* ft_dot,
-                S* residual, S* hill, MusculoskeletalDetails<S>* details = nullptr) const;
+                S* residual, S* hill, MusculoskeletalDetails<S>* details = nullptr,
+                const SphereGeometry<S>* spheres = nullptr) const;
 
  private:
   std::string name_;
@@ -59,7 +70,8 @@ class MusculoskeletalDynamics {
 template <class S>
 void MusculoskeletalDynamics::evaluate(const S* q, const S* qd, const S* qdd, const S* a,
                                        const S* ft, const S* ft_dot, S* residual, S* hill,
-                                       MusculoskeletalDetails<S>* details) const {
+                                       MusculoskeletalDetails<S>* details,
+                                       const SphereGeometry<S>* spheres) const {
   using T = Taylor2<S>;
   const MultibodyModel& m = model_.model;
 
@@ -72,18 +84,28 @@ void MusculoskeletalDynamics::evaluate(const S* q, const S* qd, const S* qdd, co
     std::vector<Mat3<T>> R;
     std::vector<Vec3<T>> p;
     body_poses(m, c, R, p);
-    for (const ContactSphere& sphere : contacts_) {
+    for (std::size_t i = 0; i < contacts_.size(); ++i) {
+      const ContactSphere& sphere = contacts_[i];
       const Mat3<S> Rv = detail::part(R[sphere.body], 0), Rd = detail::part(R[sphere.body], 1);
       const Vec3<S> w = vee(Rd * transpose(Rv));
-      const ContactForce<S> f = smooth_sphere_half_space<S>(
-          Rv, detail::part(p[sphere.body], 0), w, detail::part(p[sphere.body], 1), sphere.center,
-          sphere.radius, sphere.parameters, sphere.normal, sphere.offset);
+      const ContactForce<S> f =
+          spheres ? smooth_sphere_half_space<S>(Rv, detail::part(p[sphere.body], 0), w,
+                                                detail::part(p[sphere.body], 1), spheres[i].center,
+                                                spheres[i].radius, sphere.parameters,
+                                                sphere.normal, sphere.offset)
+                  : smooth_sphere_half_space<S>(Rv, detail::part(p[sphere.body], 0), w,
+                                                detail::part(p[sphere.body], 1), sphere.center,
+                                                sphere.radius, sphere.parameters, sphere.normal,
+                                                sphere.offset);
       external.push_back({sphere.body, f.point_B, f.force_G});
       if (details) details->contacts.push_back(f);
     }
   }
   inverse_dynamics(m, q, qd, qdd, external, residual);
-  if (details) details->muscle_torques.assign(n_dof_, S(0.0));
+  if (details) {
+    details->generalized_forces.assign(residual, residual + n_dof_);
+    details->muscle_torques.assign(n_dof_, S(0.0));
+  }
 
   // Muscles: surrogate length, lengthening velocity and moment arms; Hill equilibrium; the
   // tendon forces' generalized forces leave the residual.
