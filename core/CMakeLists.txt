@@ -29,6 +29,11 @@ add_library(gaitopt_core STATIC
   problems/pendulum/pendulum_spec.cpp
   problems/registry.cpp
   problems/tracking3d/tracked_trial.cpp
+  problems/tracking3d/tracking3d_guess.cpp
+  problems/tracking3d/tracking3d_problem.cpp
+  problems/tracking3d/tracking3d_session.cpp
+  problems/tracking3d/tracking3d_spec.cpp
+  problems/tracking3d/tracking_files.cpp
   solve/adolc_backend.cpp
   solve/derivative_backend.cpp
   solve/fd_backend.cpp

@@ -64,3 +64,15 @@ coordinates="" T0=3.05 T1=4.50 \
   pick_columns "GRF_gait_1 (subject1, 3.05-4.50 s; written by scripts/make_tracking3d_data.sh)" \
   "$src/GRF_gait_1.mot" "$out/grf_gait_1.mot" -
 wc -l "$out"/*_gait_1.*
+
+# The muscle-redundancy solution of initial guess 3 (t = 3.35–4.35 s; rates one sample
+# shorter), one file per quantity, header `time,<muscle>,...`.
+for q in a:activation FTtilde:tendon_force vA:activation_rate dFTtilde:tendon_force_rate; do
+  from=${q%%:*} to=${q##*:}
+  {
+    echo "# muscle-redundancy solution of subject1's gait_1 trial ($to), the seed paper's 3D initial guess 3;"
+    echo "# numbers from algodiff trackingSimulations_3D/Guess/mvar.mat (field $from), written by scripts/make_tracking3d_data.sh"
+    grep -v '^# Converted' "$shared/tracking3d/muscle_guess/mvar_$from.csv" | sed 's/^# time,/time,/'
+  } > "$out/muscle_guess_$to.csv"
+done
+wc -l "$out"/muscle_guess_*.csv

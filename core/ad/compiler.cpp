@@ -3,8 +3,11 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
+#include <thread>
 #include <fstream>
 #include <sstream>
 
@@ -94,15 +97,16 @@ void collect_tcc_error(void* opaque, const char* message) {
   *static_cast<std::string*>(opaque) += std::string(message) + "\n";
 }
 
-std::shared_ptr<CompiledLibrary> compile_with_libtcc(const std::string& source) {
+std::shared_ptr<CompiledLibrary> compile_with_libtcc(const GeneratedC& code) {
   const double t0 = wall_seconds();
   TCCState* s = tcc_new();
   std::string errors;
   tcc_set_error_func(s, &errors, collect_tcc_error);
   tcc_set_lib_path(s, GAITOPT_TCC_LIB_PATH);
   tcc_set_output_type(s, TCC_OUTPUT_MEMORY);
-  if (tcc_compile_string(s, source.c_str()) != 0 || tcc_add_library(s, "m") != 0 ||
-      tcc_relocate(s, TCC_RELOCATE_AUTO) < 0) {
+  bool ok = true;
+  for (const std::string& unit : code.units) ok = ok && tcc_compile_string(s, unit.c_str()) == 0;
+  if (!ok || tcc_add_library(s, "m") != 0 || tcc_relocate(s, TCC_RELOCATE_AUTO) < 0) {
     tcc_delete(s);
     throw Error(fmt::format("compiling a generated kernel with libtcc failed:\n{}",
                             errors.substr(0, 2000)));
@@ -136,12 +140,13 @@ bool compiler_available(const std::string& compiler) {
   return std::system(cmd.c_str()) == 0;
 }
 
-std::shared_ptr<CompiledLibrary> compile_and_load(const std::string& source,
+std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
                                                   const std::string& hash,
                                                   const CompilerOptions& options) {
+  GAITOPT_ASSERT(!code.units.empty(), "generated code without units");
   if (options.compiler == kLibtcc) {
 #ifdef GAITOPT_HAVE_LIBTCC
-    return compile_with_libtcc(source);
+    return compile_with_libtcc(code);
 #else
     throw Error("codegen.compiler: libtcc is unavailable: gaitopt was built without libtcc-dev");
 #endif
@@ -161,25 +166,66 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const std::string& source,
                             "GAITOPT_CACHE_DIR or codegen.cache_dir",
                             dir.string(), ec.message()));
   }
-  const fs::path c_file = dir / "kernel.c";
-  write_atomically(c_file, source);
-  const fs::path tmp_so = so.string() + fmt::format(".{}.tmp", getpid());
-  const fs::path log = dir / fmt::format("compile.{}.log", getpid());
-  const std::string cmd = fmt::format("{} {} -fPIC -shared -o {} {} -lm > {} 2>&1",
-                                      shell_quote(options.compiler), options.flags,
-                                      shell_quote(tmp_so.string()), shell_quote(c_file.string()),
-                                      shell_quote(log.string()));
-  const double t0 = wall_seconds();
-  const int rc = std::system(cmd.c_str());
-  const double seconds = wall_seconds() - t0;
-  if (rc != 0) {
+  // Sources and objects carry the process id until the library is renamed into place, so
+  // concurrent first runs never read each other's half-written files.
+  const std::string tag = fmt::format("{}", getpid());
+  std::vector<fs::path> sources, objects;
+  for (std::size_t i = 0; i < code.units.size(); ++i) {
+    const std::string stem = i == 0 ? "kernel" : fmt::format("kernel_{}", i);
+    sources.push_back(dir / (stem + ".c"));
+    objects.push_back(dir / fmt::format("{}.{}.o", stem, tag));
+    write_atomically(sources.back(), code.units[i]);
+  }
+  const fs::path tmp_so = so.string() + fmt::format(".{}.tmp", tag);
+  auto run = [](const std::string& cmd, const fs::path& log) {  // called from several threads
+    if (std::system((cmd + " > " + shell_quote(log.string()) + " 2>&1").c_str()) == 0) {
+      std::error_code ignored;
+      fs::remove(log, ignored);
+      return std::string();
+    }
     std::ifstream in(log);
     std::stringstream text;
     text << in.rdbuf();
-    throw Error(fmt::format("compiling generated kernel {} failed ({}):\n{}", c_file.string(),
-                            cmd, text.str().substr(0, 2000)));
+    return fmt::format("{}\n{}", cmd, text.str().substr(0, 2000));
+  };
+  const std::string cc = shell_quote(options.compiler) + " " + options.flags + " -fPIC";
+  const double t0 = wall_seconds();
+  std::string failure;
+  if (code.units.size() == 1) {
+    failure = run(fmt::format("{} -shared -o {} {} -lm", cc, shell_quote(tmp_so.string()),
+                              shell_quote(sources[0].string())),
+                  dir / fmt::format("compile.{}.log", tag));
+  } else {
+    // One compiler process per unit, `jobs` at a time, then one link.
+    const int jobs = options.jobs > 0 ? options.jobs
+                                      : std::max(1u, std::thread::hardware_concurrency());
+    std::vector<std::string> failures(code.units.size());
+    std::atomic<std::size_t> next{0};
+    std::vector<std::thread> workers;
+    for (int j = 0; j < std::min<int>(jobs, static_cast<int>(code.units.size())); ++j) {
+      workers.emplace_back([&] {
+        for (std::size_t i = next++; i < code.units.size(); i = next++) {
+          failures[i] = run(fmt::format("{} -c -o {} {}", cc, shell_quote(objects[i].string()),
+                                        shell_quote(sources[i].string())),
+                            dir / fmt::format("compile_{}.{}.log", i, tag));
+        }
+      });
+    }
+    for (std::thread& w : workers) w.join();
+    for (const std::string& f : failures) {
+      if (failure.empty()) failure = f;
+    }
+    if (failure.empty()) {
+      std::string link = fmt::format("{} -shared -o {}", cc, shell_quote(tmp_so.string()));
+      for (const fs::path& o : objects) link += " " + shell_quote(o.string());
+      failure = run(link + " -lm", dir / fmt::format("link.{}.log", tag));
+    }
+    for (const fs::path& o : objects) fs::remove(o, ec);
   }
-  fs::remove(log, ec);
+  const double seconds = wall_seconds() - t0;
+  if (!failure.empty()) {
+    throw Error(fmt::format("compiling generated kernel {} failed:\n{}", sources[0].string(), failure));
+  }
   fs::rename(tmp_so, so);
   void* h = load_if_valid(so, hash);
   if (h == nullptr) {

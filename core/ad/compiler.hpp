@@ -1,12 +1,16 @@
 #pragma once
 // Compiling generated C at run time and loading it, with a cache keyed by the code's hash.
 //
-// Layout: <cache>/kernels/<hash>-<flags hash>/{kernel.c, kernel.so, compile.log}. Files are
-// written under temporary names and renamed, so parallel runs can share a cache. A cached
-// library whose embedded hash does not match (or that does not load) is rebuilt.
+// Layout: <cache>/kernels/<hash>-<flags hash>/{kernel.c, kernel_<i>.c, kernel.so}. The
+// translation units of a kernel compile in parallel (one compiler process per unit, at most
+// `jobs` at a time) and link into kernel.so. Files are written under temporary names and
+// renamed, so parallel runs can share a cache. A cached library whose embedded hash does not
+// match (or that does not load) is rebuilt.
 
 #include <memory>
 #include <string>
+
+#include "core/ad/codegen.hpp"
 
 namespace gaitopt::ad {
 
@@ -14,6 +18,7 @@ struct CompilerOptions {
   std::string compiler = "cc";
   std::string flags = "-O1";  ///< gcc -O1: the best compile/run trade-off measured here
   std::string cache_dir;      ///< "" = default_cache_dir()
+  int jobs = 0;               ///< compiler processes at a time; 0 = the number of cores
 };
 
 /// GAITOPT_CACHE_DIR, else $XDG_CACHE_HOME/gaitopt, else ~/.cache/gaitopt.
@@ -48,10 +53,10 @@ inline constexpr const char* kLibtcc = "libtcc";
 /// True when gaitopt was built with libtcc.
 bool libtcc_available();
 
-/// Loads the library for `source` from the cache, compiling it first when absent or corrupt
-/// (or compiles it in memory when options.compiler is kLibtcc). `hash` identifies the source
+/// Loads the library for `code` from the cache, compiling it first when absent or corrupt
+/// (or compiles it in memory when options.compiler is kLibtcc). `hash` identifies the code
 /// (its graph hash); throws gaitopt::Error when compiling fails.
-std::shared_ptr<CompiledLibrary> compile_and_load(const std::string& source,
+std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
                                                   const std::string& hash,
                                                   const CompilerOptions& options);
 

@@ -2,6 +2,7 @@
 
 #include "core/problems/pendulum/pendulum_type.hpp"
 #include "core/problems/predictive2d/predictive2d_type.hpp"
+#include "core/problems/tracking3d/tracking3d_type.hpp"
 
 namespace gaitopt {
 
@@ -9,7 +10,8 @@ namespace gaitopt {
 // static library that nothing references are dropped by the linker, and with them their
 // registrars; a list also fixes the order users see.
 const std::vector<ProblemType>& problem_types() {
-  static const std::vector<ProblemType> types{pendulum_type(), predictive2d_type()};
+  static const std::vector<ProblemType> types{pendulum_type(), predictive2d_type(),
+                                               tracking3d_type()};
   return types;
 }
 

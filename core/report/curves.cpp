@@ -37,8 +37,25 @@ void compare_with_measurement(GaitCurve& c) {
   c.rmse = std::sqrt(ss_res / n);
 }
 
+bool run_gnuplot(const std::string& plots_dir, const std::string& script,
+                 std::vector<std::string>& notes) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    notes.push_back("gnuplot not found (Debian: apt-get install gnuplot-nox): no PNG/SVG plots; "
+                    "the plot data and script are in plots/");
+    return false;
+  }
+  const std::string command = fmt::format("cd '{}' && gnuplot '{}' 2> gnuplot.log", plots_dir, script);
+  if (std::system(command.c_str()) != 0) {
+    notes.push_back(fmt::format("gnuplot failed (see {}); the plot data and script are in plots/",
+                                (fs::path(plots_dir) / "gnuplot.log").string()));
+    return false;
+  }
+  return true;
+}
+
 std::vector<std::string> write_gait_plots(const std::string& dir, const std::vector<GaitCurve>& curves,
-                                          std::vector<std::string>& notes) {
+                                          std::vector<std::string>& notes,
+                                          const CurvePlotLayout& layout) {
   const fs::path plots = fs::path(dir) / "plots";
   fs::create_directories(plots / "data");
   std::map<std::string, std::vector<const GaitCurve*>> sheets;
@@ -57,12 +74,18 @@ std::vector<std::string> write_gait_plots(const std::string& dir, const std::vec
     }
   }
   std::vector<std::string> files;
-  const fs::path script = plots / "gait.gp";
+  const fs::path script = plots / layout.script;
   {
     std::ofstream gp(script);
-    gp << "# gnuplot script written by gaitopt; run `gnuplot gait.gp` in this folder\n"
-          "set datafile missing 'NaN'\nset key off\nset grid\nset xrange [0:100]\n"
-          "set style fill transparent solid 0.35 noborder\n";
+    gp << "# gnuplot script written by gaitopt; run `gnuplot " << layout.script
+       << "` in this folder\n"
+          "set datafile missing 'NaN'\nset key off\nset grid\nset xrange ["
+       << layout.x_min << ':' << layout.x_max << "]\n"
+          "set style fill transparent solid 0.35 noborder\n"
+       << "set xlabel \"" << layout.x_label << "\"\n";
+    for (double x : layout.vertical_lines) {
+      gp << "set arrow from " << x << ", graph 0 to " << x << ", graph 1 nohead dt 3 lc rgb '#2c3e50'\n";
+    }
     for (const auto& [sheet, members] : sheets) {
       const int n = static_cast<int>(members.size());
       const int cols = 3, rows = (n + cols - 1) / cols;
@@ -70,7 +93,7 @@ std::vector<std::string> write_gait_plots(const std::string& dir, const std::vec
         gp << "set terminal " << term << 330 * rows << " font 'Sans,10'\n";
         gp << "set output '" << sheet << '.' << ext << "'\n";
         gp << "set multiplot layout " << rows << ',' << cols << " title 'gaitopt " << sheet
-           << " (red) vs measured mean ± 2 SD (grey), % gait cycle from right heel strike'\n";
+           << " (red) vs " << layout.against << "'\n";
         for (const GaitCurve* c : members) {
           std::string title = c->title;
           if (c->has_measurement()) title += fmt::format("  R^2 = {:.2f}", c->r2);
@@ -83,18 +106,8 @@ std::vector<std::string> write_gait_plots(const std::string& dir, const std::vec
       }
     }
   }
-  files.push_back("plots/gait.gp — the gnuplot script (data in plots/data/)");
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    notes.push_back("gnuplot not found (Debian: apt-get install gnuplot-nox): no PNG/SVG plots; "
-                    "the plot data and script are in plots/");
-    return files;
-  }
-  const std::string command = fmt::format("cd '{}' && gnuplot gait.gp 2> gnuplot.log", plots.string());
-  if (std::system(command.c_str()) != 0) {
-    notes.push_back(fmt::format("gnuplot failed (see {}); the plot data and script are in plots/",
-                                (plots / "gnuplot.log").string()));
-    return files;
-  }
+  files.push_back(fmt::format("plots/{} — the gnuplot script (data in plots/data/)", layout.script));
+  if (!run_gnuplot(plots.string(), layout.script, notes)) return files;
   for (const auto& [sheet, members] : sheets) {
     files.push_back(fmt::format("plots/{0}.png, plots/{0}.svg — {1} curves", sheet, members.size()));
   }

@@ -26,12 +26,28 @@ struct GaitCurve {
 /// skipped); a measurement with no finite sample is dropped.
 void compare_with_measurement(GaitCurve& c);
 
+/// What the plots' axes and titles say. The defaults are those of a gait cycle.
+struct CurvePlotLayout {
+  std::string x_label = "% gait cycle";
+  double x_min = 0, x_max = 100;
+  /// The sheet title after "gaitopt <sheet> (red) vs ".
+  std::string against = "measured mean ± 2 SD (grey), % gait cycle from right heel strike";
+  std::vector<double> vertical_lines;  ///< e.g. heel strikes and toe offs, at x
+  std::string script = "gait.gp";
+};
+
 /// Writes plots/<sheet>.{png,svg} with gnuplot (and the data and script it used). Returns the
 /// files written; when gnuplot is missing or fails, a note says so and only the data and the
 /// script are written.
 std::vector<std::string> write_gait_plots(const std::string& dir,
                                           const std::vector<GaitCurve>& curves,
-                                          std::vector<std::string>& notes);
+                                          std::vector<std::string>& notes,
+                                          const CurvePlotLayout& layout = {});
+
+/// Runs `script` with gnuplot in `plots_dir`; false (and a note) when gnuplot is missing or
+/// fails, its messages in plots_dir/gnuplot.log.
+bool run_gnuplot(const std::string& plots_dir, const std::string& script,
+                 std::vector<std::string>& notes);
 
 /// The R² / RMSE table (Markdown).
 std::string gait_curves_table(const std::vector<GaitCurve>& curves);

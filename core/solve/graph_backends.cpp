@@ -139,13 +139,13 @@ std::unique_ptr<KernelDerivatives> CodegenBackend::prepare(const Kernel& kernel,
   for (const auto* f : functions) h = (h ^ f->hash()) * 1099511628211ull;
   const std::string hash = fmt::format("{:016x}", h);
   const double t0 = process_cpu_seconds();
-  const std::string source = ad::generate_c(kernel.name(), hash, functions);
+  const ad::GeneratedC source = ad::generate_c(kernel.name(), hash, functions);
   const double generate_seconds = process_cpu_seconds() - t0;
   ad::CompilerOptions compiler{options_.compiler, options_.flags, options_.cache_dir};
   auto library = ad::compile_and_load(source, hash, compiler);
   notes_.push_back(fmt::format(
-      "{}; C generated in {:.3f} s ({} lines); {}", describe(kernel, t), generate_seconds,
-      std::count(source.begin(), source.end(), '\n'),
+      "{}; C generated in {:.3f} s ({} lines in {} translation units); {}", describe(kernel, t),
+      generate_seconds, source.lines(), source.units.size(),
       library->from_cache() ? "loaded from the cache " + library->path()
                             : fmt::format("compiled ({}) in {:.2f} s into {}",
                                           compiler.compiler == ad::kLibtcc

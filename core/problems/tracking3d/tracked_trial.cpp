@@ -94,6 +94,8 @@ TrackedTrial process_trial(const MotionTable& ik, const MotionTable& id, const M
   TrackedTrial t;
   t.coordinates = coordinates;
   t.rotational = rotational;
+  t.window_start = o.window_start;
+  t.window_end = o.window_end;
   const double span = o.window_end - o.window_start;
   const double step = o.sampling == TrackingSampling::kPaper ? span / (samples - 1) : span / samples;
   for (int k = 0; k < samples; ++k) t.time.push_back(o.window_start + k * step);

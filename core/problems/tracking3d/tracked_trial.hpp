@@ -43,6 +43,7 @@ struct TrackedCoordinateBounds {
 struct TrackedTrial {
   std::vector<std::string> coordinates;  ///< in the caller's order
   std::vector<bool> rotational;          ///< per coordinate
+  double window_start = 0, window_end = 0;  ///< the tracked window [s]
   std::vector<double> time;              ///< the N sample times [s]
   std::vector<std::vector<double>> q;    ///< N × n, filtered [rad, m]
   std::vector<std::vector<double>> generalized_force;  ///< N × n, ID [N·m, N]

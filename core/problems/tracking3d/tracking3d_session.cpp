@@ -1,0 +1,165 @@
+// The 3D tracking problem (FORMULATION §3) as a session: model, trial, guess and NLP from the
+// spec; after the solve, the tracked curves with R² (§4.2), the calibrated spheres and the
+// OpenSim files.
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "core/io/model_file.hpp"
+#include "core/io/motion_file.hpp"
+#include "core/io/surrogate_file.hpp"
+#include "core/ocp/radau_transcription.hpp"
+#include "core/problems/tracking3d/tracking3d_guess.hpp"
+#include "core/problems/tracking3d/tracking3d_problem.hpp"
+#include "core/problems/tracking3d/tracking3d_spec.hpp"
+#include "core/problems/tracking3d/tracking3d_type.hpp"
+#include "core/problems/tracking3d/tracking_files.hpp"
+#include "core/report/trajectory_files.hpp"
+
+namespace gaitopt {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::unique_ptr<Tracking3dProblem> make_problem(const Spec& spec, const Tracking3dSpec& s) {
+  const ModelFile model = load_model(s.files.model);
+  TrackedTrial trial = process_trial(
+      read_motion_table(s.files.ik), read_motion_table(s.files.id), read_motion_table(s.files.grf),
+      Tracking3dProblem::dof_names(model), Tracking3dProblem::dof_rotational(model),
+      spec.intervals, s.processing);
+  return std::make_unique<Tracking3dProblem>(model, read_surrogates_yaml(s.files.surrogates, model.model),
+                                             std::move(trial), s.options);
+}
+
+class Tracking3dSession : public ProblemSession {
+ public:
+  explicit Tracking3dSession(const Spec& spec)
+      : spec_(spec), section_(spec.section<Tracking3dSpec>()), problem_(make_problem(spec, section_)) {
+    std::unique_ptr<MuscleRedundancyGuess> muscles;
+    if (section_.guess.number == 3) {
+      muscles = std::make_unique<MuscleRedundancyGuess>(MuscleRedundancyGuess{
+          read_muscle_guess_table(section_.files.activation),
+          read_muscle_guess_table(section_.files.tendon_force),
+          read_muscle_guess_table(section_.files.activation_rate),
+          read_muscle_guess_table(section_.files.tendon_force_rate)});
+    }
+    const OcpGuess guess =
+        tracking3d_guess(*problem_, spec.intervals, section_.guess, muscles.get(), notes_);
+    nlp_ = transcribe_radau(*problem_, spec.intervals, guess);
+
+    std::vector<std::string> actuated;
+    for (int j = 0; j < problem_->n_actuator(); ++j) {
+      actuated.push_back(problem_->trial().coordinates[problem_->actuator_dof(j)]);
+    }
+    if (!actuated.empty()) {
+      notes_.push_back(fmt::format("ideal torque actuators (no muscle spans them): {}",
+                                   fmt::join(actuated, ", ")));
+    }
+    const int np = problem_->description().n_parameters;
+    notes_.push_back(np == 0 ? std::string("contact model as given (no calibrated parameters)")
+                             : fmt::format("{} contact parameters calibrated (shared by both feet)", np));
+  }
+
+  std::string name() const override { return problem_->name(); }
+
+  void write_results(const std::string& dir, const std::vector<double>& x,
+                     RunRecord& record) const override {
+    const Tracking3dProblem& p = *problem_;
+    const OcpDescription& d = p.description();
+    const int N = spec_.intervals;
+    Trajectory all = extract_radau_trajectory(d, N, x);
+    for (double& t : all.time) t += p.trial().window_start;
+    write_solution_csv((fs::path(dir) / "solution.csv").string(), d, all);
+    record.files.push_back("solution.csv — time (trial clock), states and controls at the mesh "
+                           "start and the collocation points (physical units)");
+
+    const TrackingSolution s = evaluate_tracking_solution(p, N, x);
+    write_tracking_motion((fs::path(dir) / "motion.mot").string(), p, s);
+    write_tracking_grf((fs::path(dir) / "grf.mot").string(), p, s);
+    write_contact_spheres((fs::path(dir) / "contact_spheres.csv").string(), p, s);
+    record.files.push_back("motion.mot — the mesh points, every model coordinate (OpenSim motion, "
+                           "degrees): load it on " + section_.files.model + "'s .osim");
+    record.files.push_back("grf.mot — ground reaction force, centre of pressure and free torque "
+                           "per foot (OpenSim external loads)");
+    record.files.push_back("contact_spheres.csv — every contact sphere's centre and radius "
+                           "(calibrated and generic, m, body frame)");
+
+    const std::vector<GaitCurve> curves = tracking_curves(p, s);
+    std::vector<double> sample_time(s.time.begin(), s.time.begin() + N);
+    write_tracking_csv((fs::path(dir) / "tracking.csv").string(), curves, sample_time);
+    record.files.push_back("tracking.csv — per tracking sample, the tracked and simulated joint "
+                           "angles (deg), torques (N·m), GRF (%BW) and GRM (N·m)");
+    CurvePlotLayout layout;
+    layout.x_label = "time [s]";
+    layout.x_min = p.trial().window_start;
+    layout.x_max = p.trial().window_end;
+    layout.against = "tracked data (grey, dashed); dotted lines: right and left heel strike and "
+                     "toe off (vertical GRF 20 N)";
+    for (int side = 0; side < 2; ++side) {
+      for (double t : contact_events(s, side)) layout.vertical_lines.push_back(t);
+    }
+    layout.script = "tracking.gp";
+    for (const auto& f : write_gait_plots(dir, curves, record.notes, layout)) record.files.push_back(f);
+    for (const auto& f : write_foot_plot(dir, p, s, record.notes)) record.files.push_back(f);
+
+    const auto [r2_mean, r2_sd] = r2_mean_sd(curves);
+    std::string section = "## Tracking\n\n";
+    section += fmt::format("R² over the {} curves of the paper's Fig 5: {:.3f} ± {:.3f} (mean ± "
+                           "SD; the paper: 0.95 ± 0.17). Simulated mesh point k against tracking "
+                           "sample k; R² = max(0, 1 − Σ(y − f)²/Σ(y − ȳ)²) (FORMULATION §4.2).\n\n",
+                           curves.size(), r2_mean, r2_sd);
+    section += gait_curves_table(curves);
+    section += "\n## Contact spheres\n\n| sphere | body | x [mm] | z [mm] | radius [mm] | generic x / z / radius [mm] |\n|---|---|---:|---:|---:|---|\n";
+    const ModelFile& m = p.model();
+    for (std::size_t i = 0; i < m.contacts.size(); ++i) {
+      const SphereGeometry<double>& c = s.spheres[i];
+      const SphereGeometry<double>& g = s.generic[i];
+      section += fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} / {:.2f} / {:.2f} |\n",
+                             m.contacts[i].name, m.model.bodies[m.contacts[i].body].name,
+                             1e3 * c.center.x, 1e3 * c.center.z, 1e3 * c.radius, 1e3 * g.center.x,
+                             1e3 * g.center.z, 1e3 * g.radius);
+    }
+    record.sections.push_back(section);
+
+    nlohmann::ordered_json& j = record.results;
+    nlohmann::ordered_json tracking;
+    tracking["r2_mean"] = r2_mean;
+    tracking["r2_sd"] = r2_sd;
+    nlohmann::ordered_json per_curve = nlohmann::ordered_json::object();
+    nlohmann::ordered_json rmse = nlohmann::ordered_json::object();
+    for (const GaitCurve& c : curves) {
+      per_curve[c.id] = c.r2;
+      rmse[c.id] = {{"rmse", c.rmse}, {"unit", c.unit}};
+    }
+    tracking["r2"] = per_curve;
+    tracking["rmse"] = rmse;
+    j["tracking"] = tracking;
+    nlohmann::ordered_json params = nlohmann::ordered_json::object();
+    for (int i = 0; i < d.n_parameters; ++i) {
+      params[d.parameter_names[i]] = {{"value", s.parameters[i]},
+                                      {"generic", p.generic_parameters()[i]},
+                                      {"lower", d.p_bounds.lower[i]},
+                                      {"upper", d.p_bounds.upper[i]}};
+    }
+    j["contact_parameters"] = params;
+    j["window_s"] = {p.trial().window_start, p.trial().window_end};
+  }
+
+ private:
+  const Spec& spec_;
+  const Tracking3dSpec& section_;
+  std::unique_ptr<Tracking3dProblem> problem_;
+};
+
+}  // namespace
+
+ProblemType tracking3d_type() {
+  return {"tracking3d",
+          "3D muscle-driven tracking of walking with contact-model calibration (the paper's "
+          "example 3)",
+          [] { return std::make_unique<Tracking3dSpec>(); },
+          [](const Spec& spec) { return std::make_unique<Tracking3dSession>(spec); }};
+}
+
+}  // namespace gaitopt

@@ -1,0 +1,308 @@
+#include "core/problems/tracking3d/tracking3d_spec.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "core/io/model_file.hpp"
+
+namespace gaitopt {
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kFreeChoices[] = {"x", "z", "radius"};
+
+Vec3<double> vec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+
+void emit_vec3(YAML::Emitter& e, const Vec3<double>& v) {
+  e << YAML::Flow << YAML::BeginSeq << v.x << v.y << v.z << YAML::EndSeq;
+}
+
+bool is_dof(const ModelFile& m, const std::string& name) {
+  for (int c : m.model.dofs()) {
+    if (m.model.coordinates[c].name == name) return true;
+  }
+  return false;
+}
+
+std::string dof_list(const ModelFile& m) {
+  std::vector<std::string> names;
+  for (int c : m.model.dofs()) names.push_back(m.model.coordinates[c].name);
+  return fmt::format("{}", fmt::join(names, ", "));
+}
+
+void read_spheres(MapReader& contact, const ModelFile& model, Tracking3dOptions& o) {
+  const auto spheres = contact.list_of_maps("spheres");
+  if (spheres.empty()) {
+    o.spheres = paper_foot_spheres();
+    return;
+  }
+  o.spheres.clear();
+  for (MapReader s : spheres) {
+    FootSphere f;
+    if (!s.has("name")) s.fail("name", "required key missing: a name such as s1");
+    f.name = s.string("name", "");
+    for (const FootSphere& other : o.spheres) {
+      if (other.name == f.name) s.fail("name", fmt::format("a second sphere named '{}'", f.name));
+    }
+    if (!s.has("body")) s.fail("body", "required key missing: the right foot's body, e.g. calcn_r");
+    f.body = s.string("body", "");
+    if (!f.body.ends_with("_r")) {
+      s.fail("body", fmt::format("'{}': spheres are given on the right foot (a body ending in _r); "
+                                 "the left foot gets their mirror images", f.body));
+    }
+    for (const std::string& body : {f.body, f.body.substr(0, f.body.size() - 2) + "_l"}) {
+      if (model.model.body_index(body) < 0) {
+        std::vector<std::string> names;
+        for (const Body& b : model.model.bodies) names.push_back(b.name);
+        s.fail("body", fmt::format("the model has no body '{}'; bodies: {}", body, fmt::join(names, ", ")));
+      }
+    }
+    f.location = vec3(s.numbers("location", 3));
+    f.radius = s.number("radius", 0.032, 1e-4, 1.0);
+    s.finish();
+    o.spheres.push_back(f);
+  }
+}
+
+void read_passive(MapReader& model_keys, const ModelFile& model, Tracking3dOptions& o) {
+  const auto entries = model_keys.list_of_maps("passive_torques");
+  if (!model_keys.has("passive_torques")) {
+    o.passive_torques = paper_passive_torques_3d();
+    return;
+  }
+  o.passive_torques.clear();
+  for (MapReader p : entries) {
+    if (!p.has("coordinate")) p.fail("coordinate", "required key missing: the coordinate's name");
+    const std::string name = p.string("coordinate", "");
+    if (!is_dof(model, name)) {
+      p.fail("coordinate", fmt::format("'{}' is not a degree of freedom of the model; they are: {}",
+                                       name, dof_list(model)));
+    }
+    const std::vector<double> k = p.numbers("k", 4);
+    const std::vector<double> theta = p.numbers("theta", 2);
+    PassiveJointTorque t{k[0], k[1], k[2], k[3], theta[0], theta[1]};
+    t.damping = p.number("damping", 0.001, 0, 1e6);
+    p.finish();
+    o.passive_torques[name] = t;
+  }
+}
+
+}  // namespace
+
+void Tracking3dSpec::read_problem(MapReader& top) {
+  const fs::path data = gaitopt_data_dir();
+  Tracking3dOptions& o = options;
+
+  MapReader m = top.map("model");
+  files.model = m.existing_file("file", (data / "models" / "subject1_3d.yaml").string());
+  files.surrogates = m.existing_file("surrogates", (data / "surrogates" / "subject1_3d.yaml").string());
+  const ModelFile model = load_model(files.model);
+  if (m.has("gravity")) o.gravity = vec3(m.numbers("gravity", 3));
+  o.contact.paper_friction_min = m.choice("contact_friction", "smooth", {"smooth", "paper"}) == "paper";
+  MapReader contact = m.map("contact");
+  o.contact.stiffness = contact.number("stiffness", 1e6, 1, 1e12);
+  o.contact.dissipation = contact.number("dissipation", 2.0, 1e-6, 1e3);
+  o.contact.static_friction = contact.number("static_friction", 0.8, 0, 10);
+  o.contact.dynamic_friction = contact.number("dynamic_friction", 0.8, 0, 10);
+  o.contact.viscous_friction = contact.number("viscous_friction", 0.5, 0, 1e3);
+  o.contact.transition_velocity = contact.number("transition_velocity", 0.2, 1e-6, 100);
+  read_spheres(contact, model, o);
+  contact.finish();
+  read_passive(m, model, o);
+  MapReader actuators = m.map("actuators");
+  o.actuator_optimal_force = actuators.number("optimal_force", 150.0, 1e-6, 1e6);
+  o.actuator_time_constant = actuators.number("time_constant", 0.035, 1e-4, 10);
+  actuators.finish();
+  m.finish();
+
+  MapReader t = top.map("tracking");
+  files.ik = t.existing_file("ik", (data / "tracking3d" / "ik_gait_1.mot").string());
+  files.id = t.existing_file("id", (data / "tracking3d" / "id_gait_1.sto").string());
+  files.grf = t.existing_file("grf", (data / "tracking3d" / "grf_gait_1.mot").string());
+  if (t.has("window")) {
+    const std::vector<double> w = t.numbers("window", 2);
+    if (!(w[1] > w[0])) t.fail("window", fmt::format("expected [start, end] with end > start, got [{}, {}]", w[0], w[1]));
+    processing.window_start = w[0];
+    processing.window_end = w[1];
+  }
+  processing.sampling = t.choice("sampling", "mesh", {"mesh", "paper"}) == "paper"
+                            ? TrackingSampling::kPaper
+                            : TrackingSampling::kMesh;
+  processing.ik_cutoff_hz = t.number("ik_cutoff_hz", 6.0, 0.01, 1e4);
+  processing.acceleration_cutoff_hz = t.number("acceleration_cutoff_hz", 10.0, 0.01, 1e4);
+  MapReader plates = t.map("grf_prefixes");
+  processing.grf_prefix_right = plates.string("right", "1_ground_");
+  processing.grf_prefix_left = plates.string("left", "ground_");
+  plates.finish();
+  if (t.has("untracked")) {
+    o.untracked_coordinates = t.strings("untracked");
+    for (const std::string& name : o.untracked_coordinates) {
+      if (!is_dof(model, name)) {
+        t.fail("untracked", fmt::format("'{}' is not a degree of freedom of the model; they are: {}",
+                                        name, dof_list(model)));
+      }
+    }
+  }
+  t.finish();
+
+  MapReader ocp = top.map("ocp");
+  MapReader w = ocp.map("weights");
+  o.weights.coordinates = w.number("coordinates", 10.0, 0, 1e6);
+  o.weights.grf = w.number("grf", 1.0, 0, 1e6);
+  o.weights.grm = w.number("grm", 1.0, 0, 1e6);
+  o.weights.torques = w.number("torques", 10.0, 0, 1e6);
+  o.weights.activations = w.number("activations", 1.0, 0, 1e6);
+  o.weights.controls = w.number("controls", 0.001, 0, 1e6);
+  w.finish();
+  o.torque_scale = ocp.number("torque_scale", 150.0, 1e-6, 1e6);
+  MapReader cal = ocp.map("calibration");
+  ContactCalibration& c = o.calibration;
+  if (cal.has("free")) {
+    const std::vector<std::string> free = cal.strings("free");
+    c.x = c.z = c.radius = false;
+    for (const std::string& f : free) {
+      if (std::find(std::begin(kFreeChoices), std::end(kFreeChoices), f) == std::end(kFreeChoices)) {
+        cal.fail("free", fmt::format("got '{}'; valid choices: x, z, radius (a list; [] for plain "
+                                     "tracking with the spheres as given)", f));
+      }
+      (f == "x" ? c.x : f == "z" ? c.z : c.radius) = true;
+    }
+  }
+  c.location_deviation = cal.number("location_deviation", 0.025, 0, 1.0);
+  if (cal.has("radius")) {
+    const std::vector<double> r = cal.numbers("radius", 2);
+    if (!(r[0] > 0 && r[1] > r[0])) {
+      cal.fail("radius", fmt::format("expected [lower, upper] with 0 < lower < upper, got [{}, {}]", r[0], r[1]));
+    }
+    c.radius_lower = r[0];
+    c.radius_upper = r[1];
+  }
+  cal.finish();
+  if (c.radius) {
+    for (const FootSphere& f : o.spheres) {
+      if (f.radius < c.radius_lower || f.radius > c.radius_upper) {
+        throw Error(fmt::format("{}: sphere '{}' has radius {} m, outside the calibration bounds "
+                                "[{}, {}] m of ocp.calibration.radius", top.location("ocp"),
+                                f.name, f.radius, c.radius_lower, c.radius_upper));
+      }
+    }
+  }
+  ocp.finish();
+}
+
+void Tracking3dSpec::read_guess(MapReader& top, const Spec& spec) {
+  MapReader g = top.map("initial_guess");
+  guess.number = g.integer("number", 2, 1, 3);
+  guess.acceleration_cutoff_hz = processing.acceleration_cutoff_hz;
+  if (guess.number >= 2 && spec.intervals < 7) {
+    g.fail("number", fmt::format("initial guess {} filters the tracked data, which needs at least "
+                                 "7 mesh intervals (transcription.intervals is {}); use guess 1",
+                                 guess.number, spec.intervals));
+  }
+  guess.pelvis_height = g.number("pelvis_height", 0.9385, 0, 10);
+  const fs::path data = fs::path(gaitopt_data_dir()) / "tracking3d";
+  MapReader muscles = g.map("muscles");
+  if (guess.number == 3) {
+    files.activation = muscles.existing_file("activation", (data / "muscle_guess_activation.csv").string());
+    files.tendon_force = muscles.existing_file("tendon_force", (data / "muscle_guess_tendon_force.csv").string());
+    files.activation_rate = muscles.existing_file("activation_rate", (data / "muscle_guess_activation_rate.csv").string());
+    files.tendon_force_rate = muscles.existing_file("tendon_force_rate", (data / "muscle_guess_tendon_force_rate.csv").string());
+  } else if (g.has("muscles")) {
+    g.fail("muscles", fmt::format("only initial guess 3 reads muscle states; remove the key or "
+                                  "use number 3 (this is guess {})", guess.number));
+  }
+  muscles.finish();
+  g.finish();
+}
+
+void Tracking3dSpec::emit_problem(YAML::Emitter& e) const {
+  const Tracking3dOptions& o = options;
+  e << YAML::Key << "model" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "file" << YAML::Value << files.model;
+  e << YAML::Key << "surrogates" << YAML::Value << files.surrogates;
+  e << YAML::Key << "gravity" << YAML::Value;
+  emit_vec3(e, o.gravity);
+  e << YAML::Key << "contact_friction" << YAML::Value << (o.contact.paper_friction_min ? "paper" : "smooth");
+  e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "stiffness" << YAML::Value << o.contact.stiffness;
+  e << YAML::Key << "dissipation" << YAML::Value << o.contact.dissipation;
+  e << YAML::Key << "static_friction" << YAML::Value << o.contact.static_friction;
+  e << YAML::Key << "dynamic_friction" << YAML::Value << o.contact.dynamic_friction;
+  e << YAML::Key << "viscous_friction" << YAML::Value << o.contact.viscous_friction;
+  e << YAML::Key << "transition_velocity" << YAML::Value << o.contact.transition_velocity;
+  e << YAML::Key << "spheres" << YAML::Value << YAML::BeginSeq;
+  for (const FootSphere& f : o.spheres) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << f.name << YAML::Key
+      << "body" << YAML::Value << f.body << YAML::Key << "location" << YAML::Value;
+    emit_vec3(e, f.location);
+    e << YAML::Key << "radius" << YAML::Value << f.radius << YAML::EndMap;
+  }
+  e << YAML::EndSeq << YAML::EndMap;
+  e << YAML::Key << "passive_torques" << YAML::Value << YAML::BeginSeq;
+  for (const auto& [name, t] : o.passive_torques) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "coordinate" << YAML::Value << name
+      << YAML::Key << "k" << YAML::Value << YAML::Flow << YAML::BeginSeq << t.k1 << t.k2 << t.k3
+      << t.k4 << YAML::EndSeq << YAML::Key << "theta" << YAML::Value << YAML::Flow
+      << YAML::BeginSeq << t.theta_low << t.theta_up << YAML::EndSeq << YAML::Key << "damping"
+      << YAML::Value << t.damping << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "actuators" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+    << "optimal_force" << YAML::Value << o.actuator_optimal_force << YAML::Key << "time_constant"
+    << YAML::Value << o.actuator_time_constant << YAML::EndMap;
+  e << YAML::EndMap;
+
+  e << YAML::Key << "tracking" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "ik" << YAML::Value << files.ik;
+  e << YAML::Key << "id" << YAML::Value << files.id;
+  e << YAML::Key << "grf" << YAML::Value << files.grf;
+  e << YAML::Key << "grf_prefixes" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+    << "right" << YAML::Value << processing.grf_prefix_right << YAML::Key << "left" << YAML::Value
+    << processing.grf_prefix_left << YAML::EndMap;
+  e << YAML::Key << "window" << YAML::Value << YAML::Flow << YAML::BeginSeq
+    << processing.window_start << processing.window_end << YAML::EndSeq;
+  e << YAML::Key << "sampling" << YAML::Value
+    << (processing.sampling == TrackingSampling::kPaper ? "paper" : "mesh");
+  e << YAML::Key << "ik_cutoff_hz" << YAML::Value << processing.ik_cutoff_hz;
+  e << YAML::Key << "acceleration_cutoff_hz" << YAML::Value << processing.acceleration_cutoff_hz;
+  e << YAML::Key << "untracked" << YAML::Value << YAML::Flow << o.untracked_coordinates;
+  e << YAML::EndMap;
+
+  const Tracking3dWeights& w = o.weights;
+  const ContactCalibration& c = o.calibration;
+  e << YAML::Key << "ocp" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "weights" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+    << "coordinates" << YAML::Value << w.coordinates << YAML::Key << "grf" << YAML::Value << w.grf
+    << YAML::Key << "grm" << YAML::Value << w.grm << YAML::Key << "torques" << YAML::Value
+    << w.torques << YAML::Key << "activations" << YAML::Value << w.activations << YAML::Key
+    << "controls" << YAML::Value << w.controls << YAML::EndMap;
+  e << YAML::Key << "torque_scale" << YAML::Value << o.torque_scale;
+  std::vector<std::string> free;
+  if (c.x) free.push_back("x");
+  if (c.z) free.push_back("z");
+  if (c.radius) free.push_back("radius");
+  e << YAML::Key << "calibration" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "free" << YAML::Value << YAML::Flow << free;
+  e << YAML::Key << "location_deviation" << YAML::Value << c.location_deviation;
+  e << YAML::Key << "radius" << YAML::Value << YAML::Flow << YAML::BeginSeq << c.radius_lower
+    << c.radius_upper << YAML::EndSeq;
+  e << YAML::EndMap << YAML::EndMap;
+}
+
+void Tracking3dSpec::emit_guess(YAML::Emitter& e) const {
+  e << YAML::Key << "initial_guess" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "number" << YAML::Value << guess.number;
+  e << YAML::Key << "pelvis_height" << YAML::Value << guess.pelvis_height;
+  if (guess.number == 3) {
+    e << YAML::Key << "muscles" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "activation" << YAML::Value << files.activation;
+    e << YAML::Key << "tendon_force" << YAML::Value << files.tendon_force;
+    e << YAML::Key << "activation_rate" << YAML::Value << files.activation_rate;
+    e << YAML::Key << "tendon_force_rate" << YAML::Value << files.tendon_force_rate;
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+}
+
+}  // namespace gaitopt

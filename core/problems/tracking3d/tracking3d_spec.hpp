@@ -1,0 +1,36 @@
+#pragma once
+// The 3D tracking problem's sections of a spec (docs/spec.md, FORMULATION §3): `model:` (model,
+// surrogates, gravity, contact spheres and force law, passive torques, arm actuators),
+// `tracking:` (the trial's files and how they are processed), `ocp:` (weights, calibration) and
+// `initial_guess:`.
+
+#include <string>
+
+#include "core/io/spec.hpp"
+#include "core/problems/tracking3d/tracked_trial.hpp"
+#include "core/problems/tracking3d/tracking3d_guess.hpp"
+#include "core/problems/tracking3d/tracking3d_problem.hpp"
+
+namespace gaitopt {
+
+struct Tracking3dFiles {
+  std::string model, surrogates;
+  std::string ik, id, grf;
+  /// Guess 3's muscle-redundancy solution, one table per quantity.
+  std::string activation, tendon_force, activation_rate, tendon_force_rate;
+};
+
+class Tracking3dSpec : public ProblemSpec {
+ public:
+  Tracking3dFiles files;
+  Tracking3dOptions options;  ///< spheres, contact, passive torques, weights, calibration
+  TrialProcessing processing;
+  Tracking3dGuessOptions guess;
+
+  void read_problem(MapReader& top) override;
+  void read_guess(MapReader& top, const Spec& spec) override;
+  void emit_problem(YAML::Emitter& e) const override;
+  void emit_guess(YAML::Emitter& e) const override;
+};
+
+}  // namespace gaitopt

@@ -1,0 +1,294 @@
+#include "core/problems/tracking3d/tracking_files.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "core/common/error.hpp"
+#include "core/ocp/radau_transcription.hpp"
+#include "core/report/trajectory_files.hpp"
+
+namespace gaitopt {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kGravity = 9.81;
+constexpr double kContactThreshold = 20.0;  // N, FORMULATION §4.2
+
+double body_mass(const ModelFile& m) {
+  double mass = 0;
+  for (const Body& b : m.model.bodies) mass += b.mass;
+  return mass;
+}
+
+int dof_index(const Tracking3dProblem& p, const std::string& name) {
+  const auto& names = p.trial().coordinates;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (names[k] == name) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+std::string readable(std::string s) {
+  for (char& c : s) c = c == '_' ? ' ' : c;  // '_' would be a subscript in gnuplot
+  return s;
+}
+
+std::ofstream open_csv(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw Error(fmt::format("{}: cannot write the file", path));
+  out.precision(10);
+  return out;
+}
+
+}  // namespace
+
+TrackingSolution evaluate_tracking_solution(const Tracking3dProblem& p, int intervals,
+                                            const std::vector<double>& x) {
+  const OcpDescription& d = p.description();
+  const Trajectory mesh = extract_radau_trajectory(d, intervals, x, true);
+  TrackingSolution s;
+  for (double t : mesh.time) s.time.push_back(p.trial().window_start + t);
+  s.states = mesh.states;
+  s.controls = mesh.controls;
+  s.parameters = mesh.parameters;
+  for (std::size_t k = 0; k < mesh.states.size(); ++k) {
+    s.mesh.push_back(p.evaluate_mesh(mesh.states[k].data(), mesh.controls[k].data(),
+                                     s.parameters.data(), static_cast<const double*>(nullptr),
+                                     static_cast<double*>(nullptr)));
+  }
+  s.spheres = p.sphere_geometry(s.parameters.data());
+  s.generic = p.sphere_geometry(p.generic_parameters().data());
+  return s;
+}
+
+std::vector<GaitCurve> tracking_curves(const Tracking3dProblem& p, const TrackingSolution& s) {
+  const TrackedTrial& t = p.trial();
+  const int N = static_cast<int>(t.time.size());
+  const double bw = body_mass(p.model()) * kGravity / 100.0;
+  std::vector<GaitCurve> curves;
+  auto add = [&](std::string id, std::string title, std::string unit, std::string group,
+                 auto simulated, auto tracked) {
+    GaitCurve c;
+    c.id = std::move(id);
+    c.title = std::move(title);
+    c.unit = std::move(unit);
+    c.group = std::move(group);
+    c.measured_label = "tracked trial";
+    for (int k = 0; k < N; ++k) {
+      c.percent.push_back(s.time[k]);
+      c.simulated.push_back(simulated(k));
+      c.mean.push_back(tracked(k));
+      c.sd.push_back(0.0);
+    }
+    compare_with_measurement(c);
+    curves.push_back(std::move(c));
+  };
+  // FORMULATION §4.2: hip flexion/adduction/rotation right then left, knee, ankle, subtalar
+  // right, then left.
+  const char* joints[] = {"hip_flexion_r", "hip_adduction_r", "hip_rotation_r",
+                          "hip_flexion_l", "hip_adduction_l", "hip_rotation_l",
+                          "knee_angle_r",  "ankle_angle_r",   "subtalar_angle_r",
+                          "knee_angle_l",  "ankle_angle_l",   "subtalar_angle_l"};
+  const double deg = 180.0 / M_PI;
+  for (const char* j : joints) {
+    const int k = dof_index(p, j);
+    if (k < 0) continue;
+    add(fmt::format("angle_{}", j), readable(j), "deg", "angles",
+        [&](int i) { return s.states[i][p.x_q(k)] * deg; }, [&](int i) { return t.q[i][k] * deg; });
+  }
+  for (const char* j : joints) {
+    const int k = dof_index(p, j);
+    if (k < 0) continue;
+    add(fmt::format("torque_{}", j), readable(j) + " moment", "N·m", "torques",
+        [&](int i) { return s.mesh[i].generalized_forces[k]; },
+        [&](int i) { return t.generalized_force[i][k]; });
+  }
+  const char* sides[] = {"right", "left"};
+  const char* axes[] = {"x", "y", "z"};
+  for (int side = 0; side < 2; ++side) {
+    for (int a = 0; a < 3; ++a) {
+      const int i6 = 3 * side + a;
+      add(fmt::format("grf_{}_{}", sides[side], axes[a]), fmt::format("GRF {} ({})", axes[a], sides[side]),
+          "%BW", "ground_reactions", [&](int i) { return s.mesh[i].grf[i6] / bw; },
+          [&](int i) {
+            // The measured vertical force is clipped at 0, as the paper's Fig 5 does.
+            const double v = t.grf[i][i6] / bw;
+            return a == 1 ? std::max(0.0, v) : v;
+          });
+    }
+  }
+  for (int side = 0; side < 2; ++side) {
+    for (int a = 0; a < 3; ++a) {
+      const int i6 = 3 * side + a;
+      add(fmt::format("grm_{}_{}", sides[side], axes[a]), fmt::format("GRM {} ({})", axes[a], sides[side]),
+          "N·m", "ground_reactions", [&](int i) { return s.mesh[i].grm[i6]; },
+          [&](int i) { return t.grm[i][i6]; });
+    }
+  }
+  return curves;
+}
+
+std::pair<double, double> r2_mean_sd(const std::vector<GaitCurve>& curves) {
+  if (curves.empty()) return {0, 0};
+  double mean = 0;
+  for (const GaitCurve& c : curves) mean += c.r2 / curves.size();
+  double ss = 0;
+  for (const GaitCurve& c : curves) ss += (c.r2 - mean) * (c.r2 - mean);
+  return {mean, curves.size() > 1 ? std::sqrt(ss / (curves.size() - 1)) : 0.0};
+}
+
+void write_tracking_motion(const std::string& path, const Tracking3dProblem& p,
+                           const TrackingSolution& s) {
+  const MusculoskeletalDynamics& dyn = p.dynamics_model();
+  const MultibodyModel& model = p.model().model;
+  std::vector<MotColumn> columns;
+  for (std::size_t c = 0; c < model.coordinates.size(); ++c) {
+    const Coordinate& coord = model.coordinates[c];
+    const double unit = coord.rotational ? 180.0 / M_PI : 1.0;
+    MotColumn col{coord.name, {}};
+    const int k = dyn.dof_of(static_cast<int>(c));
+    for (const auto& x : s.states) col.values.push_back((k >= 0 ? x[p.x_q(k)] : coord.default_value) * unit);
+    columns.push_back(std::move(col));
+  }
+  write_mot(path, "motion", s.time, columns, true);
+}
+
+void write_tracking_grf(const std::string& path, const Tracking3dProblem&,
+                        const TrackingSolution& s) {
+  std::vector<MotColumn> columns;
+  const char* sides[] = {"r", "l"};
+  const char* axes[] = {"x", "y", "z"};
+  // Centre of pressure on the ground plane (y = 0) and free torque about y, from the total
+  // force F and moment M about the origin: M = p × F + (0, T_y, 0) with p_y = 0.
+  struct Load {
+    double point[3], torque[3];
+  };
+  std::vector<Load> loads[2];
+  for (int side = 0; side < 2; ++side) {
+    for (const auto& m : s.mesh) {
+      const double* F = m.grf + 3 * side;
+      const double* M = m.grm + 3 * side;
+      Load l{{0, 0, 0}, {M[0], M[1], M[2]}};
+      if (F[1] > 10.0) {
+        l.point[0] = M[2] / F[1];
+        l.point[2] = -M[0] / F[1];
+        l.torque[0] = l.torque[2] = 0;
+        l.torque[1] = M[1] - (l.point[2] * F[0] - l.point[0] * F[2]);
+      }
+      loads[side].push_back(l);
+    }
+  }
+  for (int side = 0; side < 2; ++side) {
+    for (int a = 0; a < 3; ++a) {
+      MotColumn c{fmt::format("ground_force_{}_v{}", sides[side], axes[a]), {}};
+      for (const auto& m : s.mesh) c.values.push_back(m.grf[3 * side + a]);
+      columns.push_back(std::move(c));
+    }
+    for (int a = 0; a < 3; ++a) {
+      MotColumn c{fmt::format("ground_force_{}_p{}", sides[side], axes[a]), {}};
+      for (const Load& l : loads[side]) c.values.push_back(l.point[a]);
+      columns.push_back(std::move(c));
+    }
+  }
+  for (int side = 0; side < 2; ++side) {
+    for (int a = 0; a < 3; ++a) {
+      MotColumn c{fmt::format("ground_torque_{}_{}", sides[side], axes[a]), {}};
+      for (const Load& l : loads[side]) c.values.push_back(l.torque[a]);
+      columns.push_back(std::move(c));
+    }
+  }
+  write_mot(path, "grf", s.time, columns, false);
+}
+
+void write_contact_spheres(const std::string& path, const Tracking3dProblem& p,
+                           const TrackingSolution& s) {
+  std::ofstream out = open_csv(path);
+  out << "sphere,body,x,y,z,radius,x_generic,z_generic,radius_generic\n";
+  const ModelFile& m = p.model();
+  for (std::size_t i = 0; i < m.contacts.size(); ++i) {
+    const SphereGeometry<double>& c = s.spheres[i];
+    const SphereGeometry<double>& g = s.generic[i];
+    out << m.contacts[i].name << ',' << m.model.bodies[m.contacts[i].body].name << ','
+        << c.center.x << ',' << c.center.y << ',' << c.center.z << ',' << c.radius << ','
+        << g.center.x << ',' << g.center.z << ',' << g.radius << '\n';
+  }
+}
+
+void write_tracking_csv(const std::string& path, const std::vector<GaitCurve>& curves,
+                        const std::vector<double>& time) {
+  std::ofstream out = open_csv(path);
+  out << "time_s";
+  for (const GaitCurve& c : curves) out << ',' << c.id << "_tracked," << c.id << "_simulated";
+  out << '\n';
+  for (std::size_t k = 0; k < time.size(); ++k) {
+    out << time[k];
+    for (const GaitCurve& c : curves) out << ',' << c.mean[k] << ',' << c.simulated[k];
+    out << '\n';
+  }
+}
+
+std::vector<std::string> write_foot_plot(const std::string& dir, const Tracking3dProblem& p,
+                                         const TrackingSolution& s, std::vector<std::string>& notes) {
+  const ModelFile& m = p.model();
+  const fs::path plots = fs::path(dir) / "plots";
+  fs::create_directories(plots / "data");
+  // Sphere centres in the frame of the foot's first body (calcn) at the default pose: pose
+  // every body with all coordinates at their defaults and express the centres in calcn.
+  std::vector<double> defaults;
+  for (const Coordinate& c : m.model.coordinates) defaults.push_back(c.default_value);
+  std::vector<Mat3<double>> R;
+  std::vector<Vec3<double>> pos;
+  body_poses(m.model, defaults, R, pos);
+  const char* sides[] = {"right", "left"};
+  for (int side = 0; side < 2; ++side) {
+    std::ofstream out(plots / "data" / fmt::format("foot_{}.dat", sides[side]));
+    out << "# x_forward z_lateral radius (m, calcn frame at the default pose): calibrated, generic\n";
+    int reference = -1;
+    for (std::size_t i = 0; i < m.contacts.size(); ++i) {
+      if (p.sphere_is_right(static_cast<int>(i)) != (side == 0)) continue;
+      const int body = m.contacts[i].body;
+      if (reference < 0) reference = body;
+      for (const SphereGeometry<double>* g : {&s.spheres[i], &s.generic[i]}) {
+        const Vec3<double> c_G = pos[body] + R[body] * g->center;
+        const Vec3<double> c_F = transpose(R[reference]) * (c_G - pos[reference]);
+        out << c_F.x << ' ' << c_F.z << ' ' << g->radius << ' ';
+      }
+      out << '\n';
+    }
+  }
+  {
+    std::ofstream gp(plots / "feet.gp");
+    gp << "# gnuplot script written by gaitopt; run `gnuplot feet.gp` in this folder\n"
+          "set size ratio -1\nset grid\nset key bottom right\n"
+          "set xlabel 'forward x [m]'\nset ylabel 'lateral z [m]'\n";
+    for (const auto& [term, ext] : {std::pair{"pngcairo size 1200,600", "png"}, std::pair{"svg size 1200,600", "svg"}}) {
+      gp << "set terminal " << term << " font 'Sans,10'\nset output 'feet." << ext << "'\n"
+         << "set multiplot layout 1,2 title 'contact spheres seen from below: generic (dashed) "
+            "and calibrated (solid)'\n";
+      for (const char* side : sides) {
+        gp << "set title '" << side << " foot (calcn frame)'\n"
+           << "plot 'data/foot_" << side << ".dat' using 4:5:6 with circles dt 2 lc rgb '#7f8c8d' "
+              "title 'generic', '' using 1:2:3 with circles lw 2 lc rgb '#c0392b' title 'calibrated'\n";
+      }
+      gp << "unset multiplot\nset output\n";
+    }
+  }
+  if (!run_gnuplot(plots.string(), "feet.gp", notes)) return {"plots/feet.gp — the foot plot's gnuplot script"};
+  return {"plots/feet.png, plots/feet.svg — both feet from below, generic and calibrated spheres"};
+}
+
+std::vector<double> contact_events(const TrackingSolution& s, int side) {
+  std::vector<double> events;
+  for (std::size_t k = 1; k < s.mesh.size(); ++k) {
+    const double a = s.mesh[k - 1].grf[3 * side + 1], b = s.mesh[k].grf[3 * side + 1];
+    if ((a < kContactThreshold) != (b < kContactThreshold)) {
+      const double w = (kContactThreshold - a) / (b - a);
+      events.push_back(s.time[k - 1] + w * (s.time[k] - s.time[k - 1]));
+    }
+  }
+  return events;
+}
+
+}  // namespace gaitopt

@@ -1,0 +1,61 @@
+#pragma once
+// Result files of the 3D tracking simulation: the motion and ground reactions as OpenSim
+// files, the calibrated contact spheres, the tracked curves against the data with R² and
+// RMSE (FORMULATION §4.2), and the plots.
+
+#include <string>
+#include <vector>
+
+#include "core/ocp/ocp.hpp"
+#include "core/problems/tracking3d/tracking3d_problem.hpp"
+#include "core/report/curves.hpp"
+
+namespace gaitopt {
+
+/// The solution evaluated at the mesh points (physical units).
+struct TrackingSolution {
+  std::vector<double> time;                     ///< N + 1 mesh times, trial clock [s]
+  std::vector<std::vector<double>> states;      ///< N + 1 mesh states
+  std::vector<std::vector<double>> controls;    ///< per mesh point (the last: the last interval's)
+  std::vector<double> parameters;               ///< physical
+  std::vector<TrackingMeshOutputs<double>> mesh;  ///< N + 1
+  std::vector<SphereGeometry<double>> spheres;  ///< calibrated, per model contact sphere
+  std::vector<SphereGeometry<double>> generic;  ///< as given
+};
+
+TrackingSolution evaluate_tracking_solution(const Tracking3dProblem& problem, int intervals,
+                                            const std::vector<double>& x_scaled);
+
+/// The 36 curves of the paper's Fig 5 (bottom): 12 joint angles [deg], the same 12 joint
+/// torques [N·m], 6 GRF [%BW] (measured vertical forces clipped at ≥ 0) and 6 GRM [N·m], the
+/// simulated mesh point k against tracking sample k. Coordinates the model lacks are left out.
+std::vector<GaitCurve> tracking_curves(const Tracking3dProblem& problem, const TrackingSolution& s);
+
+/// Mean and sample standard deviation (n − 1) of the curves' R².
+std::pair<double, double> r2_mean_sd(const std::vector<GaitCurve>& curves);
+
+/// motion.mot: the N + 1 mesh points, every model coordinate (rotations in degrees).
+void write_tracking_motion(const std::string& path, const Tracking3dProblem& problem,
+                           const TrackingSolution& s);
+/// grf.mot: OpenSim external loads per foot (ground_force_{r,l}_v*, _p*, ground_torque_*): the
+/// spheres' total force applied at the centre of pressure on the ground plane with the free
+/// torque about the vertical (at the ground origin with the whole moment when a foot carries
+/// less than 10 N).
+void write_tracking_grf(const std::string& path, const Tracking3dProblem& problem,
+                        const TrackingSolution& s);
+/// contact_spheres.csv: sphere, body, x, y, z, radius (m, body frame) and the generic values.
+void write_contact_spheres(const std::string& path, const Tracking3dProblem& problem,
+                           const TrackingSolution& s);
+/// tracking.csv: per sample the time and, per curve, tracked and simulated values.
+void write_tracking_csv(const std::string& path, const std::vector<GaitCurve>& curves,
+                        const std::vector<double>& time);
+/// plots/feet.{png,svg}: each foot from below with its generic (dashed) and calibrated (solid)
+/// spheres. Returns the files written (none, with a note, when gnuplot is missing).
+std::vector<std::string> write_foot_plot(const std::string& dir, const Tracking3dProblem& problem,
+                                         const TrackingSolution& s, std::vector<std::string>& notes);
+
+/// Times at which the simulated vertical GRF of a foot crosses 20 N upwards (heel strike) and
+/// downwards (toe off), for the plots' vertical lines.
+std::vector<double> contact_events(const TrackingSolution& s, int side);
+
+}  // namespace gaitopt

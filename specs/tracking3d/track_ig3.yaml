@@ -1,0 +1,28 @@
+# The seed paper's 3D tracking simulation with contact-model calibration (Falisse et al. 2019,
+# Table 3; FORMULATION §3) from initial guess 3, data-informed with the muscle states of a muscle-redundancy solution.
+# Exactly the paper's formulation: the plain min() in the contact friction law, tracking
+# samples spaced window/(N − 1) and paired with the mesh points by index, IPOPT's
+# Sherman–Morrison L-BFGS system. 61 318 variables, 56 050 equality and 9 200 inequality
+# constraints.
+problem: tracking3d
+model:
+  file: ../../data/models/subject1_3d.yaml
+  surrogates: ../../data/surrogates/subject1_3d.yaml
+  contact_friction: paper
+tracking:
+  window: [3.45, 4.25]
+  sampling: paper
+ocp:
+  calibration:
+    free: [x, z, radius]
+transcription:
+  intervals: 50
+derivatives: codegen
+solver:
+  linear_solver: mumps
+  hessian: limited-memory
+  lbfgs_system: sherman-morrison   # IPOPT's default, as the paper ran (gaitopt's default: extended)
+  tol: 1e-6
+  max_iter: 10000
+initial_guess:
+  number: 3
