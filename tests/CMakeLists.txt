@@ -35,6 +35,8 @@ gaitopt_test(cli_test app/cli_test.cpp)
 add_dependencies(cli_test gaitopt)
 gaitopt_test(predictive2d_cli_test app/predictive2d_cli_test.cpp)
 add_dependencies(predictive2d_cli_test gaitopt)
+gaitopt_test(tracking3d_cli_test app/tracking3d_cli_test.cpp)
+add_dependencies(tracking3d_cli_test gaitopt)
 
 # Simbody is the oracle. Debian's Simbody 3.7 was built without NDEBUG and its State layout
 # depends on it, so code including its headers must not define NDEBUG (simbody#701).
@@ -69,3 +71,8 @@ target_compile_options(simbody_contact_oracle PRIVATE -UNDEBUG)
 set_target_properties(simbody_contact_oracle PROPERTIES CXX_STANDARD 17)
 gaitopt_test(tracking3d_contact_simbody_test problems/tracking3d_contact_simbody_test.cpp)
 target_link_libraries(tracking3d_contact_simbody_test PRIVATE simbody_contact_oracle)
+
+# Layers (docs/design.md): core/io and core/report name no problem; a new problem adds a folder
+# under core/problems and one registry line, nothing in the shared layers.
+add_test(NAME Layers.SharedLayersIncludeNoProblem
+         COMMAND sh -c "! grep -rn '#include \"core/problems/' '${PROJECT_SOURCE_DIR}/core/io' '${PROJECT_SOURCE_DIR}/core/report' '${PROJECT_SOURCE_DIR}/core/solve' '${PROJECT_SOURCE_DIR}/core/ocp'")

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/io/model_file.hpp"
+#include "core/io/motion_file.hpp"
 
 namespace gaitopt {
 namespace fs = std::filesystem;
@@ -125,6 +126,21 @@ void Tracking3dSpec::read_problem(MapReader& top) {
     if (!(w[1] > w[0])) t.fail("window", fmt::format("expected [start, end] with end > start, got [{}, {}]", w[0], w[1]));
     processing.window_start = w[0];
     processing.window_end = w[1];
+  }
+  for (const std::string* file : {&files.ik, &files.id, &files.grf}) {
+    // The window must lie inside every file's data: a located error now, not at solve time.
+    const MotionTable table = read_motion_table(*file);
+    const int time = table.column("time");
+    if (time < 0 || table.rows.empty()) {
+      t.fail(file == &files.ik ? "ik" : file == &files.id ? "id" : "grf",
+             fmt::format("'{}' has no time column or no rows", *file));
+    }
+    const double first = table.rows.front()[time], last = table.rows.back()[time];
+    if (processing.window_start < first - 1e-9 || processing.window_end > last + 1e-9) {
+      t.fail(t.has("window") ? "window" : "ik",
+             fmt::format("the tracking window [{}, {}] s is not inside the data's [{}, {}] s of '{}'",
+                         processing.window_start, processing.window_end, first, last, *file));
+    }
   }
   processing.sampling = t.choice("sampling", "mesh", {"mesh", "paper"}) == "paper"
                             ? TrackingSampling::kPaper
