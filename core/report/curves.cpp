@@ -92,7 +92,9 @@ std::vector<std::string> write_gait_plots(const std::string& dir, const std::vec
       for (const auto& [term, ext] : {std::pair{"pngcairo size 1500," , "png"}, std::pair{"svg size 1500,", "svg"}}) {
         gp << "set terminal " << term << 330 * rows << " font 'Sans,10'\n";
         gp << "set output '" << sheet << '.' << ext << "'\n";
-        gp << "set multiplot layout " << rows << ',' << cols << " title 'gaitopt " << sheet
+        std::string title = sheet;
+        for (char& ch : title) ch = ch == '_' ? ' ' : ch;  // '_' would be a subscript in gnuplot
+        gp << "set multiplot layout " << rows << ',' << cols << " title 'gaitopt " << title
            << " (red) vs " << layout.against << "'\n";
         for (const GaitCurve* c : members) {
           std::string title = c->title;

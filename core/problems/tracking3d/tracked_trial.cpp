@@ -49,6 +49,8 @@ void require_window(const MotionTable& t, const std::vector<double>& time, doubl
 
 double round4(double t) { return std::round(t * 1e4) / 1e4; }
 
+constexpr double kHeelStrikeForce = 20.0;  // N, FORMULATION §4.1–4.2
+
 /// The other side's name (x_l ↔ x_r), or "" when the name has no side.
 std::string twin_of(const std::string& name) {
   if (name.size() < 3) return "";
@@ -191,6 +193,15 @@ TrackedTrial process_trial(const MotionTable& ik, const MotionTable& id, const M
     for (std::size_t r = 0; r < ty.size(); ++r) {
       const auto m = moment_about_origin({f[0][r], f[1][r], f[2][r]}, {p[0][r], p[1][r], p[2][r]}, ty[r]);
       for (int a = 0; a < 3; ++a) moment[3 * side + a][r] = m[a];
+    }
+  }
+  for (int side = 0; side < 2; ++side) {
+    const std::vector<double>& fy = force[3 * side + 1];
+    for (std::size_t r = 1; r < fy.size(); ++r) {
+      if (fy[r - 1] < kHeelStrikeForce && fy[r] >= kHeelStrikeForce) {
+        const double w = (kHeelStrikeForce - fy[r - 1]) / (fy[r] - fy[r - 1]);
+        t.heel_strikes[side].push_back(grf_time[r - 1] + w * (grf_time[r] - grf_time[r - 1]));
+      }
     }
   }
   t.grf.resize(samples);

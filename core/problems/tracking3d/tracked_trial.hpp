@@ -57,6 +57,10 @@ struct TrackedTrial {
   std::array<double, 6> grf_scale{};  ///< from the whole GRF file, widened likewise
   std::array<double, 6> grm_scale{};  ///< from the N resampled GRM, widened likewise
 
+  /// Times [s] at which each foot's measured vertical GRF rises through 20 N (heel strikes),
+  /// over the whole GRF file: [0] right, [1] left.
+  std::array<std::vector<double>, 2> heel_strikes;
+
   /// The filtered IK over the whole trial (for guesses that sample it elsewhere).
   std::vector<double> trial_time;
   std::vector<std::vector<double>> trial_q;  ///< trial rows × n

@@ -100,7 +100,11 @@ class Tracking3dSession : public ProblemSession {
       for (double t : contact_events(s, side)) layout.vertical_lines.push_back(t);
     }
     layout.script = "tracking.gp";
-    for (const auto& f : write_gait_plots(dir, curves, record.notes, layout)) record.files.push_back(f);
+    std::vector<GaitCurve> plotted = curves;
+    for (GaitCurve& c : activation_curves(p, s, section_.files.emg, record.notes)) {
+      plotted.push_back(std::move(c));
+    }
+    for (const auto& f : write_gait_plots(dir, plotted, record.notes, layout)) record.files.push_back(f);
     for (const auto& f : write_foot_plot(dir, p, s, record.notes)) record.files.push_back(f);
 
     const auto [r2_mean, r2_sd] = r2_mean_sd(curves);

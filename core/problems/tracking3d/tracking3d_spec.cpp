@@ -121,6 +121,14 @@ void Tracking3dSpec::read_problem(MapReader& top) {
   files.ik = t.existing_file("ik", (data / "tracking3d" / "ik_gait_1.mot").string());
   files.id = t.existing_file("id", (data / "tracking3d" / "id_gait_1.sto").string());
   files.grf = t.existing_file("grf", (data / "tracking3d" / "grf_gait_1.mot").string());
+  // Subject1's mean EMG (reference data): shown beside the activations when present.
+  const std::string emg = (fs::path(shared_data_dir()) / "experimental" / "subject1" / "EMG_mean_std.csv").string();
+  if (t.has("emg")) {
+    files.emg = t.existing_file("emg", emg);
+  } else {
+    t.path("emg", "");  // mark the key as known
+    files.emg = fs::is_regular_file(emg) ? emg : "";
+  }
   if (t.has("window")) {
     const std::vector<double> w = t.numbers("window", 2);
     if (!(w[1] > w[0])) t.fail("window", fmt::format("expected [start, end] with end > start, got [{}, {}]", w[0], w[1]));
@@ -273,6 +281,7 @@ void Tracking3dSpec::emit_problem(YAML::Emitter& e) const {
   e << YAML::Key << "ik" << YAML::Value << files.ik;
   e << YAML::Key << "id" << YAML::Value << files.id;
   e << YAML::Key << "grf" << YAML::Value << files.grf;
+  e << YAML::Key << "emg" << YAML::Value << (files.emg.empty() ? std::string("none") : files.emg);
   e << YAML::Key << "grf_prefixes" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
     << "right" << YAML::Value << processing.grf_prefix_right << YAML::Key << "left" << YAML::Value
     << processing.grf_prefix_left << YAML::EndMap;

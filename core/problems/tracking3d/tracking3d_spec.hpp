@@ -16,6 +16,7 @@ namespace gaitopt {
 struct Tracking3dFiles {
   std::string model, surrogates;
   std::string ik, id, grf;
+  std::string emg;  ///< mean EMG over the gait cycle, for the report ("" = none)
   /// Guess 3's muscle-redundancy solution, one table per quantity.
   std::string activation, tendon_force, activation_rate, tendon_force_rate;
 };

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/common/error.hpp"
+#include "core/io/motion_file.hpp"
 #include "core/ocp/radau_transcription.hpp"
 #include "core/report/trajectory_files.hpp"
 
@@ -130,6 +131,93 @@ std::vector<GaitCurve> tracking_curves(const Tracking3dProblem& p, const Trackin
   return curves;
 }
 
+std::vector<GaitCurve> activation_curves(const Tracking3dProblem& p, const TrackingSolution& s,
+                                         const std::string& emg_file, std::vector<std::string>& notes) {
+  if (emg_file.empty()) {
+    notes.push_back("no EMG file (tracking.emg): activations are plotted without EMG");
+    return {};
+  }
+  // The gait cycle on the trial's clock: the first right heel strike after the window's start
+  // minus a stride, and the stride time.
+  const TrackedTrial& t = p.trial();
+  const auto& right = t.heel_strikes[0];
+  const auto& left = t.heel_strikes[1];
+  double strike = NAN, stride = NAN;
+  if (right.size() >= 2) {
+    strike = right[0];
+    stride = right[1] - right[0];
+  } else if (right.size() == 1) {
+    for (double l : left) {
+      if (l < right[0]) stride = 2 * (right[0] - l);
+    }
+    strike = right[0];
+  }
+  if (!std::isfinite(stride) || stride <= 0) {
+    notes.push_back("the trial's heel strikes do not give a stride time: activations are "
+                    "plotted without EMG");
+    return {};
+  }
+  const MotionTable emg = read_motion_table(emg_file);
+  if (emg.column("gc_point") < 0 || emg.rows.empty()) {
+    notes.push_back(fmt::format("{}: no gc_point column; activations are plotted without EMG", emg_file));
+    return {};
+  }
+  // The model's right-leg muscles that carry a surface EMG channel of subject1.
+  static const std::pair<const char*, const char*> channels[] = {
+      {"glut_med2_r", "Gluteus-medialis"},    {"add_long_r", "Adductor-longus"},
+      {"tfl_r", "Tensor-fasciae-latae"},      {"semiten_r", "Hamstrings-medialis"},
+      {"bifemlh_r", "Hamstrings-lateralis"},  {"rect_fem_r", "Rectus-femoris"},
+      {"vas_med_r", "Vastus-medialis"},       {"vas_lat_r", "Vastus-lateralis"},
+      {"med_gas_r", "Gastrocnemius-medialis"}, {"lat_gas_r", "Gastrocnemius-lateralis"},
+      {"soleus_r", "Soleus"},                 {"tib_ant_r", "Tibialis-anterior"},
+      {"per_long_r", "Peroneus-longus"},      {"per_brev_r", "Peroneus-brevis"}};
+  const int N = static_cast<int>(t.time.size());
+  std::vector<GaitCurve> curves;
+  for (const auto& [muscle, channel] : channels) {
+    int m = -1;
+    for (std::size_t i = 0; i < p.model().muscles.size(); ++i) {
+      if (p.model().muscles[i].name == muscle) m = static_cast<int>(i);
+    }
+    const int mean_col = emg.column(std::string(channel) + "_mean");
+    const int sd_col = emg.column(std::string(channel) + "_std");
+    if (m < 0 || mean_col < 0 || sd_col < 0) continue;
+    const int n = static_cast<int>(emg.rows.size());
+    // Periodic linear interpolation of the envelope, sample i at 100·i/n % of the cycle.
+    auto at = [&](int col, double time) {
+      double percent = std::fmod(100.0 * (time - strike) / stride, 100.0);
+      if (percent < 0) percent += 100.0;
+      const double pos = percent / 100.0 * n;
+      const int i = static_cast<int>(std::floor(pos)) % n;
+      const double w = pos - std::floor(pos);
+      return (1 - w) * emg.rows[i][col] + w * emg.rows[(i + 1) % n][col];
+    };
+    GaitCurve c;
+    c.id = fmt::format("activation_{}", muscle);
+    c.title = readable(muscle);
+    c.unit = "-";
+    c.group = "activations";
+    double peak_sim = 0, peak_emg = 0;
+    for (int k = 0; k < N; ++k) {
+      c.percent.push_back(s.time[k]);
+      c.simulated.push_back(s.states[k][p.x_activation(m)]);
+      c.mean.push_back(at(mean_col, s.time[k]));
+      c.sd.push_back(at(sd_col, s.time[k]));
+      peak_sim = std::max(peak_sim, c.simulated.back());
+      if (std::isfinite(c.mean.back())) peak_emg = std::max(peak_emg, c.mean.back());
+    }
+    // EMG envelopes are in arbitrary units: scale the measured mean to the simulated peak.
+    const double scale = peak_emg > 0 ? peak_sim / peak_emg : 1.0;
+    for (double& v : c.mean) v *= scale;
+    for (double& v : c.sd) v *= scale;
+    c.measured_label = fmt::format("EMG {} (scaled to the simulated peak)", channel);
+    compare_with_measurement(c);
+    curves.push_back(std::move(c));
+  }
+  notes.push_back(fmt::format("EMG placed on the trial's clock by its measured gait events: right "
+                              "heel strike at {:.3f} s, stride {:.3f} s", strike, stride));
+  return curves;
+}
+
 std::pair<double, double> r2_mean_sd(const std::vector<GaitCurve>& curves) {
   if (curves.empty()) return {0, 0};
   double mean = 0;
@@ -242,6 +330,7 @@ std::vector<std::string> write_foot_plot(const std::string& dir, const Tracking3
   std::vector<Vec3<double>> pos;
   body_poses(m.model, defaults, R, pos);
   const char* sides[] = {"right", "left"};
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};  // x, z extents of the circles
   for (int side = 0; side < 2; ++side) {
     std::ofstream out(plots / "data" / fmt::format("foot_{}.dat", sides[side]));
     out << "# x_forward z_lateral radius (m, calcn frame at the default pose): calibrated, generic\n";
@@ -254,6 +343,10 @@ std::vector<std::string> write_foot_plot(const std::string& dir, const Tracking3
         const Vec3<double> c_G = pos[body] + R[body] * g->center;
         const Vec3<double> c_F = transpose(R[reference]) * (c_G - pos[reference]);
         out << c_F.x << ' ' << c_F.z << ' ' << g->radius << ' ';
+        lo[0] = std::min(lo[0], c_F.x - g->radius);
+        hi[0] = std::max(hi[0], c_F.x + g->radius);
+        lo[1] = std::min(lo[1], c_F.z - g->radius);
+        hi[1] = std::max(hi[1], c_F.z + g->radius);
       }
       out << '\n';
     }
@@ -261,9 +354,11 @@ std::vector<std::string> write_foot_plot(const std::string& dir, const Tracking3
   {
     std::ofstream gp(plots / "feet.gp");
     gp << "# gnuplot script written by gaitopt; run `gnuplot feet.gp` in this folder\n"
-          "set size ratio -1\nset grid\nset key bottom right\n"
-          "set xlabel 'forward x [m]'\nset ylabel 'lateral z [m]'\n";
-    for (const auto& [term, ext] : {std::pair{"pngcairo size 1200,600", "png"}, std::pair{"svg size 1200,600", "svg"}}) {
+          "set size ratio -1\nset grid\nset key outside bottom center horizontal\n"
+          "set xlabel 'forward x [m]'\nset ylabel 'lateral z [m]'\n"
+       << fmt::format("set xrange [{:.4f}:{:.4f}]\nset yrange [{:.4f}:{:.4f}]\n", lo[0] - 0.01,
+                      hi[0] + 0.01, lo[1] - 0.01, hi[1] + 0.01);
+    for (const auto& [term, ext] : {std::pair{"pngcairo size 1400,700", "png"}, std::pair{"svg size 1400,700", "svg"}}) {
       gp << "set terminal " << term << " font 'Sans,10'\nset output 'feet." << ext << "'\n"
          << "set multiplot layout 1,2 title 'contact spheres seen from below: generic (dashed) "
             "and calibrated (solid)'\n";

@@ -31,6 +31,14 @@ TrackingSolution evaluate_tracking_solution(const Tracking3dProblem& problem, in
 /// simulated mesh point k against tracking sample k. Coordinates the model lacks are left out.
 std::vector<GaitCurve> tracking_curves(const Tracking3dProblem& problem, const TrackingSolution& s);
 
+/// The right leg's activations at the mesh points beside the mean EMG envelope of the same
+/// muscle where `emg_file` has it (over a gait cycle from right heel strike, as subject1's
+/// EMG_mean_std.csv), placed on the trial's clock by its measured heel strikes (stride time
+/// from two right heel strikes, or twice a left-to-right one) and scaled to the simulated
+/// peak. Empty, with a note, when the file or the gait events are missing.
+std::vector<GaitCurve> activation_curves(const Tracking3dProblem& problem, const TrackingSolution& s,
+                                         const std::string& emg_file, std::vector<std::string>& notes);
+
 /// Mean and sample standard deviation (n − 1) of the curves' R².
 std::pair<double, double> r2_mean_sd(const std::vector<GaitCurve>& curves);
 
