@@ -15,6 +15,7 @@ add_library(gaitopt_core STATIC
   ocp/nlp.cpp
   ocp/radau.cpp
   ocp/radau_transcription.cpp
+  problems/musculoskeletal/muscle_driven_layout.cpp
   problems/musculoskeletal/musculoskeletal_dynamics.cpp
   problems/predictive2d/gait_cycle.cpp
   problems/predictive2d/gait_files.cpp

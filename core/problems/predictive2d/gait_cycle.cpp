@@ -112,7 +112,7 @@ GaitSamples evaluate_mesh_points(const Predictive2dProblem& p, const Trajectory&
     std::vector<double> a(nm), e(nm), ft(nm);
     for (int m = 0; m < nm; ++m) {
       a[m] = x[p.x_activation(m)];
-      e[m] = p.options().activation.excitation(a[m], u[p.u_activation_rate(m)]);
+      e[m] = p.options().muscle_variables.activation.excitation(a[m], u[p.u_activation_rate(m)]);
       ft[m] = details.hill[m].tendon_force;
     }
     std::vector<double> aa, ae;

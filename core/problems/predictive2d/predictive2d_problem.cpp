@@ -99,9 +99,8 @@ Predictive2dProblem::Predictive2dProblem(const ModelFile& model,
     }
   }
 
+  layout_ = MuscleDrivenLayout(n_m_, n_dof_, n_actuator());
   OcpDescription& d = d_;
-  d.nx = 2 * n_m_ + 2 * n_dof_ + n_actuator();
-  d.nu = 2 * n_m_ + n_dof_ + n_actuator();
   d.n_path = n_dof_ + 3 * n_m_;
   d.n_boundary = (2 * n_dof_ - 1) + 2 * n_m_ + n_actuator() + 1;
   d.duration = o_.duration_guess;
@@ -112,52 +111,22 @@ Predictive2dProblem::Predictive2dProblem(const ModelFile& model,
   d.continuity_in_scaled_units = true;
   d.objective_endpoint_states = {x_q(forward_dof_)};
 
-  d.x_scale.assign(d.nx, 1.0);
-  d.u_scale.assign(d.nu, 1.0);
-  d.x_bounds.lower.assign(d.nx, 0.0);
-  d.x_bounds.upper.assign(d.nx, 0.0);
-  d.u_bounds.lower.assign(d.nu, 0.0);
-  d.u_bounds.upper.assign(d.nu, 0.0);
-  d.state_names.resize(d.nx);
-  d.state_units.resize(d.nx);
-  d.control_names.resize(d.nu);
-  d.control_units.resize(d.nu);
-  auto set_x = [&](int i, double lo, double hi, double scale, std::string name, std::string unit) {
-    d.x_bounds.lower[i] = lo;
-    d.x_bounds.upper[i] = hi;
-    d.x_scale[i] = scale;
-    d.state_names[i] = std::move(name);
-    d.state_units[i] = std::move(unit);
-  };
-  auto set_u = [&](int i, double lo, double hi, double scale, std::string name, std::string unit) {
-    d.u_bounds.lower[i] = lo;
-    d.u_bounds.upper[i] = hi;
-    d.u_scale[i] = scale;
-    d.control_names[i] = std::move(name);
-    d.control_units[i] = std::move(unit);
-  };
-  const ActivationDynamics& act = o_.activation;
-  for (int m = 0; m < n_m_; ++m) {
-    const std::string& name = model.muscles[m].name;
-    set_x(x_activation(m), 0, 1, 1, "a_" + name, "-");
-    set_x(x_tendon_force(m), 0, o_.tendon_force_max, o_.tendon_force_max, "Ft_" + name, "-");
-    set_u(u_activation_rate(m), -1 / act.deactivation_time, 1 / act.activation_time,
-          o_.activation_rate_scale, "adot_" + name, "1/s");
-    set_u(u_tendon_force_rate(m), -o_.tendon_force_rate_max, o_.tendon_force_rate_max,
-          o_.tendon_force_rate_max, "Ftdot_" + name, "1/s");
-  }
+  layout_.describe_muscles(d, model.muscles, o_.muscle_variables);
+  const auto set_x = &MuscleDrivenLayout::set_state;
+  const auto set_u = &MuscleDrivenLayout::set_control;
+  const ActivationDynamics& act = o_.muscle_variables.activation;
   for (int k = 0; k < n_dof_; ++k) {
     const Coordinate& c = coords[dofs[k]];
     const CoordinateBounds b = paper_coordinate_bounds_2d(c.name);
     const std::string unit = c.rotational ? "rad" : "m";
-    set_x(x_q(k), b.q_lower, b.q_upper, b.q_scale, c.name, unit);
-    set_x(x_qdot(k), b.qdot_lower, b.qdot_upper, b.qdot_scale, c.name + "_speed", unit + "/s");
-    set_u(u_qddot(k), -b.qddot_max, b.qddot_max, b.qddot_max, c.name + "_acceleration", unit + "/s^2");
+    set_x(d, x_q(k), b.q_lower, b.q_upper, b.q_scale, c.name, unit);
+    set_x(d, x_qdot(k), b.qdot_lower, b.qdot_upper, b.qdot_scale, c.name + "_speed", unit + "/s");
+    set_u(d, u_qddot(k), -b.qddot_max, b.qddot_max, b.qddot_max, c.name + "_acceleration", unit + "/s^2");
   }
   for (int j = 0; j < n_actuator(); ++j) {
     const std::string& name = model.actuators[j].name;
-    set_x(x_actuator(j), -1, 1, 1, "a_" + name, "-");
-    set_u(u_excitation(j), -1, 1, 1, "e_" + name, "-");
+    set_x(d, x_actuator(j), -1, 1, 1, "a_" + name, "-");
+    set_u(d, u_excitation(j), -1, 1, 1, "e_" + name, "-");
   }
   d.x0_bounds = d.x_bounds;
   d.x0_bounds.lower[x_q(forward_dof_)] = d.x0_bounds.upper[x_q(forward_dof_)] = 0.0;

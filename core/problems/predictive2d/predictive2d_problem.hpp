@@ -20,6 +20,7 @@
 #include "core/muscle/bhargava2004.hpp"
 #include "core/muscle/degroote2016.hpp"
 #include "core/ocp/ocp.hpp"
+#include "core/problems/musculoskeletal/muscle_driven_layout.hpp"
 #include "core/problems/musculoskeletal/musculoskeletal_dynamics.hpp"
 
 namespace gaitopt {
@@ -57,10 +58,7 @@ struct Predictive2dOptions {
   bool paper_friction_min = false;         ///< the paper's plain min() in contact friction
   Predictive2dWeights weights;
   double actuator_time_constant = 0.035;   ///< s (FORMULATION §2.4)
-  double tendon_force_max = 5.0;           ///< F̃_T bound and scale
-  double tendon_force_rate_max = 100.0;    ///< dF̃_T/dt bound and scale [1/s]
-  double activation_rate_scale = 100.0;    ///< ȧ scale [1/s]
-  ActivationDynamics activation;
+  MuscleVariableScaling muscle_variables;  ///< F̃_T, ȧ, dF̃_T/dt bounds and scales
   /// Per muscle (model order) when weights.metabolic > 0.
   std::vector<MetabolicMuscle> metabolics;
 };
@@ -81,15 +79,17 @@ class Predictive2dProblem {
   int n_muscle() const { return n_m_; }
   int n_actuator() const { return static_cast<int>(actuator_dof_.size()); }
   // State and control indices.
-  int x_activation(int m) const { return m; }
-  int x_tendon_force(int m) const { return n_m_ + m; }
-  int x_q(int k) const { return 2 * n_m_ + 2 * k; }
-  int x_qdot(int k) const { return 2 * n_m_ + 2 * k + 1; }
-  int x_actuator(int j) const { return 2 * n_m_ + 2 * n_dof_ + j; }
-  int u_activation_rate(int m) const { return m; }
-  int u_tendon_force_rate(int m) const { return n_m_ + m; }
-  int u_qddot(int k) const { return 2 * n_m_ + k; }
-  int u_excitation(int j) const { return 2 * n_m_ + n_dof_ + j; }
+  /// The shared muscle-driven layout of states and controls (muscle_driven_layout.hpp).
+  const MuscleDrivenLayout& layout() const { return layout_; }
+  int x_activation(int m) const { return layout_.x_activation(m); }
+  int x_tendon_force(int m) const { return layout_.x_tendon_force(m); }
+  int x_q(int k) const { return layout_.x_q(k); }
+  int x_qdot(int k) const { return layout_.x_qdot(k); }
+  int x_actuator(int j) const { return layout_.x_actuator(j); }
+  int u_activation_rate(int m) const { return layout_.u_activation_rate(m); }
+  int u_tendon_force_rate(int m) const { return layout_.u_tendon_force_rate(m); }
+  int u_qddot(int k) const { return layout_.u_qddot(k); }
+  int u_excitation(int j) const { return layout_.u_excitation(j); }
   /// The twin on the other side (itself for pelvis, trunk, …).
   int mirror_dof(int k) const { return mirror_dof_[k]; }
   int mirror_muscle(int m) const { return mirror_muscle_[m]; }
@@ -128,6 +128,7 @@ class Predictive2dProblem {
   std::vector<int> mirror_dof_, mirror_muscle_, actuator_dof_;
   std::vector<double> actuator_gain_, muscle_mass_;
   int forward_dof_ = -1;
+  MuscleDrivenLayout layout_;
   OcpDescription d_;
 };
 
@@ -142,17 +143,7 @@ void Predictive2dProblem::muscle_inputs(const S* x, const S* u, S* q, S* qd, S* 
 
 template <class S>
 void Predictive2dProblem::dynamics(const S* x, const S* u, const S*, const S*, S* xdot) const {
-  for (int m = 0; m < n_m_; ++m) {
-    xdot[x_activation(m)] = u[u_activation_rate(m)];
-    xdot[x_tendon_force(m)] = u[u_tendon_force_rate(m)];
-  }
-  for (int k = 0; k < n_dof_; ++k) {
-    xdot[x_q(k)] = x[x_qdot(k)];
-    xdot[x_qdot(k)] = u[u_qddot(k)];
-  }
-  for (int j = 0; j < n_actuator(); ++j) {
-    xdot[x_actuator(j)] = (u[u_excitation(j)] - x[x_actuator(j)]) / S(o_.actuator_time_constant);
-  }
+  layout_.dynamics(x, u, o_.actuator_time_constant, xdot);
 }
 
 template <class S>
@@ -170,7 +161,7 @@ void Predictive2dProblem::path(const S* x, const S* u, const S*, const S*, S* c)
   S* lower = hill + n_m_;
   S* upper = lower + n_m_;
   for (int m = 0; m < n_m_; ++m) {
-    o_.activation.bounds_residuals(x[x_activation(m)], u[u_activation_rate(m)], lower[m], upper[m]);
+    o_.muscle_variables.activation.bounds_residuals(x[x_activation(m)], u[u_activation_rate(m)], lower[m], upper[m]);
   }
 }
 

@@ -157,6 +157,7 @@ Tracking3dProblem::Tracking3dProblem(const ModelFile& model,
     }
   }
 
+  layout_ = MuscleDrivenLayout(n_m_, n_dof_, n_actuator());
   OcpDescription& d = d_;
   // Parameters: x and z of every sphere in turn, then the radii (FORMULATION §3.2 order).
   const ContactCalibration& cal = o_.calibration;
@@ -194,8 +195,6 @@ Tracking3dProblem::Tracking3dProblem(const ModelFile& model,
   }
   d.n_parameters = static_cast<int>(d.parameter_names.size());
 
-  d.nx = 2 * n_m_ + 2 * n_dof_ + n_actuator();
-  d.nu = 2 * n_m_ + n_dof_ + n_actuator();
   d.n_path = n_dof_ + 3 * n_m_;
   d.n_boundary = 0;
   d.n_data = 2 * n_dof_ + 12;
@@ -203,53 +202,23 @@ Tracking3dProblem::Tracking3dProblem(const ModelFile& model,
   d.free_final_time = false;
   d.continuity_in_scaled_units = true;
 
-  d.x_scale.assign(d.nx, 1.0);
-  d.u_scale.assign(d.nu, 1.0);
-  d.x_bounds.lower.assign(d.nx, 0.0);
-  d.x_bounds.upper.assign(d.nx, 0.0);
-  d.u_bounds.lower.assign(d.nu, 0.0);
-  d.u_bounds.upper.assign(d.nu, 0.0);
-  d.state_names.resize(d.nx);
-  d.state_units.resize(d.nx);
-  d.control_names.resize(d.nu);
-  d.control_units.resize(d.nu);
-  auto set_x = [&](int i, double lo, double hi, double scale, std::string name, std::string unit) {
-    d.x_bounds.lower[i] = lo;
-    d.x_bounds.upper[i] = hi;
-    d.x_scale[i] = scale;
-    d.state_names[i] = std::move(name);
-    d.state_units[i] = std::move(unit);
-  };
-  auto set_u = [&](int i, double lo, double hi, double scale, std::string name, std::string unit) {
-    d.u_bounds.lower[i] = lo;
-    d.u_bounds.upper[i] = hi;
-    d.u_scale[i] = scale;
-    d.control_names[i] = std::move(name);
-    d.control_units[i] = std::move(unit);
-  };
-  const ActivationDynamics& act = o_.activation;
-  for (int m = 0; m < n_m_; ++m) {
-    const std::string& name = model_.muscles[m].name;
-    set_x(x_activation(m), 0, 1, 1, "a_" + name, "-");
-    set_x(x_tendon_force(m), 0, o_.tendon_force_max, o_.tendon_force_max, "Ft_" + name, "-");
-    set_u(u_activation_rate(m), -1 / act.deactivation_time, 1 / act.activation_time,
-          o_.activation_rate_scale, "adot_" + name, "1/s");
-    set_u(u_tendon_force_rate(m), -o_.tendon_force_rate_max, o_.tendon_force_rate_max,
-          o_.tendon_force_rate_max, "Ftdot_" + name, "1/s");
-  }
+  layout_.describe_muscles(d, model_.muscles, o_.muscle_variables);
+  const auto set_x = &MuscleDrivenLayout::set_state;
+  const auto set_u = &MuscleDrivenLayout::set_control;
+  const ActivationDynamics& act = o_.muscle_variables.activation;
   for (int k = 0; k < n_dof_; ++k) {
     const Coordinate& c = mb.coordinates[dofs[k]];
     const TrackedCoordinateBounds& b = trial_.bounds[k];
     const std::string unit = c.rotational ? "rad" : "m";
-    set_x(x_q(k), b.q_lower, b.q_upper, b.q_scale, c.name, unit);
-    set_x(x_qdot(k), b.qdot_lower, b.qdot_upper, b.qdot_scale, c.name + "_speed", unit + "/s");
-    set_u(u_qddot(k), b.qddot_lower, b.qddot_upper, b.qddot_scale, c.name + "_acceleration",
+    set_x(d, x_q(k), b.q_lower, b.q_upper, b.q_scale, c.name, unit);
+    set_x(d, x_qdot(k), b.qdot_lower, b.qdot_upper, b.qdot_scale, c.name + "_speed", unit + "/s");
+    set_u(d, u_qddot(k), b.qddot_lower, b.qddot_upper, b.qddot_scale, c.name + "_acceleration",
           unit + "/s^2");
   }
   for (int j = 0; j < n_actuator(); ++j) {
     const std::string& name = mb.coordinates[dofs[actuator_dof_[j]]].name;
-    set_x(x_actuator(j), -1, 1, 1, "a_" + name + "_actuator", "-");
-    set_u(u_excitation(j), -1, 1, 1, "e_" + name + "_actuator", "-");
+    set_x(d, x_actuator(j), -1, 1, 1, "a_" + name + "_actuator", "-");
+    set_u(d, u_excitation(j), -1, 1, 1, "e_" + name + "_actuator", "-");
   }
 
   d.path_bounds.lower.assign(d.n_path, 0.0);

@@ -25,6 +25,7 @@
 #include "core/io/model_file.hpp"
 #include "core/muscle/degroote2016.hpp"
 #include "core/ocp/ocp.hpp"
+#include "core/problems/musculoskeletal/muscle_driven_layout.hpp"
 #include "core/problems/musculoskeletal/musculoskeletal_dynamics.hpp"
 #include "core/problems/tracking3d/tracked_trial.hpp"
 
@@ -69,10 +70,7 @@ struct Tracking3dOptions {
   double actuator_optimal_force = 150.0;   ///< N·m per unit activation (§3.5)
   double actuator_time_constant = 0.035;   ///< s
   double torque_scale = 150.0;             ///< s_T of the torque terms and pelvis constraints
-  double tendon_force_max = 5.0;           ///< F̃_T bound and scale
-  double tendon_force_rate_max = 100.0;    ///< dF̃_T/dt bound and scale [1/s]
-  double activation_rate_scale = 100.0;    ///< ȧ scale [1/s]
-  ActivationDynamics activation;
+  MuscleVariableScaling muscle_variables;  ///< F̃_T, ȧ, dF̃_T/dt bounds and scales
 };
 
 /// The seed paper's passive joint torques of the 3D model (FORMULATION §3.4) for its hips,
@@ -127,15 +125,17 @@ class Tracking3dProblem {
   /// The parameters' generic values (the spheres as given), physical units.
   const std::vector<double>& generic_parameters() const { return generic_parameters_; }
 
-  int x_activation(int m) const { return m; }
-  int x_tendon_force(int m) const { return n_m_ + m; }
-  int x_q(int k) const { return 2 * n_m_ + 2 * k; }
-  int x_qdot(int k) const { return 2 * n_m_ + 2 * k + 1; }
-  int x_actuator(int j) const { return 2 * n_m_ + 2 * n_dof_ + j; }
-  int u_activation_rate(int m) const { return m; }
-  int u_tendon_force_rate(int m) const { return n_m_ + m; }
-  int u_qddot(int k) const { return 2 * n_m_ + k; }
-  int u_excitation(int j) const { return 2 * n_m_ + n_dof_ + j; }
+  /// The shared muscle-driven layout of states and controls (muscle_driven_layout.hpp).
+  const MuscleDrivenLayout& layout() const { return layout_; }
+  int x_activation(int m) const { return layout_.x_activation(m); }
+  int x_tendon_force(int m) const { return layout_.x_tendon_force(m); }
+  int x_q(int k) const { return layout_.x_q(k); }
+  int x_qdot(int k) const { return layout_.x_qdot(k); }
+  int x_actuator(int j) const { return layout_.x_actuator(j); }
+  int u_activation_rate(int m) const { return layout_.u_activation_rate(m); }
+  int u_tendon_force_rate(int m) const { return layout_.u_tendon_force_rate(m); }
+  int u_qddot(int k) const { return layout_.u_qddot(k); }
+  int u_excitation(int j) const { return layout_.u_excitation(j); }
 
   /// Centre and radius of every model contact sphere for physical parameters p.
   template <class S>
@@ -184,6 +184,7 @@ class Tracking3dProblem {
   // parameter index of its x, z and radius (−1 = fixed).
   std::vector<int> sphere_side_, sphere_source_, param_x_, param_z_, param_radius_;
   std::vector<double> generic_parameters_;
+  MuscleDrivenLayout layout_;
   OcpDescription d_;
 };
 
@@ -257,24 +258,14 @@ TrackingMeshOutputs<S> Tracking3dProblem::evaluate_mesh(const S* x, const S* u, 
   S* upper = lower + n_m_;
   for (int m = 0; m < n_m_; ++m) {
     hill_out[m] = hill[m];
-    o_.activation.bounds_residuals(x[x_activation(m)], u[u_activation_rate(m)], lower[m], upper[m]);
+    o_.muscle_variables.activation.bounds_residuals(x[x_activation(m)], u[u_activation_rate(m)], lower[m], upper[m]);
   }
   return out;
 }
 
 template <class S>
 void Tracking3dProblem::dynamics(const S* x, const S* u, const S*, const S*, S* xdot) const {
-  for (int m = 0; m < n_m_; ++m) {
-    xdot[x_activation(m)] = u[u_activation_rate(m)];
-    xdot[x_tendon_force(m)] = u[u_tendon_force_rate(m)];
-  }
-  for (int k = 0; k < n_dof_; ++k) {
-    xdot[x_q(k)] = x[x_qdot(k)];
-    xdot[x_qdot(k)] = u[u_qddot(k)];
-  }
-  for (int j = 0; j < n_actuator(); ++j) {
-    xdot[x_actuator(j)] = (u[u_excitation(j)] - x[x_actuator(j)]) / S(o_.actuator_time_constant);
-  }
+  layout_.dynamics(x, u, o_.actuator_time_constant, xdot);
 }
 
 template <class S>

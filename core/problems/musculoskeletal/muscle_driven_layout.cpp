@@ -1,0 +1,49 @@
+#include "core/problems/musculoskeletal/muscle_driven_layout.hpp"
+
+namespace gaitopt {
+
+void MuscleDrivenLayout::describe_muscles(OcpDescription& d, const std::vector<Muscle>& muscles,
+                                          const MuscleVariableScaling& s) const {
+  d.nx = nx();
+  d.nu = nu();
+  d.x_scale.assign(d.nx, 1.0);
+  d.u_scale.assign(d.nu, 1.0);
+  d.x_bounds.lower.assign(d.nx, 0.0);
+  d.x_bounds.upper.assign(d.nx, 0.0);
+  d.u_bounds.lower.assign(d.nu, 0.0);
+  d.u_bounds.upper.assign(d.nu, 0.0);
+  d.state_names.resize(d.nx);
+  d.state_units.resize(d.nx);
+  d.control_names.resize(d.nu);
+  d.control_units.resize(d.nu);
+  const ActivationDynamics& act = s.activation;
+  for (int m = 0; m < n_m_; ++m) {
+    const std::string& name = muscles[m].name;
+    set_state(d, x_activation(m), 0, 1, 1, "a_" + name, "-");
+    set_state(d, x_tendon_force(m), 0, s.tendon_force_max, s.tendon_force_max, "Ft_" + name, "-");
+    set_control(d, u_activation_rate(m), -1 / act.deactivation_time, 1 / act.activation_time,
+                s.activation_rate_scale, "adot_" + name, "1/s");
+    set_control(d, u_tendon_force_rate(m), -s.tendon_force_rate_max, s.tendon_force_rate_max,
+                s.tendon_force_rate_max, "Ftdot_" + name, "1/s");
+  }
+}
+
+void MuscleDrivenLayout::set_state(OcpDescription& d, int i, double lower, double upper,
+                                   double scale, std::string name, std::string unit) {
+  d.x_bounds.lower[i] = lower;
+  d.x_bounds.upper[i] = upper;
+  d.x_scale[i] = scale;
+  d.state_names[i] = std::move(name);
+  d.state_units[i] = std::move(unit);
+}
+
+void MuscleDrivenLayout::set_control(OcpDescription& d, int i, double lower, double upper,
+                                     double scale, std::string name, std::string unit) {
+  d.u_bounds.lower[i] = lower;
+  d.u_bounds.upper[i] = upper;
+  d.u_scale[i] = scale;
+  d.control_names[i] = std::move(name);
+  d.control_units[i] = std::move(unit);
+}
+
+}  // namespace gaitopt

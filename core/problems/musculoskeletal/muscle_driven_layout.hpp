@@ -1,0 +1,76 @@
+#pragma once
+// The state and control layout that the muscle-driven problems share (predictive2d,
+// tracking3d), with its dynamics:
+//   x = [a (n_m), F̃_T (n_m), (q_k, q̇_k) interleaved per DOF, a_act (n_act)],
+//   u = [ȧ (n_m), dF̃_T/dt (n_m), q̈ (n_dof), e_act (n_act)];
+//   ȧ and dF̃_T/dt are controls (implicit activation and contraction dynamics, FORMULATION
+//   §2.5–2.6), q̈ too (implicit skeleton dynamics), and the ideal torque actuators follow
+//   ȧ_act = (e_act − a_act)/τ (§2.4, §3.5).
+
+#include <string>
+#include <vector>
+
+#include "core/muscle/degroote2016.hpp"
+#include "core/muscle/geometry_path.hpp"
+#include "core/ocp/ocp.hpp"
+
+namespace gaitopt {
+
+/// Bounds and scales of the muscle states and controls (the seed paper's, §2.9 and §3.7).
+struct MuscleVariableScaling {
+  double tendon_force_max = 5.0;         ///< F̃_T ∈ [0, max], also its scale
+  double tendon_force_rate_max = 100.0;  ///< dF̃_T/dt ∈ ±max [1/s], also its scale
+  double activation_rate_scale = 100.0;  ///< ȧ scale [1/s]
+  ActivationDynamics activation;         ///< ȧ ∈ [−1/τ_d, 1/τ_a]
+};
+
+class MuscleDrivenLayout {
+ public:
+  explicit MuscleDrivenLayout(int n_muscle = 0, int n_dof = 0, int n_actuator = 0)
+      : n_m_(n_muscle), n_dof_(n_dof), n_act_(n_actuator) {}
+
+  int nx() const { return 2 * n_m_ + 2 * n_dof_ + n_act_; }
+  int nu() const { return 2 * n_m_ + n_dof_ + n_act_; }
+  int x_activation(int m) const { return m; }
+  int x_tendon_force(int m) const { return n_m_ + m; }
+  int x_q(int k) const { return 2 * n_m_ + 2 * k; }
+  int x_qdot(int k) const { return 2 * n_m_ + 2 * k + 1; }
+  int x_actuator(int j) const { return 2 * n_m_ + 2 * n_dof_ + j; }
+  int u_activation_rate(int m) const { return m; }
+  int u_tendon_force_rate(int m) const { return n_m_ + m; }
+  int u_qddot(int k) const { return 2 * n_m_ + k; }
+  int u_excitation(int j) const { return 2 * n_m_ + n_dof_ + j; }
+
+  /// ẋ at a collocation point; `actuator_time_constant` is τ of the torque actuators [s].
+  template <class S>
+  void dynamics(const S* x, const S* u, double actuator_time_constant, S* xdot) const {
+    for (int m = 0; m < n_m_; ++m) {
+      xdot[x_activation(m)] = u[u_activation_rate(m)];
+      xdot[x_tendon_force(m)] = u[u_tendon_force_rate(m)];
+    }
+    for (int k = 0; k < n_dof_; ++k) {
+      xdot[x_q(k)] = x[x_qdot(k)];
+      xdot[x_qdot(k)] = u[u_qddot(k)];
+    }
+    for (int j = 0; j < n_act_; ++j) {
+      xdot[x_actuator(j)] = (u[u_excitation(j)] - x[x_actuator(j)]) / S(actuator_time_constant);
+    }
+  }
+
+  /// Sizes d's states and controls (nx, nu; unit scales, zero bounds, no names) and describes
+  /// the muscles': a ∈ [0, 1]; F̃_T and the rates as `s` says; names a_, Ft_, adot_, Ftdot_
+  /// followed by the muscle's. The coordinates and actuators are the problem's to describe.
+  void describe_muscles(OcpDescription& d, const std::vector<Muscle>& muscles,
+                        const MuscleVariableScaling& s) const;
+
+  /// One state or control: bounds and scale (physical units), name and unit for reports.
+  static void set_state(OcpDescription& d, int i, double lower, double upper, double scale,
+                        std::string name, std::string unit);
+  static void set_control(OcpDescription& d, int i, double lower, double upper, double scale,
+                          std::string name, std::string unit);
+
+ private:
+  int n_m_, n_dof_, n_act_;
+};
+
+}  // namespace gaitopt
