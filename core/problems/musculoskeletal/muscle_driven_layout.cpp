@@ -28,6 +28,17 @@ void MuscleDrivenLayout::describe_muscles(OcpDescription& d, const std::vector<M
   }
 }
 
+void MuscleDrivenLayout::set_activation_rate_bounds(OcpDescription& d, int first,
+                                                    const ActivationDynamics& a) const {
+  constexpr double kInf = 1e20;  // beyond IPOPT's nlp_upper_bound_inf: no bound
+  for (int m = 0; m < n_m_; ++m) {
+    d.path_bounds.lower[first + m] = 0.0;
+    d.path_bounds.upper[first + m] = kInf;
+    d.path_bounds.lower[first + n_m_ + m] = -kInf;
+    d.path_bounds.upper[first + n_m_ + m] = 1 / a.activation_time;
+  }
+}
+
 void MuscleDrivenLayout::set_state(OcpDescription& d, int i, double lower, double upper,
                                    double scale, std::string name, std::string unit) {
   d.x_bounds.lower[i] = lower;

@@ -43,7 +43,8 @@ class MuscleDrivenLayout {
 
   /// ẋ at a collocation point; `actuator_time_constant` is τ of the torque actuators [s].
   template <class S>
-  void dynamics(const S* x, const S* u, double actuator_time_constant, S* xdot) const {
+  void muscle_driven_dynamics(const S* x, const S* u, double actuator_time_constant,
+                              S* xdot) const {
     for (int m = 0; m < n_m_; ++m) {
       xdot[x_activation(m)] = u[u_activation_rate(m)];
       xdot[x_tendon_force(m)] = u[u_tendon_force_rate(m)];
@@ -62,6 +63,11 @@ class MuscleDrivenLayout {
   /// followed by the muscle's. The coordinates and actuators are the problem's to describe.
   void describe_muscles(OcpDescription& d, const std::vector<Muscle>& muscles,
                         const MuscleVariableScaling& s) const;
+
+  /// Path bounds of the activation-rate inequalities ȧ + a/τ_d ≥ 0 (rows first, first + 1, …,
+  /// one per muscle) and ȧ + a/τ_a ≤ 1/τ_a (the next n_m rows), as
+  /// ActivationDynamics::bounds_residuals computes them; d.path_bounds must be sized.
+  void set_activation_rate_bounds(OcpDescription& d, int first, const ActivationDynamics& a) const;
 
   /// One state or control: bounds and scale (physical units), name and unit for reports.
   static void set_state(OcpDescription& d, int i, double lower, double upper, double scale,

@@ -99,7 +99,7 @@ Predictive2dProblem::Predictive2dProblem(const ModelFile& model,
     }
   }
 
-  layout_ = MuscleDrivenLayout(n_m_, n_dof_, n_actuator());
+  static_cast<MuscleDrivenLayout&>(*this) = MuscleDrivenLayout(n_m_, n_dof_, n_actuator());
   OcpDescription& d = d_;
   d.n_path = n_dof_ + 3 * n_m_;
   d.n_boundary = (2 * n_dof_ - 1) + 2 * n_m_ + n_actuator() + 1;
@@ -111,7 +111,7 @@ Predictive2dProblem::Predictive2dProblem(const ModelFile& model,
   d.continuity_in_scaled_units = true;
   d.objective_endpoint_states = {x_q(forward_dof_)};
 
-  layout_.describe_muscles(d, model.muscles, o_.muscle_variables);
+  describe_muscles(d, model.muscles, o_.muscle_variables);
   const auto set_x = &MuscleDrivenLayout::set_state;
   const auto set_u = &MuscleDrivenLayout::set_control;
   const ActivationDynamics& act = o_.muscle_variables.activation;
@@ -132,14 +132,9 @@ Predictive2dProblem::Predictive2dProblem(const ModelFile& model,
   d.x0_bounds.lower[x_q(forward_dof_)] = d.x0_bounds.upper[x_q(forward_dof_)] = 0.0;
 
   // Path: generalized-force residuals and Hill equilibria = 0; activation-rate inequalities.
-  constexpr double kInf = 1e20;  // beyond IPOPT's nlp_upper_bound_inf: no bound
   d.path_bounds.lower.assign(d.n_path, 0.0);
   d.path_bounds.upper.assign(d.n_path, 0.0);
-  for (int m = 0; m < n_m_; ++m) {
-    d.path_bounds.upper[n_dof_ + n_m_ + m] = kInf;
-    d.path_bounds.lower[n_dof_ + 2 * n_m_ + m] = -kInf;
-    d.path_bounds.upper[n_dof_ + 2 * n_m_ + m] = 1 / act.activation_time;
-  }
+  set_activation_rate_bounds(d, n_dof_ + n_m_, act);
   d.boundary_bounds.lower.assign(d.n_boundary, 0.0);
   d.boundary_bounds.upper.assign(d.n_boundary, 0.0);
 }

@@ -63,7 +63,7 @@ struct Predictive2dOptions {
   std::vector<MetabolicMuscle> metabolics;
 };
 
-class Predictive2dProblem {
+class Predictive2dProblem : public MuscleDrivenLayout {
  public:
   /// `model` must have a coordinate named options.forward_coordinate; every coordinate whose
   /// name ends in _l must have an _r twin (and the muscles likewise).
@@ -79,17 +79,7 @@ class Predictive2dProblem {
   int n_muscle() const { return n_m_; }
   int n_actuator() const { return static_cast<int>(actuator_dof_.size()); }
   // State and control indices.
-  /// The shared muscle-driven layout of states and controls (muscle_driven_layout.hpp).
-  const MuscleDrivenLayout& layout() const { return layout_; }
-  int x_activation(int m) const { return layout_.x_activation(m); }
-  int x_tendon_force(int m) const { return layout_.x_tendon_force(m); }
-  int x_q(int k) const { return layout_.x_q(k); }
-  int x_qdot(int k) const { return layout_.x_qdot(k); }
-  int x_actuator(int j) const { return layout_.x_actuator(j); }
-  int u_activation_rate(int m) const { return layout_.u_activation_rate(m); }
-  int u_tendon_force_rate(int m) const { return layout_.u_tendon_force_rate(m); }
-  int u_qddot(int k) const { return layout_.u_qddot(k); }
-  int u_excitation(int j) const { return layout_.u_excitation(j); }
+  // State and control indices: MuscleDrivenLayout's x_activation … u_excitation.
   /// The twin on the other side (itself for pelvis, trunk, …).
   int mirror_dof(int k) const { return mirror_dof_[k]; }
   int mirror_muscle(int m) const { return mirror_muscle_[m]; }
@@ -128,7 +118,6 @@ class Predictive2dProblem {
   std::vector<int> mirror_dof_, mirror_muscle_, actuator_dof_;
   std::vector<double> actuator_gain_, muscle_mass_;
   int forward_dof_ = -1;
-  MuscleDrivenLayout layout_;
   OcpDescription d_;
 };
 
@@ -143,7 +132,7 @@ void Predictive2dProblem::muscle_inputs(const S* x, const S* u, S* q, S* qd, S* 
 
 template <class S>
 void Predictive2dProblem::dynamics(const S* x, const S* u, const S*, const S*, S* xdot) const {
-  layout_.dynamics(x, u, o_.actuator_time_constant, xdot);
+  muscle_driven_dynamics(x, u, o_.actuator_time_constant, xdot);
 }
 
 template <class S>

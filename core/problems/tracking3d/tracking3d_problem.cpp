@@ -8,7 +8,6 @@
 namespace gaitopt {
 namespace {
 
-constexpr double kInf = 1e20;  // beyond IPOPT's nlp_upper_bound_inf: no bound
 
 std::string left_twin(const std::string& body) {
   return body.ends_with("_r") ? body.substr(0, body.size() - 2) + "_l" : "";
@@ -157,7 +156,7 @@ Tracking3dProblem::Tracking3dProblem(const ModelFile& model,
     }
   }
 
-  layout_ = MuscleDrivenLayout(n_m_, n_dof_, n_actuator());
+  static_cast<MuscleDrivenLayout&>(*this) = MuscleDrivenLayout(n_m_, n_dof_, n_actuator());
   OcpDescription& d = d_;
   // Parameters: x and z of every sphere in turn, then the radii (FORMULATION §3.2 order).
   const ContactCalibration& cal = o_.calibration;
@@ -202,7 +201,7 @@ Tracking3dProblem::Tracking3dProblem(const ModelFile& model,
   d.free_final_time = false;
   d.continuity_in_scaled_units = true;
 
-  layout_.describe_muscles(d, model_.muscles, o_.muscle_variables);
+  describe_muscles(d, model_.muscles, o_.muscle_variables);
   const auto set_x = &MuscleDrivenLayout::set_state;
   const auto set_u = &MuscleDrivenLayout::set_control;
   const ActivationDynamics& act = o_.muscle_variables.activation;
@@ -223,11 +222,7 @@ Tracking3dProblem::Tracking3dProblem(const ModelFile& model,
 
   d.path_bounds.lower.assign(d.n_path, 0.0);
   d.path_bounds.upper.assign(d.n_path, 0.0);
-  for (int m = 0; m < n_m_; ++m) {
-    d.path_bounds.upper[n_dof_ + n_m_ + m] = kInf;
-    d.path_bounds.lower[n_dof_ + 2 * n_m_ + m] = -kInf;
-    d.path_bounds.upper[n_dof_ + 2 * n_m_ + m] = 1 / act.activation_time;
-  }
+  set_activation_rate_bounds(d, n_dof_ + n_m_, act);
 }
 
 std::vector<double> Tracking3dProblem::interval_data(int k, double) const {

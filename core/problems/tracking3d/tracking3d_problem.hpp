@@ -90,7 +90,7 @@ struct TrackingMeshOutputs {
   std::vector<HillState<S>> hill;
 };
 
-class Tracking3dProblem {
+class Tracking3dProblem : public MuscleDrivenLayout {
  public:
   enum class DofRole { kFloatingBase, kActuated, kMuscle };
 
@@ -125,17 +125,7 @@ class Tracking3dProblem {
   /// The parameters' generic values (the spheres as given), physical units.
   const std::vector<double>& generic_parameters() const { return generic_parameters_; }
 
-  /// The shared muscle-driven layout of states and controls (muscle_driven_layout.hpp).
-  const MuscleDrivenLayout& layout() const { return layout_; }
-  int x_activation(int m) const { return layout_.x_activation(m); }
-  int x_tendon_force(int m) const { return layout_.x_tendon_force(m); }
-  int x_q(int k) const { return layout_.x_q(k); }
-  int x_qdot(int k) const { return layout_.x_qdot(k); }
-  int x_actuator(int j) const { return layout_.x_actuator(j); }
-  int u_activation_rate(int m) const { return layout_.u_activation_rate(m); }
-  int u_tendon_force_rate(int m) const { return layout_.u_tendon_force_rate(m); }
-  int u_qddot(int k) const { return layout_.u_qddot(k); }
-  int u_excitation(int j) const { return layout_.u_excitation(j); }
+  // State and control indices: MuscleDrivenLayout's x_activation … u_excitation.
 
   /// Centre and radius of every model contact sphere for physical parameters p.
   template <class S>
@@ -184,7 +174,6 @@ class Tracking3dProblem {
   // parameter index of its x, z and radius (−1 = fixed).
   std::vector<int> sphere_side_, sphere_source_, param_x_, param_z_, param_radius_;
   std::vector<double> generic_parameters_;
-  MuscleDrivenLayout layout_;
   OcpDescription d_;
 };
 
@@ -265,7 +254,7 @@ TrackingMeshOutputs<S> Tracking3dProblem::evaluate_mesh(const S* x, const S* u, 
 
 template <class S>
 void Tracking3dProblem::dynamics(const S* x, const S* u, const S*, const S*, S* xdot) const {
-  layout_.dynamics(x, u, o_.actuator_time_constant, xdot);
+  muscle_driven_dynamics(x, u, o_.actuator_time_constant, xdot);
 }
 
 template <class S>
