@@ -83,7 +83,10 @@ int run_solve(const std::string& spec_file, const std::string& out_dir,
   ProgressPrinter printer(quiet);
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
-  const auto outcome = gaitopt::solve_spec(spec, dir, std::ref(printer));
+  const auto message = [quiet](const std::string& text) {
+    if (!quiet) std::fprintf(stderr, "gaitopt: %s\n", text.c_str());
+  };
+  const auto outcome = gaitopt::solve_spec(spec, dir, std::ref(printer), message);
   const auto& r = outcome.record.result;
   if (!r.callback_error.empty()) std::fprintf(stderr, "gaitopt: %s\n", r.callback_error.c_str());
   std::printf("%s: %s after %d iterations, objective %.10g, %.3f s CPU; report in %s\n",
@@ -208,6 +211,8 @@ int main(int argc, char** argv) {
                          "  gaitopt solve specs/pendulum/pendulum3.yaml\n"
                          "  gaitopt solve specs/pendulum/pendulum3.yaml -o reports/p3_ig4 "
                          "--set initial_guess.number=4\n"
+                         "  gaitopt solve specs/predictive2d/walk.yaml\n"
+                         "  gaitopt solve specs/tracking3d/track_ig2.yaml --set codegen.compiler=libtcc\n"
                          "  gaitopt validate specs/pendulum/pendulum10.yaml\n\n") +
              kExitCodes);
   app.require_subcommand(1);

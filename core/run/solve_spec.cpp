@@ -28,7 +28,8 @@ void check_solvable(const Spec& spec) {
 }
 
 RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
-                      const ProgressCallback& progress) {
+                      const ProgressCallback& progress,
+                      const std::function<void(const std::string&)>& message) {
   check_solvable(spec);
   RunOutcome outcome;
   RunRecord& record = outcome.record;
@@ -37,7 +38,9 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   const std::unique_ptr<ProblemSession> session = make_session(spec);
   const Nlp& nlp = session->nlp();
   record.notes = session->notes();
-  auto backend = make_derivative_backend(spec.derivatives, backend_options(spec));
+  BackendOptions options = backend_options(spec);
+  options.on_progress = message;
+  auto backend = make_derivative_backend(spec.derivatives, options);
   NlpEvaluator evaluator(nlp, *backend, spec.solver.threads);
   for (const auto& note : backend->notes()) record.notes.push_back(note);
   if (evaluator.threads() < spec.solver.threads) {

@@ -24,8 +24,10 @@ struct RunOutcome {
 
 /// Solves `spec` and writes its report into `output_dir` (created if needed), also when the
 /// solver does not converge. Throws gaitopt::Error for unusable input or environment.
+/// `message`, when given, hears about long preparation steps (compiling a kernel).
 RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
-                      const ProgressCallback& progress);
+                      const ProgressCallback& progress,
+                      const std::function<void(const std::string&)>& message = {});
 
 /// Checks what solve_spec would need beyond the spec itself (linear solver library, IPOPT
 /// options); throws gaitopt::Error.

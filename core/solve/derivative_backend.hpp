@@ -3,6 +3,7 @@
 // here). A backend prepares one KernelDerivatives per kernel; the NlpEvaluator evaluates it
 // once per instance and scatters the blocks into IPOPT's vectors.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -59,6 +60,8 @@ struct BackendOptions {
   std::string compiler = "cc";   ///< codegen: C compiler
   std::string flags = "-O1";     ///< codegen: its flags
   std::string cache_dir;         ///< codegen: "" = the default cache folder
+  /// Told what a long preparation step is doing (e.g. compiling a kernel); may be empty.
+  std::function<void(const std::string&)> on_progress;
 };
 
 /// Backends this build knows, in the order shown to users.

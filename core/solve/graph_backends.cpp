@@ -142,6 +142,12 @@ std::unique_ptr<KernelDerivatives> CodegenBackend::prepare(const Kernel& kernel,
   const ad::GeneratedC source = ad::generate_c(kernel.name(), hash, functions);
   const double generate_seconds = process_cpu_seconds() - t0;
   ad::CompilerOptions compiler{options_.compiler, options_.flags, options_.cache_dir};
+  if (options_.on_progress && compiler.compiler != ad::kLibtcc && source.lines() > 100000) {
+    options_.on_progress(fmt::format(
+        "preparing {}: {} lines of C in {} translation units ({} {}; compiled once, then "
+        "loaded from the kernel cache)",
+        kernel.name(), source.lines(), source.units.size(), compiler.compiler, compiler.flags));
+  }
   auto library = ad::compile_and_load(source, hash, compiler);
   notes_.push_back(fmt::format(
       "{}; C generated in {:.3f} s ({} lines in {} translation units); {}", describe(kernel, t),
