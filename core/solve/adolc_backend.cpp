@@ -6,6 +6,7 @@
 
 #include <adolc/adolc.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 
@@ -99,9 +100,33 @@ class AdolcKernel : public KernelDerivatives {
   }
 
  private:
+  // Tapes the kernel in memory. ADOL-C's default buffers (usrparms.h) hold 524 288 entries
+  // each; a larger tape (the 3D tracking kernel) would spill into ADOLC-*.tap files in the
+  // working directory and be read back from them in every sweep. So a tape that does not fit
+  // is recorded once more with buffers of its own size, and the spilled files are removed.
   void tape(short tag, const std::vector<double>& at) {
+    record(tag, at, 0, 0, 0, 0);
+    std::size_t stats[STAT_SIZE];
+    tapestats(tag, stats);
+    if (stats[OP_FILE_ACCESS] == 0 && stats[LOC_FILE_ACCESS] == 0 && stats[VAL_FILE_ACCESS] == 0) return;
+    removeTape(tag, ADOLC_REMOVE_COMPLETELY);
+    auto fit = [](std::size_t count, std::size_t buffer) {
+      return static_cast<unsigned>(std::max(count + 64, buffer));
+    };
+    record(tag, at, fit(stats[NUM_OPERATIONS], stats[OP_BUFFER_SIZE]),
+           fit(stats[NUM_LOCATIONS], stats[LOC_BUFFER_SIZE]),
+           fit(stats[NUM_VALUES], stats[VAL_BUFFER_SIZE]),
+           fit(2 * stats[TAY_STACK_SIZE], stats[TAY_BUFFER_SIZE]));
+  }
+
+  // One recording; buffer sizes of 0 take ADOL-C's defaults.
+  void record(short tag, const std::vector<double>& at, unsigned obs, unsigned lbs, unsigned vbs,
+              unsigned tbs) {
     const int n_in = kernel_.n_in(), n_param = kernel_.n_param(), n_out = kernel_.n_out();
-    trace_on(tag);
+    if (obs == 0)
+      trace_on(tag);
+    else
+      trace_on(tag, 0, obs, lbs, vbs, tbs);
     {
       std::vector<adouble> in(n_in), param(n_param), out(n_out);
       adouble objective;

@@ -160,5 +160,58 @@ TEST(ExactHessian, ReachesThePapersOptimumInFewIterations) {
   }
 }
 
+// y ← a·sin(y) + b, iterated: a tape of about 600 k operations, more than ADOL-C's default
+// buffers (524 288 entries) hold.
+class LongRecurrenceKernel : public KernelFor<LongRecurrenceKernel> {
+ public:
+  static constexpr int kSteps = 200000;
+  std::string name() const override { return "long_recurrence"; }
+  int n_in() const override { return 2; }
+  int n_param() const override { return 0; }
+  int n_out() const override { return 1; }
+  bool has_objective() const override { return false; }
+  template <class S>
+  void compute(const S* in, const S*, S* out, S*) const {
+    using std::sin;
+    S y = in[1];
+    for (int k = 0; k < kSteps; ++k) y = in[0] * sin(y) + in[1];
+    out[0] = y;
+  }
+};
+
+// A tape larger than ADOL-C's buffers stays in memory: no ADOLC-*.tap file appears in the
+// working directory, and its derivatives are the recurrence's, differentiated by hand.
+TEST(AdolcBackend, TapesALargeKernelInMemory) {
+  if (!adolc_available()) GTEST_SKIP() << "gaitopt was built without ADOL-C";
+  const fs::path dir = fs::temp_directory_path() / "gaitopt_adolc_large_tape";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path before = fs::current_path();
+  fs::current_path(dir);
+  const LongRecurrenceKernel kernel;
+  const KernelStructure s = analyze_structure(kernel);
+  auto backend = make_derivative_backend("adolc");
+  auto derivatives = backend->prepare(kernel, s);
+  const double in[2] = {0.6, 0.3};
+  std::vector<double> jac(s.jacobian.nnz()), out(1);
+  derivatives->jacobian(in, nullptr, jac.data());
+  double objective = 0;
+  derivatives->values(in, nullptr, out.data(), &objective);
+  fs::current_path(before);
+  for (const auto& entry : fs::directory_iterator(dir))
+    ADD_FAILURE() << "ADOL-C wrote " << entry.path().filename() << " into the working directory";
+  // dy/da and dy/db along the same recurrence.
+  double y = in[1], dy_da = 0, dy_db = 1;
+  for (int k = 0; k < LongRecurrenceKernel::kSteps; ++k) {
+    dy_da = std::sin(y) + in[0] * std::cos(y) * dy_da;
+    dy_db = in[0] * std::cos(y) * dy_db + 1;
+    y = in[0] * std::sin(y) + in[1];
+  }
+  EXPECT_NEAR(out[0], y, 1e-12);
+  ASSERT_EQ(s.jacobian.nnz(), 2);
+  for (int k = 0; k < 2; ++k)
+    EXPECT_NEAR(jac[k], s.jacobian.col[k] == 0 ? dy_da : dy_db, 1e-10) << "column " << s.jacobian.col[k];
+}
+
 }  // namespace
 }  // namespace gaitopt
