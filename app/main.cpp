@@ -23,7 +23,7 @@
 #include "core/run/check_derivatives.hpp"
 #include "core/run/eval_paths.hpp"
 #include "core/run/solve_spec.hpp"
-#include "core/solve/stop_request.hpp"
+#include "core/common/stop_request.hpp"
 
 namespace {
 
@@ -61,12 +61,13 @@ class ProgressPrinter {
   double last_ = 0;
 };
 
-// First Ctrl-C: finish the current iteration, stop, write the report. Second: quit now.
+// First Ctrl-C or SIGTERM: stop (the set-up at once, ending a running compiler; a solve after
+// its current iteration) and write the report. Second: quit now.
 extern "C" void on_interrupt(int signal_number) {
   gaitopt::request_stop();
   std::signal(signal_number, SIG_DFL);
-  const char msg[] = "\ngaitopt: interrupted; stopping after this iteration and writing the "
-                     "report (press Ctrl-C again to quit at once)\n";
+  const char msg[] = "\ngaitopt: interrupted; stopping (a solve after its current iteration) and "
+                     "writing the report (press Ctrl-C again to quit at once)\n";
   [[maybe_unused]] auto n = write(2, msg, sizeof msg - 1);
 }
 
@@ -89,6 +90,11 @@ int run_solve(const std::string& spec_file, const std::string& out_dir,
   const auto outcome = gaitopt::solve_spec(spec, dir, std::ref(printer), message);
   const auto& r = outcome.record.result;
   if (!r.callback_error.empty()) std::fprintf(stderr, "gaitopt: %s\n", r.callback_error.c_str());
+  if (r.status == "Interrupted_During_Setup") {
+    std::printf("%s: %s; report in %s\n", spec.name.c_str(),
+                outcome.record.notes.back().c_str(), dir.c_str());
+    return kNotConverged;
+  }
   std::printf("%s: %s after %d iterations, objective %.10g, %.3f s CPU; report in %s\n",
               spec.name.c_str(), r.status.c_str(), r.iterations, r.objective, r.cpu_total,
               dir.c_str());

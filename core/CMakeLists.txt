@@ -10,6 +10,7 @@ add_library(gaitopt_core STATIC
   common/numeric_table.cpp
   common/signal.cpp
   common/spline.cpp
+  common/subprocess.cpp
   muscle/surrogate.cpp
   ocp/kernel_structure.cpp
   ocp/nlp.cpp

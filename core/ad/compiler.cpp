@@ -13,6 +13,8 @@
 
 #include "core/common/cpu_timer.hpp"
 #include "core/common/error.hpp"
+#include "core/common/stop_request.hpp"
+#include "core/common/subprocess.hpp"
 
 #ifdef GAITOPT_HAVE_LIBTCC
 #include <libtcc.h>
@@ -177,9 +179,14 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
     write_atomically(sources.back(), code.units[i]);
   }
   const fs::path tmp_so = so.string() + fmt::format(".{}.tmp", tag);
-  auto run = [](const std::string& cmd, const fs::path& log) {  // called from several threads
-    if (std::system((cmd + " > " + shell_quote(log.string()) + " 2>&1").c_str()) == 0) {
-      std::error_code ignored;
+  // Called from several threads; a stop request ends the compiler (Interrupted below).
+  std::atomic<bool> stopped{false};
+  auto run = [&stopped](const std::string& cmd, const fs::path& log) {
+    std::error_code ignored;
+    fs::remove(log, ignored);
+    const CommandResult r = run_command(cmd, log.string(), true);
+    if (r.stopped) stopped = true;
+    if (r.exit_code == 0 || r.stopped) {
       fs::remove(log, ignored);
       return std::string();
     }
@@ -204,7 +211,7 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
     std::vector<std::thread> workers;
     for (int j = 0; j < std::min<int>(jobs, static_cast<int>(code.units.size())); ++j) {
       workers.emplace_back([&] {
-        for (std::size_t i = next++; i < code.units.size(); i = next++) {
+        for (std::size_t i = next++; i < code.units.size() && !stop_requested(); i = next++) {
           failures[i] = run(fmt::format("{} -c -o {} {}", cc, shell_quote(objects[i].string()),
                                         shell_quote(sources[i].string())),
                             dir / fmt::format("compile_{}.{}.log", i, tag));
@@ -215,7 +222,7 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
     for (const std::string& f : failures) {
       if (failure.empty()) failure = f;
     }
-    if (failure.empty()) {
+    if (failure.empty() && !stopped && !stop_requested()) {
       std::string link = fmt::format("{} -shared -o {}", cc, shell_quote(tmp_so.string()));
       for (const fs::path& o : objects) link += " " + shell_quote(o.string());
       failure = run(link + " -lm", dir / fmt::format("link.{}.log", tag));
@@ -223,8 +230,17 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
     for (const fs::path& o : objects) fs::remove(o, ec);
   }
   const double seconds = wall_seconds() - t0;
+  if (stopped || stop_requested()) {
+    fs::remove(tmp_so, ec);
+    throw Interrupted("compiling a kernel");
+  }
   if (!failure.empty()) {
     throw Error(fmt::format("compiling generated kernel {} failed:\n{}", sources[0].string(), failure));
+  }
+  if (!fs::exists(tmp_so)) {
+    throw Error(fmt::format("the C compiler '{}' reported success but wrote no library {} "
+                            "(codegen.compiler must accept cc's -c, -o, -shared and -fPIC)",
+                            options.compiler, tmp_so.string()));
   }
   fs::rename(tmp_so, so);
   void* h = load_if_valid(so, hash);

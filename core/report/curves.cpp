@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "core/common/subprocess.hpp"
+
 namespace gaitopt {
 namespace fs = std::filesystem;
 
@@ -44,8 +46,12 @@ bool run_gnuplot(const std::string& plots_dir, const std::string& script,
                     "the plot data and script are in plots/");
     return false;
   }
-  const std::string command = fmt::format("cd '{}' && gnuplot '{}' 2> gnuplot.log", plots_dir, script);
-  if (std::system(command.c_str()) != 0) {
+  // Not stoppable: a first Ctrl-C lets the report finish (gnuplot takes a moment), a second
+  // ends gaitopt, which std::system would have ignored while gnuplot ran.
+  const std::string log = (fs::path(plots_dir) / "gnuplot.log").string();
+  fs::remove(log);
+  const std::string command = fmt::format("cd '{}' && gnuplot '{}'", plots_dir, script);
+  if (run_command(command, log, false).exit_code != 0) {
     notes.push_back(fmt::format("gnuplot failed (see {}); the plot data and script are in plots/",
                                 (fs::path(plots_dir) / "gnuplot.log").string()));
     return false;

@@ -3,8 +3,11 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/ocp/radau_transcription.hpp"
 #include <fstream>
+
+#include "core/common/cpu_timer.hpp"
+#include "core/common/stop_request.hpp"
+#include "core/ocp/radau_transcription.hpp"
 
 #include "core/solve/derivative_backend.hpp"
 #include "core/solve/nlp_evaluator.hpp"
@@ -27,6 +30,16 @@ void check_solvable(const Spec& spec) {
   check_ipopt_options(spec.solver);
 }
 
+namespace {
+
+void write_report(const std::string& output_dir, RunRecord& record) {
+  record.files.push_back("metrics.json — machine-readable results (keys in docs/reports.md)");
+  write_metrics_json((fs::path(output_dir) / "metrics.json").string(), record);
+  write_summary_md((fs::path(output_dir) / "summary.md").string(), record);
+}
+
+}  // namespace
+
 RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
                       const ProgressCallback& progress,
                       const std::function<void(const std::string&)>& message) {
@@ -34,47 +47,66 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   RunOutcome outcome;
   RunRecord& record = outcome.record;
   outcome.output_dir = output_dir;
-
-  const std::unique_ptr<ProblemSession> session = make_session(spec);
-  const Nlp& nlp = session->nlp();
-  record.notes = session->notes();
-  BackendOptions options = backend_options(spec);
-  options.on_progress = message;
-  auto backend = make_derivative_backend(spec.derivatives, options);
-  NlpEvaluator evaluator(nlp, *backend, spec.solver.threads);
-  for (const auto& note : backend->notes()) record.notes.push_back(note);
-  if (evaluator.threads() < spec.solver.threads) {
-    record.notes.push_back(fmt::format("solver.threads: {} requested, {} used ({} kernels cannot "
-                                       "be evaluated concurrently)",
-                                       spec.solver.threads, evaluator.threads(), backend->name()));
-  } else if (evaluator.threads() > 1) {
-    record.notes.push_back(fmt::format("kernel instances evaluated on {} threads (CPU times "
-                                       "sum over threads)", evaluator.threads()));
-  }
+  record.spec_file = spec.file;
+  record.spec_yaml = effective_spec_yaml(spec);
+  record.linear_solver = spec.solver.linear_solver;
+  record.hessian = spec.solver.hessian;
+  record.lbfgs_system = spec.solver.lbfgs_system;
+  for (const IpoptOption& o : spec.solver.extra) record.ipopt_options.emplace_back(o.name, o.text);
 
   std::error_code ec;
   fs::create_directories(output_dir, ec);
   if (ec) throw Error(fmt::format("{}: cannot create the output folder: {}", output_dir, ec.message()));
 
-  record.spec_file = spec.file;
-  record.spec_yaml = effective_spec_yaml(spec);
-  record.problem_name = session->name();
+  // Set-up: the problem, its data and the derivative kernels (tracing, compiling). A stop
+  // request here ends it with a report that says where it stopped.
+  const double setup_start = wall_seconds();
+  std::unique_ptr<ProblemSession> session;
+  std::unique_ptr<DerivativeBackend> backend;
+  std::unique_ptr<NlpEvaluator> evaluator;
+  try {
+    throw_if_stop_requested("reading the problem");
+    session = make_session(spec);
+    record.problem_name = session->name();
+    record.notes = session->notes();
+    BackendOptions options = backend_options(spec);
+    options.on_progress = message;
+    backend = make_derivative_backend(spec.derivatives, options);
+    record.backend = backend->name();
+    evaluator = std::make_unique<NlpEvaluator>(session->nlp(), *backend, spec.solver.threads);
+  } catch (const Interrupted& stop) {
+    if (backend) {
+      for (const auto& note : backend->notes()) record.notes.push_back(note);
+    }
+    record.setup_seconds = wall_seconds() - setup_start;
+    record.result.status = "Interrupted_During_Setup";
+    record.notes.push_back(fmt::format("{} after {:.1f} s of set-up: nothing was solved",
+                                       stop.what(), record.setup_seconds));
+    write_report(output_dir, record);
+    return outcome;
+  }
+  const Nlp& nlp = session->nlp();
+  for (const auto& note : backend->notes()) record.notes.push_back(note);
+  if (evaluator->threads() < spec.solver.threads) {
+    record.notes.push_back(fmt::format("solver.threads: {} requested, {} used ({} kernels cannot "
+                                       "be evaluated concurrently)",
+                                       spec.solver.threads, evaluator->threads(), backend->name()));
+  } else if (evaluator->threads() > 1) {
+    record.notes.push_back(fmt::format("kernel instances evaluated on {} threads (CPU times "
+                                       "sum over threads)", evaluator->threads()));
+  }
+
   record.variables = nlp.n_variables();
   for (int i = 0; i < nlp.n_variables(); ++i) {
     record.fixed_variables += nlp.x_lower()[i] == nlp.x_upper()[i];
   }
   record.equality_constraints = nlp.n_equality_constraints();
   record.inequality_constraints = nlp.n_inequality_constraints();
-  record.jacobian_nonzeros = evaluator.jacobian_sparsity().nnz();
-  record.backend = backend->name();
-  record.linear_solver = spec.solver.linear_solver;
-  record.hessian = spec.solver.hessian;
-  record.lbfgs_system = spec.solver.lbfgs_system;
-  for (const IpoptOption& o : spec.solver.extra) record.ipopt_options.emplace_back(o.name, o.text);
-  record.setup_seconds = evaluator.setup_seconds();
+  record.jacobian_nonzeros = evaluator->jacobian_sparsity().nnz();
+  record.setup_seconds = evaluator->setup_seconds();
 
-  record.result =
-      solve_with_ipopt(evaluator, spec.solver, (fs::path(output_dir) / "ipopt.log").string(), progress);
+  record.result = solve_with_ipopt(*evaluator, spec.solver,
+                                   (fs::path(output_dir) / "ipopt.log").string(), progress);
   record.files.push_back("ipopt.log — IPOPT's own output");
   if (record.result.x_is_start) {
     record.notes.push_back(fmt::format("IPOPT returned no final point ({}): the result files "
@@ -87,9 +119,7 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
     // The report still says how the solve went.
     record.notes.push_back(fmt::format("the result files could not be written: {}", e.what()));
   }
-  record.files.push_back("metrics.json — machine-readable results (keys in docs/reports.md)");
-  write_metrics_json((fs::path(output_dir) / "metrics.json").string(), record);
-  write_summary_md((fs::path(output_dir) / "summary.md").string(), record);
+  write_report(output_dir, record);
   return outcome;
 }
 

@@ -5,6 +5,7 @@
 #include "core/ad/codegen.hpp"
 #include "core/common/cpu_timer.hpp"
 #include "core/common/error.hpp"
+#include "core/common/stop_request.hpp"
 #include "core/solve/traced_kernel.hpp"
 
 namespace gaitopt {
@@ -125,6 +126,7 @@ std::string describe(const Kernel& kernel, const TracedKernel& t) {
 
 std::unique_ptr<KernelDerivatives> VmBackend::prepare(const Kernel& kernel,
                                                       const KernelStructure& structure) {
+  throw_if_stop_requested("tracing " + kernel.name());
   TracedKernel t = trace_kernel(kernel, structure, options_.exact_hessian);
   notes_.push_back(describe(kernel, t));
   return std::make_unique<VmKernel>(kernel, std::move(t));
@@ -132,7 +134,9 @@ std::unique_ptr<KernelDerivatives> VmBackend::prepare(const Kernel& kernel,
 
 std::unique_ptr<KernelDerivatives> CodegenBackend::prepare(const Kernel& kernel,
                                                            const KernelStructure& structure) {
+  throw_if_stop_requested("tracing " + kernel.name());
   TracedKernel t = trace_kernel(kernel, structure, options_.exact_hessian);
+  throw_if_stop_requested("generating C for " + kernel.name());
   std::vector<const ad::Function*> functions{t.values.get(), t.jacobian.get(), t.gradient.get()};
   if (t.hessian) functions.push_back(t.hessian.get());
   std::uint64_t h = 1469598103934665603ull;
@@ -148,7 +152,13 @@ std::unique_ptr<KernelDerivatives> CodegenBackend::prepare(const Kernel& kernel,
         "loaded from the kernel cache)",
         kernel.name(), source.lines(), source.units.size(), compiler.compiler, compiler.flags));
   }
-  auto library = ad::compile_and_load(source, hash, compiler);
+  std::shared_ptr<ad::CompiledLibrary> library;
+  try {
+    library = ad::compile_and_load(source, hash, compiler);
+  } catch (const Interrupted&) {
+    throw Interrupted(fmt::format("compiling {} ({} {})", kernel.name(), compiler.compiler,
+                                  compiler.flags));
+  }
   notes_.push_back(fmt::format(
       "{}; C generated in {:.3f} s ({} lines in {} translation units); {}", describe(kernel, t),
       generate_seconds, source.lines(), source.units.size(),

@@ -2,9 +2,12 @@
 
 #include <malloc.h>
 
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <string>
+#include <thread>
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -16,7 +19,7 @@
 
 #include "core/common/cpu_timer.hpp"
 #include "core/common/error.hpp"
-#include "core/solve/stop_request.hpp"
+#include "core/common/stop_request.hpp"
 
 namespace gaitopt {
 namespace {
@@ -134,6 +137,7 @@ class GaitoptTnlp : public Ipopt::TNLP {
         return false;  // stop cleanly rather than unwind through IPOPT
       }
     }
+    if (iter == hold_at_iteration_) hold_until_stop_requested(iter);
     return !stop_requested();
   }
 
@@ -162,11 +166,24 @@ class GaitoptTnlp : public Ipopt::TNLP {
     return false;
   }
 
+  // Test hook: GAITOPT_TEST_HOLD_AT_ITERATION=K makes the solve wait at iteration K until a
+  // stop is requested, so that a test can interrupt a solve in progress without racing it.
+  static int hold_at_iteration() {
+    const char* k = std::getenv("GAITOPT_TEST_HOLD_AT_ITERATION");
+    return k && *k ? std::atoi(k) : -1;
+  }
+  static void hold_until_stop_requested(int iter) {
+    std::fprintf(stderr, "gaitopt: holding at iteration %d (GAITOPT_TEST_HOLD_AT_ITERATION) "
+                         "until interrupted\n", iter);
+    while (!stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+
   NlpEvaluator& ev_;
   const Nlp& nlp_;
   bool exact_hessian_;
   const ProgressCallback& progress_;
   SolveResult& result_;
+  int hold_at_iteration_ = hold_at_iteration();
 };
 
 // Sets one pass-through option with the type IPOPT registered for it.

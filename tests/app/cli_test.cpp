@@ -10,6 +10,8 @@
 #include <sstream>
 #include <dlfcn.h>
 #include <sys/wait.h>
+#include <csignal>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -110,18 +112,92 @@ TEST(Cli, BothLbfgsSystemsReachIpoptAndTheSameOptimum) {
               1e-6 * std::abs(objective["sherman-morrison"]));
 }
 
-TEST(Cli, InterruptStopsCleanlyAndWritesTheReport) {
-  // A 10-DOF solve takes seconds; SIGINT after a short while must end it with a report.
-  const std::string out = tmp("interrupted");
-  fs::remove_all(out);
-  const CliRun r = gaitopt("solve " + spec(10) + " -o " + out + " -q 2>&1 & pid=$!; sleep 1.5; "
-                           "kill -INT $pid; wait $pid");
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("interrupted; stopping after this iteration"));
-  std::ifstream in(fs::path(out) / "metrics.json");
-  ASSERT_TRUE(in) << r.output;
-  const nlohmann::json m = nlohmann::json::parse(in);
-  EXPECT_EQ(m["solver"]["status"], "User_Requested_Stop");
+// Runs `gaitopt solve ...` in the background with its output in `log`, waits until `ready`
+// (a shell condition) holds, sends `signal` and returns the exit code and the output. The wait
+// polls a condition the solve sets itself, so it never races the solver.
+CliRun solve_and_signal(const std::string& args, const std::string& env, const std::string& log,
+                        const std::string& ready, const std::string& signal) {
+  fs::create_directories(fs::path(log).parent_path());
+  fs::remove(log);
+  const std::string script =
+      env + " " + GAITOPT_BINARY + " solve " + args + " > " + log + " 2>&1 & pid=$!; " +
+      "for i in $(seq 1200); do " + ready + " && break; sleep 0.05; done; kill -" + signal +
+      " $pid; wait $pid; code=$?; cat " + log + "; exit $code";
+  FILE* pipe = popen(("sh -c '" + script + "'").c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+nlohmann::json metrics(const std::string& dir) {
+  std::ifstream in(fs::path(dir) / "metrics.json");
+  if (!in) return {};
+  return nlohmann::json::parse(in);
+}
+
+TEST(Cli, InterruptStopsTheSolveAfterTheIterationAndWritesTheReport) {
+  for (const std::string signal : {"INT", "TERM"}) {
+    const std::string out = tmp("interrupted_" + signal);
+    fs::remove_all(out);
+    const std::string log = out + ".log";
+    const CliRun r = solve_and_signal(spec(10) + " -o " + out, "GAITOPT_TEST_HOLD_AT_ITERATION=3",
+                                      log, "grep -q \"holding at iteration 3\" " + log, signal);
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("interrupted; stopping"));
+    EXPECT_THAT(r.output, HasSubstr("User_Requested_Stop after 3 iterations"));
+    const nlohmann::json m = metrics(out);
+    ASSERT_FALSE(m.empty()) << r.output;
+    EXPECT_EQ(m["solver"]["status"], "User_Requested_Stop");
+    EXPECT_EQ(m["solver"]["iterations"], 3);
+    EXPECT_TRUE(fs::exists(fs::path(out) / "solution.csv"));
+  }
+}
+
+// A compiler that blocks until it is ended, and says where it is: a first run's compile that
+// takes long, interrupted at a known moment.
+std::string blocking_compiler(const std::string& marker) {
+  const std::string path = tmp("blocking_cc.sh");
+  fs::create_directories(fs::path(path).parent_path());
+  std::ofstream(path) << "#!/bin/sh\n"
+                         "case \"$1\" in --version) echo blocking-cc; exit 0;; esac\n"
+                         "echo $$ > " << marker << ".tmp && mv " << marker << ".tmp " << marker << "\n"
+                         "exec sleep 60\n";
+  fs::permissions(path, fs::perms::owner_all);
+  return path;
+}
+
+TEST(Cli, InterruptDuringTheCompileEndsTheCompilerAndWritesTheReport) {
+  for (const std::string signal : {"INT", "TERM"}) {
+    const std::string out = tmp("interrupted_compile_" + signal), cache = tmp("cold_cache_" + signal);
+    const std::string marker = tmp("compiler_started");
+    fs::remove_all(out);
+    fs::remove_all(cache);
+    fs::remove(marker);
+    const std::string cc = blocking_compiler(marker);
+    const CliRun r = solve_and_signal(spec(2) + " -o " + out + " --set codegen.compiler=" + cc +
+                                          " --set codegen.cache_dir=" + cache,
+                                      "", out + ".log", "test -f " + marker, signal);
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("interrupted while compiling pendulum2_")) << r.output;
+    const nlohmann::json m = metrics(out);
+    ASSERT_FALSE(m.empty()) << r.output;
+    EXPECT_EQ(m["solver"]["status"], "Interrupted_During_Setup");
+    EXPECT_EQ(m["solver"]["iterations"], 0);
+    // The compiler (the process the shell exec'd into) was ended with gaitopt.
+    std::ifstream in(marker);
+    int compiler_pid = 0;
+    in >> compiler_pid;
+    ASSERT_GT(compiler_pid, 0);
+    int alive = 0;
+    for (int i = 0; i < 100 && (alive = ::kill(compiler_pid, 0) == 0); ++i) usleep(20000);
+    EXPECT_FALSE(alive) << "the compiler " << compiler_pid << " still runs";
+    // Nothing half-built was left in the cache.
+    for (const auto& e : fs::recursive_directory_iterator(cache)) {
+      EXPECT_EQ(e.path().filename().string().find("kernel.so"), std::string::npos) << e.path();
+    }
+  }
 }
 
 TEST(Cli, CheckDerivativesPassesOnThePendulums) {
@@ -143,6 +219,18 @@ TEST(Cli, CodegenWithoutACompilerFallsBackToTheVm) {
   std::ifstream in(fs::path(out) / "metrics.json");
   const nlohmann::json m = nlohmann::json::parse(in);
   EXPECT_EQ(m["derivatives"]["backend"], "vm");
+}
+
+TEST(Cli, ACompilerThatWritesNothingIsAClearError) {
+  const std::string cc = tmp("silent_cc.sh"), cache = tmp("silent_cache");
+  fs::create_directories(fs::path(cc).parent_path());
+  fs::remove_all(cache);
+  std::ofstream(cc) << "#!/bin/sh\nexit 0\n";
+  fs::permissions(cc, fs::perms::owner_all);
+  const CliRun r = gaitopt("solve " + spec(2) + " -q -o " + tmp("silent") +
+                           " --set codegen.compiler=" + cc + " --set codegen.cache_dir=" + cache);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("the C compiler '" + cc + "' reported success but wrote no library"));
 }
 
 TEST(Cli, WarmCacheSkipsCompilation) {
