@@ -71,6 +71,8 @@ target_compile_options(simbody_contact_oracle PRIVATE -UNDEBUG)
 set_target_properties(simbody_contact_oracle PROPERTIES CXX_STANDARD 17)
 gaitopt_test(tracking3d_contact_simbody_test problems/tracking3d_contact_simbody_test.cpp)
 target_link_libraries(tracking3d_contact_simbody_test PRIVATE simbody_contact_oracle)
+gaitopt_test(muscle_assembly_test problems/muscle_assembly_test.cpp)
+target_link_libraries(muscle_assembly_test PRIVATE simbody_contact_oracle)
 
 # Layers (docs/design.md): core/io and core/report name no problem; a new problem adds a folder
 # under core/problems and one registry line, nothing in the shared layers.

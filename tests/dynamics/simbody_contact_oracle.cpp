@@ -4,13 +4,13 @@
 
 namespace gaitopt::testing {
 
-std::vector<OracleContactForce> simbody_contact_forces(const MultibodyModel& model,
-                                                       const std::vector<ContactSphere>& spheres,
-                                                       const std::vector<double>& q,
-                                                       const std::vector<double>& qd) {
-  std::vector<SimTK::SmoothSphereHalfSpaceForce> contacts;  // handles; the subsystem owns them
-  contacts.reserve(spheres.size());
-  SimbodyOracle oracle(model, [&](SimbodyOracle& o) {
+namespace {
+
+// SmoothSphereHalfSpaceForces for `spheres`, added to the oracle's force subsystem.
+std::function<void(SimbodyOracle&)> add_contacts(const std::vector<ContactSphere>& spheres,
+                                                 std::vector<SimTK::SmoothSphereHalfSpaceForce>& contacts) {
+  contacts.reserve(spheres.size());  // handles; the subsystem owns the forces
+  return [&spheres, &contacts](SimbodyOracle& o) {
     for (const ContactSphere& c : spheres) {
       const SmoothContactParameters& k = c.parameters;
       contacts.emplace_back(o.forces());
@@ -25,7 +25,17 @@ std::vector<OracleContactForce> simbody_contact_forces(const MultibodyModel& mod
       // The half space's frame has its x axis as the normal: turn it to +y.
       f.setContactHalfSpaceFrame(SimTK::Transform(SimTK::Rotation(-0.5 * SimTK::Pi, SimTK::ZAxis), SimTK::Vec3(0)));
     }
-  });
+  };
+}
+
+}  // namespace
+
+std::vector<OracleContactForce> simbody_contact_forces(const MultibodyModel& model,
+                                                       const std::vector<ContactSphere>& spheres,
+                                                       const std::vector<double>& q,
+                                                       const std::vector<double>& qd) {
+  std::vector<SimTK::SmoothSphereHalfSpaceForce> contacts;
+  SimbodyOracle oracle(model, add_contacts(spheres, contacts));
   const SimTK::State s = oracle.state(q, qd);
   std::vector<OracleContactForce> out;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
@@ -41,6 +51,25 @@ std::vector<OracleContactForce> simbody_contact_forces(const MultibodyModel& mod
     out.push_back({{F[1][0], F[1][1], F[1][2]}, {m[0], m[1], m[2]}});
   }
   return out;
+}
+
+std::vector<double> simbody_inverse_dynamics_with_contact(const MultibodyModel& model,
+                                                          const std::vector<ContactSphere>& spheres,
+                                                          const std::vector<double>& q,
+                                                          const std::vector<double>& qd,
+                                                          const std::vector<double>& qdd) {
+  std::vector<SimTK::SmoothSphereHalfSpaceForce> contacts;
+  SimbodyOracle oracle(model, add_contacts(spheres, contacts));
+  return oracle.residual(q, qd, qdd, {}, [&](const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& forces) {
+    // calcForceContribution assigns (zeroes its outputs first): add each sphere's in turn.
+    for (const auto& c : contacts) {
+      SimTK::Vector_<SimTK::SpatialVec> one;
+      SimTK::Vector_<SimTK::Vec3> particles;
+      SimTK::Vector mobility;
+      c.calcForceContribution(s, one, particles, mobility);
+      forces += one;
+    }
+  });
 }
 
 }  // namespace gaitopt::testing

@@ -22,4 +22,12 @@ std::vector<OracleContactForce> simbody_contact_forces(const MultibodyModel& mod
                                                        const std::vector<double>& q,
                                                        const std::vector<double>& qd);
 
+/// Inverse dynamics of `model` with gravity and the spheres' SmoothSphereHalfSpaceForces, all
+/// computed by Simbody: the generalized force per DOF that produces accelerations qdd.
+std::vector<double> simbody_inverse_dynamics_with_contact(const MultibodyModel& model,
+                                                          const std::vector<ContactSphere>& spheres,
+                                                          const std::vector<double>& q,
+                                                          const std::vector<double>& qd,
+                                                          const std::vector<double>& qdd);
+
 }  // namespace gaitopt::testing

@@ -152,9 +152,13 @@ class SimbodyOracle {
     return s;
   }
 
-  std::vector<double> residual(const std::vector<double>& q, const std::vector<double>& qd,
-                               const std::vector<double>& qdd,
-                               const std::vector<PointForce<double>>& external) {
+  /// τ = M q̈ + c − g − Jᵀ f per DOF: inverse dynamics with gravity, the point forces
+  /// `external` and what `add_body_forces` adds (e.g. Simbody's own force elements).
+  std::vector<double> residual(
+      const std::vector<double>& q, const std::vector<double>& qd, const std::vector<double>& qdd,
+      const std::vector<PointForce<double>>& external,
+      const std::function<void(const SimTK::State&, SimTK::Vector_<SimTK::SpatialVec>&)>&
+          add_body_forces = {}) {
     const SimTK::State s = state(q, qd);
     const std::vector<int> dofs = m_.dofs();
     SimTK::Vector_<SimTK::SpatialVec> forces(matter_.getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
@@ -163,6 +167,7 @@ class SimbodyOracle {
       mb.applyForceToBodyPoint(s, v3(b.com), b.mass * v3(m_.gravity), forces);
     }
     for (const auto& e : external) mobods_.at(e.body).applyForceToBodyPoint(s, v3(e.point_B), v3(e.force_G), forces);
+    if (add_body_forces) add_body_forces(s, forces);
     SimTK::Vector udot(s.getNU(), 0.0), mobility(s.getNU(), 0.0), out;
     for (std::size_t k = 0; k < dofs.size(); ++k) {
       const auto [body, slot] = coordinate_slot_.at(dofs[k]);
