@@ -65,6 +65,18 @@ inline bool running_under_ci() {
   return ci != nullptr && std::string(ci) == "true";
 }
 
+/// For shared data needed inside a loop over files: true when `path` exists; otherwise a
+/// failure under CI, else a note naming the file, and the loop goes on with the next one.
+inline bool shared_file_present(const std::string& path) {
+  if (std::filesystem::exists(path)) return true;
+  if (running_under_ci()) {
+    ADD_FAILURE() << "shared data missing: " << path;
+  } else {
+    std::printf("[  SKIPPED ] shared data not found: %s\n", path.c_str());
+  }
+  return false;
+}
+
 }  // namespace gaitopt::testing
 
 /// Skips the test when `path` (shared reference data) does not exist — fails instead under CI.
@@ -74,4 +86,14 @@ inline bool running_under_ci() {
       if (::gaitopt::testing::running_under_ci()) FAIL() << "shared data missing: " << (path); \
       GTEST_SKIP() << "shared data not found: " << (path);                             \
     }                                                                                  \
+  } while (0)
+
+/// Skips the test when `available` is false (a backend or tool gaitopt was built or set up
+/// without) — fails instead under CI, where setup installs everything.
+#define GAITOPT_REQUIRE(available, what)                                                    \
+  do {                                                                                      \
+    if (!(available)) {                                                                     \
+      if (::gaitopt::testing::running_under_ci()) FAIL() << "missing under CI: " << (what); \
+      GTEST_SKIP() << "not available: " << (what);                                          \
+    }                                                                                       \
   } while (0)

@@ -16,7 +16,7 @@ bool DerivativeCheck::ok() const {
   for (const auto& r : rows) {
     if (!r.ok()) return false;
   }
-  return true;
+  return fell_back.empty();
 }
 
 std::string DerivativeCheck::table() const {
@@ -29,6 +29,7 @@ std::string DerivativeCheck::table() const {
     s += fmt::format("| {} | {} | {} | {:.2e} | {:.2e} | {:.0e} | {} |\n", r.kernel, r.block,
                      r.backend, r.max_abs, r.max_rel, r.tolerance, r.ok() ? "ok" : "**FAIL**");
   }
+  for (const auto& f : fell_back) s += fmt::format("\n**not checked**: {}\n", f);
   return s;
 }
 
@@ -104,6 +105,9 @@ DerivativeCheck check_derivatives(const Spec& spec, int random_points, unsigned 
   for (const auto& name : derivative_backend_names()) {
     backends[name] = make_derivative_backend(name, options);
     if (name != check.reference) check.backends.push_back(name);
+    if (backends[name]->name() != name) {
+      check.fell_back.push_back(fmt::format("{} ran as {}", name, backends[name]->name()));
+    }
   }
   const auto points = sample_points(nlp, random_points, seed);
   std::mt19937 rng(seed + 1);
@@ -118,7 +122,7 @@ DerivativeCheck check_derivatives(const Spec& spec, int random_points, unsigned 
       const double tol = backends[name]->provides_exact_hessian() ? 1e-9 : 1e-5;
       std::map<std::string, DerivativeCheckRow> rows;
       for (const char* block : {"f", "g", "grad_f", "jac_g", "hess_l"}) {
-        rows[block] = {kernel.name(), block, name, 0, 0, tol};
+        rows[block] = {kernel.name(), block, backends[name]->name(), 0, 0, tol};
       }
       const bool hessians = d->hessian_structure() != nullptr;
       for (const auto& x : points) {

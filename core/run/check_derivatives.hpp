@@ -20,8 +20,10 @@ struct DerivativeCheckRow {
 struct DerivativeCheck {
   std::string reference = "vm";
   int points = 0;
-  std::vector<std::string> backends;
+  std::vector<std::string> backends;  ///< requested; each row names the backend that ran
   std::vector<DerivativeCheckRow> rows;
+  /// Requested backends that ran as another ("codegen ran as vm": no C compiler): not checked.
+  std::vector<std::string> fell_back;
   bool ok() const;
   std::string table() const;  ///< Markdown
 };

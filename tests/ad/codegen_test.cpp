@@ -14,6 +14,7 @@
 #include "core/ad/derivatives.hpp"
 #include "core/ad/sym.hpp"
 #include "core/common/error.hpp"
+#include "tests/test_support.hpp"
 
 namespace gaitopt::ad {
 namespace {
@@ -138,7 +139,7 @@ TEST(Codegen, CacheReusesAndRebuildsCorruptEntries) {
 }
 
 TEST(Codegen, LibtccCompilesInMemory) {
-  if (!libtcc_available()) GTEST_SKIP() << "gaitopt was built without libtcc";
+  GAITOPT_REQUIRE(libtcc_available(), "libtcc (gaitopt was built without libtcc-dev)");
   const Sample s("tcc_sample");
   CompilerOptions opt;
   opt.compiler = kLibtcc;

@@ -252,7 +252,7 @@ TEST(Cli, WarmCacheSkipsCompilation) {
 
 TEST(Cli, ImportOsimWritesTheModelAndListsWhatItSkipped) {
   const std::string osim = testing::shared_data() + "/models/2D_gait.osim";
-  if (!fs::exists(osim)) GTEST_SKIP() << "shared model not found";
+  GAITOPT_REQUIRE_SHARED(osim);
   const std::string out = tmp("gait2d.yaml");
   const CliRun r = gaitopt("import-osim " + osim + " -o " + out);
   EXPECT_EQ(r.code, 0) << r.output;
@@ -264,7 +264,7 @@ TEST(Cli, ImportOsimWritesTheModelAndListsWhatItSkipped) {
 
 TEST(Cli, EvalPathsFromGeometryAndSurrogatesAgree) {
   const std::string osim = testing::shared_data() + "/models/2D_gait.osim";
-  if (!fs::exists(osim)) GTEST_SKIP() << "shared model not found";
+  GAITOPT_REQUIRE_SHARED(osim);
   const std::string q = tmp("q.csv");
   fs::create_directories(fs::path(q).parent_path());
   std::ofstream(q) << "hip_flexion_r,knee_angle_r,ankle_angle_r,hip_flexion_l\n0.3,-0.5,0.1,-0.2\n-0.2,-1.0,-0.2,0.6\n";

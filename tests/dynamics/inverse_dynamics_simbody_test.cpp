@@ -190,7 +190,15 @@ TEST(InverseDynamicsVsSimbody, ImportedOpenSimModels) {
   std::mt19937 rng(11);
   for (const char* file : {"2D_gait.osim", "subject1_3d.osim", "Falisse_et_al_2022.osim"}) {
     const std::string path = shared + "/models/" + file;
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared model not found: " << path;
+    if (!std::filesystem::exists(path)) {  // tests/test_support.hpp is C++20; this file C++17
+      const char* ci = std::getenv("CI");
+      if (ci && std::string(ci) == "true") {
+        ADD_FAILURE() << "shared data missing: " << path;
+      } else {
+        std::printf("[  SKIPPED ] shared model not found: %s\n", path.c_str());
+      }
+      continue;
+    }
     MultibodyModel m = import_osim(path).model;
     // Simbody refuses inertias that violate the triangle inequality (one toes body of the
     // 2022 model does; the importer warns). Both sides get the same repaired inertia.

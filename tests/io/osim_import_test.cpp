@@ -16,10 +16,7 @@ namespace {
 
 std::string model_path(const std::string& name) { return testing::shared_data() + "/models/" + name; }
 
-#define REQUIRE_MODEL(file)                                                        \
-  if (!std::filesystem::exists(model_path(file))) {                               \
-    GTEST_SKIP() << "shared model not found: " << model_path(file);               \
-  }
+#define REQUIRE_MODEL(file) GAITOPT_REQUIRE_SHARED(model_path(file))
 
 double total_mass(const MultibodyModel& m) {
   double s = 0;
@@ -161,7 +158,7 @@ void expect_same(const MultibodyModel& a, const MultibodyModel& b) {
 
 TEST(ModelFile, RoundTripIsExact) {
   for (const char* file : {"2D_gait.osim", "subject1_3d.osim"}) {
-    if (!std::filesystem::exists(model_path(file))) GTEST_SKIP() << "shared model not found";
+    if (!testing::shared_file_present(model_path(file))) continue;
     const OsimImport imp = import_osim(model_path(file));
     const MultibodyModel& m = imp.model;
     const auto out = (std::filesystem::temp_directory_path() / "gaitopt_model_roundtrip.yaml").string();
@@ -192,7 +189,7 @@ TEST(ModelFile, RoundTripIsExact) {
 
 TEST(ModelFile, ShippedModelsMatchAFreshImport) {
   for (const auto& [file, shipped] : {std::pair{"2D_gait.osim", "gait2d.yaml"}, std::pair{"subject1_3d.osim", "subject1_3d.yaml"}}) {
-    if (!std::filesystem::exists(model_path(file))) GTEST_SKIP() << "shared model not found";
+    if (!testing::shared_file_present(model_path(file))) continue;
     expect_same(import_osim(model_path(file)).model,
                 read_model_yaml(testing::source_dir() + "/data/models/" + shipped));
   }

@@ -170,7 +170,7 @@ TEST(SpecErrors, InvalidYamlReportsItsPosition) {
 
 TEST(Spec, ShippedPerturbationMatchesTheSharedData) {
   const std::string shared = testing::shared_data() + "/pendulum/perturbation.csv";
-  if (!fs::exists(shared)) GTEST_SKIP() << "shared data not found at " << shared;
+  GAITOPT_REQUIRE_SHARED(shared);
   const Spec ours = load_spec(write_spec("pert", kMinimal));
   const Spec theirs = load_spec(write_spec("pert2", std::string(kMinimal) + "  perturbation: " + shared + "\n"));
   const PendulumOptions& a = ours.section<PendulumSpec>().options;

@@ -95,7 +95,7 @@ TEST(GeometryPath, MovingPointFollowsItsFunction) {
 
 TEST(GeometryPath, ImportedMomentArmsAreDerivativesOfTheLength) {
   const std::string path = testing::shared_data() + "/models/2D_gait.osim";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared model not found";
+  GAITOPT_REQUIRE_SHARED(path);
   const OsimImport imp = import_osim(path);
   ASSERT_EQ(imp.muscles.size(), 18u);
   const MultibodyModel& m = imp.model;
@@ -136,7 +136,7 @@ TEST(GeometryPath, ImportedMomentArmsAreDerivativesOfTheLength) {
 TEST(GeometryPath, ImportsEveryMuscleOfTheSubjects) {
   for (const auto& [file, count] : {std::pair{"subject1_3d.osim", 92u}, std::pair{"Falisse_et_al_2022.osim", 92u}}) {
     const std::string path = testing::shared_data() + "/models/" + file;
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared model not found";
+    if (!testing::shared_file_present(path)) continue;
     const OsimImport imp = import_osim(path);
     EXPECT_EQ(imp.muscles.size(), count) << file;
     int moving = 0, conditional = 0;

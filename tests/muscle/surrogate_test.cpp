@@ -43,7 +43,7 @@ TEST(Surrogate, MomentArmsAreExactDerivativesOfTheLength) {
 
 TEST(Surrogate, EveryMuscleOfThe2dSubjectWithin3mm) {
   const std::string path = testing::shared_data() + "/models/2D_gait.osim";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared model not found";
+  GAITOPT_REQUIRE_SHARED(path);
   const OsimImport imp = import_osim(path);
   std::vector<int> candidates;  // the legs: every coordinate but the floating base and lumbar
   for (std::size_t i = 0; i < imp.model.coordinates.size(); ++i) {
@@ -72,7 +72,7 @@ namespace {
 
 TEST(MotionTable, ReadsOpenSimMotionsAndCsv) {
   const std::string mot = testing::shared_data() + "/experimental/subject1/IK_gait_1.mot";
-  if (!std::filesystem::exists(mot)) GTEST_SKIP() << "shared data not found";
+  GAITOPT_REQUIRE_SHARED(mot);
   const MotionTable t = read_motion_table(mot);
   EXPECT_TRUE(t.in_degrees);
   EXPECT_EQ(t.columns.front(), "time");
@@ -91,7 +91,8 @@ TEST(MotionTable, ReadsOpenSimMotionsAndCsv) {
 TEST(Surrogate, HipMusclesOfThe3dSubjectWithin3mmOverGaitRanges) {
   const std::string osim = testing::shared_data() + "/models/subject1_3d.osim";
   const std::string mot = testing::shared_data() + "/experimental/subject1/IK_gait_1.mot";
-  if (!std::filesystem::exists(osim) || !std::filesystem::exists(mot)) GTEST_SKIP() << "shared data not found";
+  GAITOPT_REQUIRE_SHARED(osim);
+  GAITOPT_REQUIRE_SHARED(mot);
   const OsimImport imp = import_osim(osim);
   const MotionTable t = read_motion_table(mot);
   SurrogateFitOptions o;

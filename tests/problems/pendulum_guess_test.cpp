@@ -50,7 +50,7 @@ TEST(PendulumGuess, PaperPlacementQuirk) {
 
 TEST(PendulumGuess, ReadsThePapersTable) {
   const std::string file = testing::shared_data() + "/pendulum/initial_guesses/Pendulum_2dofs_IG.csv";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "shared data not found: " << file;
+  GAITOPT_REQUIRE_SHARED(file);
   const JointTrajectories zero = read_guess_table(file, 2, 25, 1);
   for (const auto& row : zero.q) EXPECT_EQ(row, (std::vector<double>{0, 0}));
   const JointTrajectories g2 = read_guess_table(file, 2, 25, 2);

@@ -75,7 +75,7 @@ INSTANTIATE_TEST_SUITE_P(SmallPendulums, PaperOptimum, ::testing::Values(2, 3, 4
 
 TEST(PaperOptimum, SameOptimumFromThePapersRandomGuesses) {
   const std::string table = testing::shared_data() + "/pendulum/initial_guesses/Pendulum_2dofs_IG.csv";
-  if (!fs::exists(table)) GTEST_SKIP() << "shared data not found: " << table;
+  GAITOPT_REQUIRE_SHARED(table);
   for (int guess : {2, 7}) {
     const Spec spec = load_spec(spec_path(2), {"initial_guess.number=" + std::to_string(guess)});
     ASSERT_EQ(spec.section<PendulumSpec>().guess.file, fs::path(table).lexically_normal().string());

@@ -24,6 +24,7 @@ struct PreparedBackends {
                    const KernelStructure& s, const BackendOptions& o) {
     for (const auto& n : names) {
       backends.push_back(make_derivative_backend(n, n == "fd" ? BackendOptions{} : o));
+      EXPECT_EQ(backends.back()->name(), n) << n << " ran as " << backends.back()->name();
       d.push_back(backends.back()->prepare(kernel, s));
     }
   }

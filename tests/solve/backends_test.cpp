@@ -10,6 +10,7 @@
 #include "tests/test_support.hpp"
 
 #include "core/solve/adolc_backend.hpp"
+#include "core/ad/compiler.hpp"
 #include "core/solve/derivative_backend.hpp"
 
 namespace gaitopt {
@@ -26,6 +27,20 @@ BackendOptions options_with_hessian() {
 
 double rel(double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(b)); }
 
+// Setup installs every backend, so under CI a missing one is a broken setup, not a skip of
+// the tests that compare it (they include ADOL-C and libtcc only where available).
+TEST(Backends, EveryBackendIsBuiltAndRunsUnderCi) {
+  const bool all = adolc_available() && ad::libtcc_available() && ad::compiler_available("cc");
+  if (!all && !testing::running_under_ci()) {
+    GTEST_SKIP() << "not every backend is available here: adolc " << adolc_available()
+                 << ", libtcc " << ad::libtcc_available() << ", cc " << ad::compiler_available("cc");
+  }
+  EXPECT_TRUE(adolc_available()) << "gaitopt was built without ADOL-C (libadolc-dev)";
+  EXPECT_TRUE(ad::libtcc_available()) << "gaitopt was built without libtcc (libtcc-dev)";
+  EXPECT_TRUE(ad::compiler_available("cc")) << "no C compiler 'cc' for the codegen backend";
+  EXPECT_EQ(make_derivative_backend("codegen", options_with_hessian())->name(), "codegen");
+}
+
 class PendulumKernels : public ::testing::TestWithParam<int> {};
 
 TEST_P(PendulumKernels, AgreeAcrossBackends) {
@@ -34,6 +49,7 @@ TEST_P(PendulumKernels, AgreeAcrossBackends) {
   const RadauIntervalKernel<PendulumProblem> kernel(problem);
   const KernelStructure s = analyze_structure(kernel);
   auto codegen = make_derivative_backend("codegen", options_with_hessian());
+  ASSERT_EQ(codegen->name(), "codegen") << "codegen fell back to the vm: no C compiler";
   auto vm = make_derivative_backend("vm", options_with_hessian());
   auto fd = make_derivative_backend("fd");
   auto dc = codegen->prepare(kernel, s), dv = vm->prepare(kernel, s), df = fd->prepare(kernel, s);
@@ -182,7 +198,7 @@ class LongRecurrenceKernel : public KernelFor<LongRecurrenceKernel> {
 // A tape larger than ADOL-C's buffers stays in memory: no ADOLC-*.tap file appears in the
 // working directory, and its derivatives are the recurrence's, differentiated by hand.
 TEST(AdolcBackend, TapesALargeKernelInMemory) {
-  if (!adolc_available()) GTEST_SKIP() << "gaitopt was built without ADOL-C";
+  GAITOPT_REQUIRE(adolc_available(), "ADOL-C (gaitopt was built without libadolc-dev)");
   const fs::path dir = fs::temp_directory_path() / "gaitopt_adolc_large_tape";
   fs::remove_all(dir);
   fs::create_directories(dir);
