@@ -1,9 +1,13 @@
 # Tests mirror core/. Each file is its own executable so ctest runs them in parallel.
 include(GoogleTest)
 
+# One main for every test executable: a private temporary folder per test process.
+add_library(gaitopt_test_main STATIC test_main.cpp)
+target_link_libraries(gaitopt_test_main PUBLIC GTest::gtest)
+
 function(gaitopt_test name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE gaitopt_core GTest::gtest_main GTest::gmock
+  target_link_libraries(${name} PRIVATE gaitopt_core gaitopt_test_main GTest::gmock
                                         nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
   target_compile_definitions(${name} PRIVATE GAITOPT_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              GAITOPT_BINARY="$<TARGET_FILE:gaitopt>")

@@ -32,10 +32,43 @@ void check_solvable(const Spec& spec) {
 
 namespace {
 
-void write_report(const std::string& output_dir, RunRecord& record) {
+// The files of a report, relative to its folder, one per line: what the next solve into the
+// same folder removes first, so that no file of an earlier run is taken for this run's.
+constexpr const char* kReportManifest = ".gaitopt-report";
+
+void remove_previous_report(const fs::path& dir) {
+  std::ifstream in(dir / kReportManifest);
+  std::error_code ec;
+  for (std::string line; std::getline(in, line);) {
+    const fs::path relative(line);
+    if (line.empty() || relative.is_absolute() || line.find("..") != std::string::npos) continue;
+    fs::remove(dir / relative, ec);
+    // Folders the report made (plots/data, plots) go when they are empty.
+    for (fs::path p = relative.parent_path(); !p.empty(); p = p.parent_path()) {
+      if (!fs::is_empty(dir / p, ec) || !fs::remove(dir / p, ec)) break;
+    }
+  }
+  fs::remove(dir / kReportManifest, ec);
+}
+
+// Lists the files written into `dir` since `start` (this run's report).
+void write_report_manifest(const fs::path& dir, fs::file_time_type start) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (ec) break;
+    if (!it->is_regular_file(ec) || it->path().filename() == kReportManifest) continue;
+    if (it->last_write_time(ec) > start) files.push_back(fs::relative(it->path(), dir).generic_string());
+  }
+  std::ofstream out(dir / kReportManifest);
+  for (const std::string& f : files) out << f << "\n";
+}
+
+void write_report(const std::string& output_dir, RunRecord& record, fs::file_time_type start) {
   record.files.push_back("metrics.json — machine-readable results (keys in docs/reports.md)");
   write_metrics_json((fs::path(output_dir) / "metrics.json").string(), record);
   write_summary_md((fs::path(output_dir) / "summary.md").string(), record);
+  write_report_manifest(output_dir, start);
 }
 
 }  // namespace
@@ -57,6 +90,11 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   std::error_code ec;
   fs::create_directories(output_dir, ec);
   if (ec) throw Error(fmt::format("{}: cannot create the output folder: {}", output_dir, ec.message()));
+  remove_previous_report(output_dir);
+  // The start as a file time (the kernel stamps files with a coarser clock than now()): the
+  // manifest, written now and rewritten at the end, marks it.
+  std::ofstream(fs::path(output_dir) / kReportManifest).close();
+  const fs::file_time_type report_start = fs::last_write_time(fs::path(output_dir) / kReportManifest, ec);
 
   // Set-up: the problem, its data and the derivative kernels (tracing, compiling). A stop
   // request here ends it with a report that says where it stopped.
@@ -82,7 +120,7 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
     record.result.status = "Interrupted_During_Setup";
     record.notes.push_back(fmt::format("{} after {:.1f} s of set-up: nothing was solved",
                                        stop.what(), record.setup_seconds));
-    write_report(output_dir, record);
+    write_report(output_dir, record, report_start);
     return outcome;
   }
   const Nlp& nlp = session->nlp();
@@ -119,7 +157,7 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
     // The report still says how the solve went.
     record.notes.push_back(fmt::format("the result files could not be written: {}", e.what()));
   }
-  write_report(output_dir, record);
+  write_report(output_dir, record, report_start);
   return outcome;
 }
 

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include <csignal>
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "tests/app/cli_support.hpp"
@@ -28,6 +30,12 @@ using testing::CliRun;
 using testing::gaitopt;
 
 std::string spec(int n) { return testing::source_dir() + "/specs/pendulum/pendulum" + std::to_string(n) + ".yaml"; }
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 std::string tmp(const std::string& name) { return (fs::temp_directory_path() / "gaitopt_cli_test" / name).string(); }
 
 TEST(Cli, VersionAndHelp) {
@@ -233,6 +241,26 @@ TEST(Cli, ACompilerThatWritesNothingIsAClearError) {
   EXPECT_THAT(r.output, HasSubstr("the C compiler '" + cc + "' reported success but wrote no library"));
 }
 
+TEST(Cli, ASolveRemovesTheEarlierReportsFilesAndKeepsOthers) {
+  const std::string out = tmp("rewritten");
+  fs::remove_all(out);
+  ASSERT_EQ(gaitopt("solve " + spec(2) + " -q -o " + out).code, 0);
+  const std::string manifest = read_text(fs::path(out) / ".gaitopt-report");
+  for (const char* f : {"summary.md", "metrics.json", "solution.csv", "ipopt.log"}) {
+    EXPECT_THAT(manifest, HasSubstr(std::string(f) + "\n"));
+  }
+  // A file an earlier report wrote (listed) and one the user put there (not listed).
+  fs::create_directories(fs::path(out) / "plots");
+  std::ofstream(fs::path(out) / "plots" / "stale.png") << "old";
+  std::ofstream(fs::path(out) / ".gaitopt-report", std::ios::app) << "plots/stale.png\n";
+  std::ofstream(fs::path(out) / "notes.txt") << "mine";
+  ASSERT_EQ(gaitopt("solve " + spec(2) + " -q -o " + out).code, 0);
+  EXPECT_FALSE(fs::exists(fs::path(out) / "plots")) << "the earlier report's file and its folder go";
+  EXPECT_TRUE(fs::exists(fs::path(out) / "notes.txt"));
+  EXPECT_TRUE(fs::exists(fs::path(out) / "metrics.json"));
+  EXPECT_THAT(read_text(fs::path(out) / ".gaitopt-report"), ::testing::Not(HasSubstr("notes.txt")));
+}
+
 TEST(Cli, WarmCacheSkipsCompilation) {
   const std::string cache = tmp("warm_cache");
   fs::remove_all(cache);
@@ -291,8 +319,75 @@ TEST(Cli, EvalPathsFromGeometryAndSurrogatesAgree) {
   EXPECT_EQ(hg, hs) << "the same columns from geometry and surrogate";
   EXPECT_THAT(hg, HasSubstr("lmt_soleus_r,ma_soleus_r_ankle_angle_r"));
   ASSERT_EQ(rg.size(), 2u);
+  // The surrogates fit the geometry to 3 mm RMS (lengths and moment arms) over the walking
+  // ranges: 4 mm at these two poses.
   for (std::size_t r2 = 0; r2 < rg.size(); ++r2) {
-    for (std::size_t c = 0; c < rg[r2].size(); ++c) EXPECT_NEAR(rg[r2][c], rs[r2][c], 0.012) << c;
+    for (std::size_t c = 0; c < rg[r2].size(); ++c) EXPECT_NEAR(rg[r2][c], rs[r2][c], 0.004) << c;
+  }
+}
+
+TEST(Cli, EvalPathsMomentArmsAreMinusTheLengthDerivatives) {
+  // From the geometry and from the surrogates: each ma_<muscle>_<coordinate> column against
+  // central differences of the lmt_<muscle> column along that coordinate, relative 1e-4 of the
+  // largest moment arm (a 5 % error is 500 times that).
+  const std::string osim = testing::shared_data() + "/models/2D_gait.osim";
+  GAITOPT_REQUIRE_SHARED(osim);
+  const std::vector<std::string> coords{"hip_flexion_r", "knee_angle_r", "ankle_angle_r", "hip_flexion_l"};
+  const std::vector<double> q0{0.3, -0.5, 0.1, -0.2};
+  const double h = 1e-4;
+  const std::string q = tmp("q_fd.csv");
+  fs::create_directories(fs::path(q).parent_path());
+  {
+    std::ofstream out(q);
+    out << "hip_flexion_r,knee_angle_r,ankle_angle_r,hip_flexion_l\n";
+    auto row = [&](int i, double d) {
+      for (std::size_t k = 0; k < q0.size(); ++k) {
+        out << fmt::format("{:.17g}", q0[k] + (static_cast<int>(k) == i ? d : 0.0)) << (k + 1 < q0.size() ? "," : "\n");
+      }
+    };
+    row(-1, 0);
+    for (int i = 0; i < 4; ++i) {
+      row(i, h);
+      row(i, -h);
+    }
+  }
+  for (const std::string route : {"geometry", "surrogate"}) {
+    const std::string out = tmp("paths_fd_" + route + ".csv");
+    const std::string surrogate =
+        route == "surrogate" ? " --surrogate " + testing::source_dir() + "/data/surrogates/gait2d.yaml" : "";
+    ASSERT_EQ(gaitopt("eval-paths " + osim + " --coordinates " + q + surrogate + " -o " + out).code, 0);
+    std::ifstream in(out);
+    std::string header, line;
+    std::getline(in, header);
+    std::vector<std::string> names;
+    std::stringstream hs(header);
+    for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+    std::vector<std::vector<double>> rows;
+    while (std::getline(in, line)) {
+      std::vector<double> row;
+      std::stringstream ls(line);
+      for (std::string c; std::getline(ls, c, ',');) row.push_back(std::stod(c));
+      rows.push_back(row);
+    }
+    ASSERT_EQ(rows.size(), 9u);
+    auto column = [&](const std::string& name) {
+      return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+    };
+    int checked = 0;
+    for (std::size_t c = 0; c < names.size(); ++c) {
+      if (names[c].rfind("ma_", 0) != 0) continue;
+      for (int i = 0; i < 4; ++i) {
+        const std::string suffix = "_" + coords[i];
+        if (names[c].size() <= suffix.size() || names[c].compare(names[c].size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+        const std::string muscle = names[c].substr(3, names[c].size() - 3 - suffix.size());
+        const std::size_t l = column("lmt_" + muscle);
+        ASSERT_LT(l, names.size()) << muscle;
+        const double fd = -(rows[1 + 2 * i][l] - rows[2 + 2 * i][l]) / (2 * h);
+        EXPECT_NEAR(rows[0][c], fd, 1e-4 * 0.06) << route << " " << names[c];
+        ++checked;
+      }
+    }
+    EXPECT_GE(checked, 15) << route;
   }
 }
 

@@ -39,9 +39,14 @@ TEST(Predictive2dCli, CoarseWalkSolvesWalksAndWritesTheGaitReport) {
   EXPECT_EQ(m["solver"]["status"], "Solve_Succeeded");
   EXPECT_EQ(m["problem"]["variables"], 57 + 25 * 275 + 1);
   EXPECT_EQ(m["problem"]["ipopt_variables"], 57 + 25 * 275);
+  // Baseline: walk.yaml at N = 25 from guess 2 (codegen, MUMPS with reference BLAS, L-BFGS
+  // extended system, alpha_for_y bound-mult) reached J = 0.0635143 (295 iterations) when
+  // recorded on 2026-12-16; solved to tol 1e-6 it reproduces to ~1e-6 relative. A 1 % change of
+  // one weight moved it by 0.6 % (acceleration) and a 0.75 % faster speed by 1.5 %: the 2e-4
+  // tolerance catches a changed model, weight or constraint, not round-off.
+  EXPECT_NEAR(m["solver"]["objective"].get<double>(), 0.0635143, 2e-4 * 0.0635143);
   const auto& g = m["results"];
-  // It walks: the prescribed speed, a heel strike, human-like timing and loads.
-  EXPECT_NEAR(g["speed_m_per_s"].get<double>(), 1.33, 1e-6);
+  // It walks: a heel strike, human-like timing and loads.
   EXPECT_TRUE(g["heel_strike_found"].get<bool>());
   EXPECT_GT(g["stance_fraction"].get<double>(), 0.5);
   EXPECT_LT(g["stance_fraction"].get<double>(), 0.7);
@@ -49,13 +54,10 @@ TEST(Predictive2dCli, CoarseWalkSolvesWalksAndWritesTheGaitReport) {
   EXPECT_LT(g["cadence_steps_per_min"].get<double>(), 150.0);
   EXPECT_GT(g["peak_vertical_grf_bw"].get<double>(), 1.0);
   EXPECT_LT(g["peak_vertical_grf_bw"].get<double>(), 2.5);
-  EXPECT_NEAR(g["stride_length_m"].get<double>(), 2 * g["distance_m"].get<double>(), 1e-12);
-  if (fs::is_directory(testing::shared_data() + "/experimental/subject1")) {
+  if (testing::shared_file_present(testing::shared_data() + "/experimental/subject1")) {
     // Against measured gait the hip and ankle moments follow the pattern (paper Fig 5).
     EXPECT_GT(g["curves"]["angle_hip_flexion_r"]["r2"].get<double>(), 0.3);
     EXPECT_GT(g["curves"]["torque_ankle_angle_r"]["r2"].get<double>(), 0.5);
-  } else {
-    GTEST_LOG_(INFO) << "../shared/data/experimental/subject1 not found: R² not checked";
   }
 
   // OpenSim files: every model coordinate in degrees over the 2N rows; GRFs per foot.

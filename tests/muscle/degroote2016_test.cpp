@@ -26,6 +26,16 @@ TEST(DeGroote2016, CurvesHaveThePublishedProperties) {
   EXPECT_NEAR(best, 1.0, 1e-2);
   EXPECT_NEAR(best_l, 1.0, 5e-2);
   EXPECT_LT(active_force_length(0.4), 0.1);
+  // Pointwise: De Groote et al. 2016's three Gaussians, b1·exp(−½(l − b2)²/(b3 + b4·l)²), with
+  // the published constants (FORMULATION §2.5), typed here independently of the code's table.
+  const double g[3][4] = {{0.814483478343008, 1.05503342897057, 0.162384573599574, 0.0633034484654646},
+                          {0.433004984392647, 0.716775413397760, -0.0299471169706956, 0.200356847296188},
+                          {0.1, 1.0, 0.353553390593274, 0.0}};
+  for (double l = 0.3; l <= 1.8; l += 0.05) {
+    double f = 0;
+    for (const auto& b : g) f += b[0] * std::exp(-0.5 * (l - b[1]) * (l - b[1]) / ((b[2] + b[3] * l) * (b[2] + b[3] * l)));
+    EXPECT_NEAR(active_force_length(l), f, 1e-9) << "l = " << l;
+  }
   // Passive force: small at l̃ = 1, ≈ 1 at 60 % strain (ε_0 = 0.6).
   EXPECT_NEAR(passive_force_length(1.0), 0.99517205 / 53.5981500331, 1e-12);
   EXPECT_NEAR(passive_force_length(1.6), (std::exp(4.0) - 1 + 0.99517205) / 53.5981500331, 1e-12);

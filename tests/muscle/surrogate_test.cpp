@@ -41,6 +41,46 @@ TEST(Surrogate, MomentArmsAreExactDerivativesOfTheLength) {
   }
 }
 
+// Two sliders in series along x (coordinates q0, q1) and a muscle from the ground origin to
+// a point 0.3 m along the second: l = 0.3 + q0 + q1 exactly, a polynomial the fit must recover.
+TEST(Surrogate, RecoversAPolynomialPathExactly) {
+  MultibodyModel m;
+  m.bodies = {{"slider0", 1.0, {}, Mat3<double>::identity()}, {"slider1", 1.0, {}, Mat3<double>::identity()}};
+  for (int b = 0; b < 2; ++b) {
+    Joint j;
+    j.name = "slide" + std::to_string(b);
+    j.parent = b - 1;
+    j.child = b;
+    for (auto& a : j.axes) a.function = {AxisFunction::Kind::kConstant, -1, {0.0}};
+    j.axes[3] = {{1, 0, 0}, {AxisFunction::Kind::kLinear, b, {1.0, 0.0}}};
+    m.joints.push_back(j);
+    Coordinate c;
+    c.name = "q" + std::to_string(b);
+    c.range_min = -0.1;
+    c.range_max = 0.1;
+    c.rotational = false;
+    m.coordinates.push_back(c);
+  }
+  PathPoint origin, end;
+  origin.body = -1;
+  end.body = 1;
+  end.location = {0.3, 0, 0};
+  const Muscle mu{"slide_muscle", "test", {}, {origin, end}};
+  SurrogateFitOptions options;
+  options.samples = 200;
+  const MuscleSurrogate s = fit_surrogate(m, mu, {0, 1}, options);
+  ASSERT_EQ(s.coordinates, (std::vector<int>{0, 1}));
+  EXPECT_EQ(s.order, 3);  // the lowest order tried
+  ASSERT_EQ(s.coefficients.size(), s.exponents.size());
+  for (std::size_t k = 0; k < s.exponents.size(); ++k) {
+    const std::vector<int>& e = s.exponents[k];
+    const double expected = e == std::vector<int>{0, 0} ? 0.3 : (e == std::vector<int>{1, 0} || e == std::vector<int>{0, 1}) ? 1.0 : 0.0;
+    EXPECT_NEAR(s.coefficients[k], expected, 1e-10) << "q0^" << e[0] << " q1^" << e[1];
+  }
+  EXPECT_LT(s.rms_length, 1e-12);
+  EXPECT_LT(s.max_moment_arm[0], 1e-10);
+}
+
 TEST(Surrogate, EveryMuscleOfThe2dSubjectWithin3mm) {
   const std::string path = testing::shared_data() + "/models/2D_gait.osim";
   GAITOPT_REQUIRE_SHARED(path);

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
+#include <fstream>
+
 #include "core/common/error.hpp"
 #include "tests/test_support.hpp"
 
@@ -53,11 +57,25 @@ TEST(PendulumGuess, ReadsThePapersTable) {
   GAITOPT_REQUIRE_SHARED(file);
   const JointTrajectories zero = read_guess_table(file, 2, 25, 1);
   for (const auto& row : zero.q) EXPECT_EQ(row, (std::vector<double>{0, 0}));
+  // Guess 2 holds the table's numbers at every grid point: read here line by line.
   const JointTrajectories g2 = read_guess_table(file, 2, 25, 2);
-  double biggest = 0;
-  for (const auto& row : g2.q) biggest = std::max({biggest, std::abs(row[0]), std::abs(row[1])});
-  EXPECT_GT(biggest, 0.01);
-  EXPECT_LT(biggest, 1.0);
+  ASSERT_EQ(g2.q.size(), 101u);
+  std::ifstream in(file);
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ss(line);
+    std::vector<double> v;
+    for (std::string c; std::getline(ss, c, ',');) v.push_back(std::stod(c));
+    ASSERT_EQ(v.size(), 8u) << line;
+    if (v[0] != 2) continue;
+    const auto p = static_cast<std::size_t>(v[1]);
+    EXPECT_EQ(g2.q[p], (std::vector<double>{v[2], v[3]})) << "point " << p;
+    EXPECT_EQ(g2.qdot[p], (std::vector<double>{v[4], v[5]})) << "point " << p;
+    EXPECT_EQ(g2.qddot[p], (std::vector<double>{v[6], v[7]})) << "point " << p;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 101);
   // Wrong mesh or size: clear errors.
   EXPECT_THROW(read_guess_table(file, 2, 50, 2), Error);
   EXPECT_THROW(read_guess_table(file, 3, 25, 2), Error);
