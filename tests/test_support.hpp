@@ -72,7 +72,7 @@ inline bool shared_file_present(const std::string& path) {
   if (running_under_ci()) {
     ADD_FAILURE() << "shared data missing: " << path;
   } else {
-    std::printf("[  SKIPPED ] shared data not found: %s\n", path.c_str());
+    std::printf("note: shared data not found, its checks skipped: %s\n", path.c_str());
   }
   return false;
 }

@@ -188,6 +188,11 @@ TEST(InverseDynamicsVsSimbody, ImportedOpenSimModels) {
   const char* env = std::getenv("GAITOPT_SHARED_DATA");
   const std::string shared = env ? env : std::string(GAITOPT_TEST_SOURCE_DIR) + "/../shared/data";
   std::mt19937 rng(11);
+  if (!std::filesystem::exists(shared + "/models")) {
+    const char* ci = std::getenv("CI");
+    if (ci && std::string(ci) == "true") FAIL() << "shared data missing: " << shared << "/models";
+    GTEST_SKIP() << "shared data not found: " << shared << "/models";
+  }
   for (const char* file : {"2D_gait.osim", "subject1_3d.osim", "Falisse_et_al_2022.osim"}) {
     const std::string path = shared + "/models/" + file;
     if (!std::filesystem::exists(path)) {  // tests/test_support.hpp is C++20; this file C++17
@@ -195,7 +200,7 @@ TEST(InverseDynamicsVsSimbody, ImportedOpenSimModels) {
       if (ci && std::string(ci) == "true") {
         ADD_FAILURE() << "shared data missing: " << path;
       } else {
-        std::printf("[  SKIPPED ] shared model not found: %s\n", path.c_str());
+        std::printf("note: shared model not found, its checks skipped: %s\n", path.c_str());
       }
       continue;
     }

@@ -157,6 +157,7 @@ void expect_same(const MultibodyModel& a, const MultibodyModel& b) {
 }
 
 TEST(ModelFile, RoundTripIsExact) {
+  GAITOPT_REQUIRE_SHARED(testing::shared_data() + "/models");
   for (const char* file : {"2D_gait.osim", "subject1_3d.osim"}) {
     if (!testing::shared_file_present(model_path(file))) continue;
     const OsimImport imp = import_osim(model_path(file));
@@ -188,6 +189,7 @@ TEST(ModelFile, RoundTripIsExact) {
 }
 
 TEST(ModelFile, ShippedModelsMatchAFreshImport) {
+  GAITOPT_REQUIRE_SHARED(testing::shared_data() + "/models");
   for (const auto& [file, shipped] : {std::pair{"2D_gait.osim", "gait2d.yaml"}, std::pair{"subject1_3d.osim", "subject1_3d.yaml"}}) {
     if (!testing::shared_file_present(model_path(file))) continue;
     expect_same(import_osim(model_path(file)).model,

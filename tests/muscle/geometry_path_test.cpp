@@ -134,6 +134,7 @@ TEST(GeometryPath, ImportedMomentArmsAreDerivativesOfTheLength) {
 }
 
 TEST(GeometryPath, ImportsEveryMuscleOfTheSubjects) {
+  GAITOPT_REQUIRE_SHARED(testing::shared_data() + "/models");
   for (const auto& [file, count] : {std::pair{"subject1_3d.osim", 92u}, std::pair{"Falisse_et_al_2022.osim", 92u}}) {
     const std::string path = testing::shared_data() + "/models/" + file;
     if (!testing::shared_file_present(path)) continue;
