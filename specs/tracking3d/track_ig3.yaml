@@ -1,9 +1,11 @@
 # The seed paper's 3D tracking simulation with contact-model calibration (Falisse et al. 2019,
 # Table 3; FORMULATION §3) from initial guess 3, data-informed with the muscle states of a muscle-redundancy solution.
 # Exactly the paper's formulation: the plain min() in the contact friction law, tracking
-# samples spaced window/(N − 1) and paired with the mesh points by index, IPOPT's
-# Sherman–Morrison L-BFGS system. 61 318 variables, 56 050 equality and 9 200 inequality
-# constraints.
+# samples spaced window/(N − 1) and paired with the mesh points by index. 61 318 variables,
+# 56 050 equality and 9 200 inequality constraints. One departure, in the linear algebra
+# only: the L-BFGS system is gaitopt's extended one, which solves for the same quasi-Newton
+# step as IPOPT's Sherman–Morrison default (the paper's) — with Sherman–Morrison this problem
+# had not converged after 1 156 iterations (docs/design.md, "3D tracking").
 problem: tracking3d
 model:
   file: ../../data/models/subject1_3d.yaml
@@ -21,7 +23,7 @@ derivatives: codegen
 solver:
   linear_solver: mumps
   hessian: limited-memory
-  lbfgs_system: sherman-morrison   # IPOPT's default, as the paper ran (gaitopt's default: extended)
+  lbfgs_system: extended   # the paper ran IPOPT's sherman-morrison (see above)
   tol: 1e-6
   max_iter: 10000
 initial_guess:
