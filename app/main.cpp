@@ -72,7 +72,7 @@ extern "C" void on_interrupt(int signal_number) {
 }
 
 int run_solve(const std::string& spec_file, const std::string& out_dir,
-              const std::vector<std::string>& sets, bool quiet) {
+              const std::vector<std::string>& sets, bool quiet, bool overwrite) {
   const gaitopt::Spec spec = gaitopt::load_spec(spec_file, sets);
   const std::string dir = out_dir.empty() ? spec.output_dir : out_dir;
   if (!quiet) {
@@ -87,7 +87,7 @@ int run_solve(const std::string& spec_file, const std::string& out_dir,
   const auto message = [quiet](const std::string& text) {
     if (!quiet) std::fprintf(stderr, "gaitopt: %s\n", text.c_str());
   };
-  const auto outcome = gaitopt::solve_spec(spec, dir, std::ref(printer), message);
+  const auto outcome = gaitopt::solve_spec(spec, dir, std::ref(printer), message, overwrite);
   const auto& r = outcome.record.result;
   if (!r.callback_error.empty()) std::fprintf(stderr, "gaitopt: %s\n", r.callback_error.c_str());
   if (r.status == "Interrupted_During_Setup") {
@@ -225,7 +225,7 @@ int main(int argc, char** argv) {
 
   std::string spec_file, out_dir;
   std::vector<std::string> sets;
-  bool quiet = false;
+  bool quiet = false, overwrite = false;
 
   CLI::App* solve = app.add_subcommand("solve", "Solve the problem of a spec and write its report");
   solve->add_option("SPEC", spec_file, "YAML problem spec")->required();
@@ -235,6 +235,9 @@ int main(int argc, char** argv) {
                     "--set initial_guess.number=3 (repeatable)")
       ->allow_extra_args(false);
   solve->add_flag("-q,--quiet", quiet, "No progress lines, only the final result line");
+  solve->add_flag("--overwrite", overwrite,
+                  "Write the report into a folder that holds other files (refused otherwise; the "
+                  "files of an earlier gaitopt report there are always replaced)");
   solve->footer(kExitCodes);
 
   CLI::App* validate =
@@ -304,7 +307,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (solve->parsed()) return run_solve(spec_file, out_dir, sets, quiet);
+    if (solve->parsed()) return run_solve(spec_file, out_dir, sets, quiet, overwrite);
     if (validate->parsed()) return run_validate(spec_file, sets);
     if (check->parsed()) return run_check_derivatives(spec_file, sets, points, seed);
     if (import->parsed()) return run_import_osim(osim_file, model_out);

@@ -11,6 +11,7 @@ add_library(gaitopt_core STATIC
   common/signal.cpp
   common/spline.cpp
   common/subprocess.cpp
+  common/atomic_file.cpp
   muscle/surrogate.cpp
   ocp/kernel_structure.cpp
   ocp/nlp.cpp

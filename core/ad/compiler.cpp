@@ -1,9 +1,14 @@
 #include "core/ad/compiler.hpp"
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +17,7 @@
 #include <sstream>
 
 #include "core/common/cpu_timer.hpp"
+#include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
 #include "core/common/stop_request.hpp"
 #include "core/common/subprocess.hpp"
@@ -41,14 +47,38 @@ std::string fnv_hex(const std::string& s) {
 }
 
 void write_atomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + fmt::format(".{}.tmp", getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw Error(fmt::format("{}: cannot write to the kernel cache", tmp.string()));
-    out << text;
-  }
-  fs::rename(tmp, path);
+  write_file_atomically(path.string(), text);
 }
+
+// An exclusive flock on a cache entry's lock file, held until destruction; waiting for it
+// gives way to a stop request.
+class CacheLock {
+ public:
+  explicit CacheLock(int fd) : fd_(fd) {}
+  CacheLock(const CacheLock&) = delete;
+  CacheLock& operator=(CacheLock&& other) noexcept {
+    release();
+    fd_ = other.fd_;
+    other.fd_ = -1;
+    return *this;
+  }
+  ~CacheLock() { release(); }
+  bool valid() const { return fd_ >= 0; }
+  void acquire() {
+    while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      if (errno != EWOULDBLOCK && errno != EINTR) return;  // no locking here: go on unlocked
+      if (stop_requested()) throw Interrupted("waiting for another process compiling a kernel");
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
+
+ private:
+  void release() {
+    if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+    fd_ = -1;
+  }
+  int fd_;
+};
 
 // The library at `so`, if it loads and carries `hash`; else nullptr.
 void* load_if_valid(const fs::path& so, const std::string& hash) {
@@ -154,19 +184,38 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
 #endif
   }
   const std::string cache = options.cache_dir.empty() ? default_cache_dir() : options.cache_dir;
-  const fs::path dir =
-      fs::path(cache) / "kernels" / (hash + "-" + fnv_hex(options.compiler + " " + options.flags));
-  const fs::path so = dir / "kernel.so";
+  const std::string entry = hash + "-" + fnv_hex(options.compiler + " " + options.flags);
+  fs::path dir = fs::path(cache) / "kernels" / entry;
+  fs::path so = dir / "kernel.so";
   if (void* h = load_if_valid(so, hash)) {
     return std::make_shared<DlLibrary>(h, so.string(), 0.0, true);
   }
 
+  // One process compiles an entry; the others wait for its lock and load the result. flock
+  // locks end with their process, so a killed compile never leaves the entry locked.
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) {
-    throw Error(fmt::format("{}: cannot create the kernel cache folder ({}); set "
-                            "GAITOPT_CACHE_DIR or codegen.cache_dir",
-                            dir.string(), ec.message()));
+  CacheLock lock(ec ? -1 : ::open((dir / "lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644));
+  if (!lock.valid()) {
+    // A cache that cannot be written (read-only, full, not creatable): a private one.
+    const fs::path private_cache = fs::temp_directory_path() / fmt::format("gaitopt-cache-{}", getpid());
+    fmt::print(stderr, "gaitopt: warning: cannot write the kernel cache {} ({}); compiling into "
+                       "the private cache {} for this run (set GAITOPT_CACHE_DIR or "
+                       "codegen.cache_dir)\n",
+               cache, ec ? ec.message() : std::string(std::strerror(errno)), private_cache.string());
+    dir = private_cache / "kernels" / entry;
+    so = dir / "kernel.so";
+    ec.clear();
+    fs::create_directories(dir, ec);
+    lock = CacheLock(ec ? -1 : ::open((dir / "lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644));
+    if (!lock.valid()) {
+      throw Error(fmt::format("{}: cannot create a kernel cache folder; set GAITOPT_CACHE_DIR or "
+                              "codegen.cache_dir", dir.string()));
+    }
+  }
+  lock.acquire();
+  if (void* h = load_if_valid(so, hash)) {  // compiled by another process meanwhile
+    return std::make_shared<DlLibrary>(h, so.string(), 0.0, true);
   }
   // Sources and objects carry the process id until the library is renamed into place, so
   // concurrent first runs never read each other's half-written files.

@@ -1,5 +1,9 @@
 #include "core/report/run_report.hpp"
 
+#include <sstream>
+
+#include "core/common/atomic_file.hpp"
+
 #include <fstream>
 
 #include <fmt/ranges.h>
@@ -49,16 +53,13 @@ void write_metrics_json(const std::string& path, const RunRecord& r) {
   j["spec"] = r.spec_file;
   j["notes"] = r.notes;
   if (!s.callback_error.empty()) j["error"] = s.callback_error;
-  std::ofstream out(path);
-  if (!out) throw Error(fmt::format("{}: cannot write the file", path));
-  out << j.dump(2) << '\n';
+  write_file_atomically(path, j.dump(2) + "\n");
 }
 
 void write_summary_md(const std::string& path, const RunRecord& r) {
   const SolveResult& s = r.result;
   const CallbackTimes& t = s.times;
-  std::ofstream out(path);
-  if (!out) throw Error(fmt::format("{}: cannot write the file", path));
+  std::ostringstream out;
   out << fmt::format("# {} — {}\n\n", r.problem_name, s.success ? "solved" : "NOT solved");
   out << fmt::format("Spec: `{}`\n\n", r.spec_file);
   if (!s.callback_error.empty()) out << fmt::format("**Error:** {}\n\n", s.callback_error);
@@ -114,6 +115,7 @@ void write_summary_md(const std::string& path, const RunRecord& r) {
     out << '\n';
   }
   out << "## Effective spec\n\n```yaml\n" << r.spec_yaml << "\n```\n";
+  write_file_atomically(path, out.str());
 }
 
 }  // namespace gaitopt

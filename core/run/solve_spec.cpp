@@ -1,5 +1,6 @@
 #include "core/run/solve_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -36,6 +37,24 @@ namespace {
 // same folder removes first, so that no file of an earlier run is taken for this run's.
 constexpr const char* kReportManifest = ".gaitopt-report";
 
+// Refuses to write a report into a folder of other files (a data folder given as -o by
+// mistake): one is acceptable when empty or when it holds a gaitopt report (its manifest, or
+// the metrics.json of a report written before manifests existed).
+void refuse_foreign_folder(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec) || fs::is_empty(dir, ec)) return;
+  if (fs::exists(dir / kReportManifest) || fs::exists(dir / "metrics.json")) return;
+  std::string example;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    example = e.path().filename().string();
+    break;
+  }
+  throw Error(fmt::format("{}: the folder holds files that are not a gaitopt report (e.g. '{}'); "
+                          "choose another output folder (-o) or pass --overwrite to write the "
+                          "report beside them",
+                          dir.string(), example));
+}
+
 void remove_previous_report(const fs::path& dir) {
   std::ifstream in(dir / kReportManifest);
   std::error_code ec;
@@ -60,23 +79,27 @@ void write_report_manifest(const fs::path& dir, fs::file_time_type start) {
     if (!it->is_regular_file(ec) || it->path().filename() == kReportManifest) continue;
     if (it->last_write_time(ec) > start) files.push_back(fs::relative(it->path(), dir).generic_string());
   }
+  if (std::find(files.begin(), files.end(), "metrics.json") == files.end()) files.push_back("metrics.json");
   std::ofstream out(dir / kReportManifest);
   for (const std::string& f : files) out << f << "\n";
 }
 
 void write_report(const std::string& output_dir, RunRecord& record, fs::file_time_type start) {
+  // metrics.json last: sweeps take a report with it for complete (each file is written
+  // under a temporary name and renamed, so a killed run leaves none that looks complete).
   record.files.push_back("metrics.json — machine-readable results (keys in docs/reports.md)");
-  write_metrics_json((fs::path(output_dir) / "metrics.json").string(), record);
   write_summary_md((fs::path(output_dir) / "summary.md").string(), record);
   write_report_manifest(output_dir, start);
+  write_metrics_json((fs::path(output_dir) / "metrics.json").string(), record);
 }
 
 }  // namespace
 
 RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
                       const ProgressCallback& progress,
-                      const std::function<void(const std::string&)>& message) {
+                      const std::function<void(const std::string&)>& message, bool overwrite) {
   check_solvable(spec);
+  if (!overwrite) refuse_foreign_folder(output_dir);
   RunOutcome outcome;
   RunRecord& record = outcome.record;
   outcome.output_dir = output_dir;

@@ -24,10 +24,12 @@ struct RunOutcome {
 
 /// Solves `spec` and writes its report into `output_dir` (created if needed), also when the
 /// solver does not converge. Throws gaitopt::Error for unusable input or environment.
-/// `message`, when given, hears about long preparation steps (compiling a kernel).
+/// `message`, when given, hears about long preparation steps (compiling a kernel). A folder
+/// that holds files but no gaitopt report is refused (gaitopt::Error) unless `overwrite`.
 RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
                       const ProgressCallback& progress,
-                      const std::function<void(const std::string&)>& message = {});
+                      const std::function<void(const std::string&)>& message = {},
+                      bool overwrite = false);
 
 /// Checks what solve_spec would need beyond the spec itself (linear solver library, IPOPT
 /// options); throws gaitopt::Error.

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <random>
 #include <sstream>
 #include <dlfcn.h>
 #include <sys/wait.h>
@@ -120,6 +121,19 @@ TEST(Cli, BothLbfgsSystemsReachIpoptAndTheSameOptimum) {
               1e-6 * std::abs(objective["sherman-morrison"]));
 }
 
+// Runs a bash script; its exit code and output (stdout and stderr).
+CliRun run_shell(const std::string& script) {
+  const std::string file = tmp("script.sh");
+  fs::create_directories(fs::path(file).parent_path());
+  std::ofstream(file) << script << "\n";
+  FILE* pipe = popen(("bash " + file + " 2>&1").c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
 // Runs `gaitopt solve ...` in the background with its output in `log`, waits until `ready`
 // (a shell condition) holds, sends `signal` and returns the exit code and the output. The wait
 // polls a condition the solve sets itself, so it never races the solver.
@@ -131,12 +145,7 @@ CliRun solve_and_signal(const std::string& args, const std::string& env, const s
       env + " " + GAITOPT_BINARY + " solve " + args + " > " + log + " 2>&1 & pid=$!; " +
       "for i in $(seq 1200); do " + ready + " && break; sleep 0.05; done; kill -" + signal +
       " $pid; wait $pid; code=$?; cat " + log + "; exit $code";
-  FILE* pipe = popen(("sh -c '" + script + "'").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return run_shell(script);
 }
 
 nlohmann::json metrics(const std::string& dir) {
@@ -259,6 +268,85 @@ TEST(Cli, ASolveRemovesTheEarlierReportsFilesAndKeepsOthers) {
   EXPECT_TRUE(fs::exists(fs::path(out) / "notes.txt"));
   EXPECT_TRUE(fs::exists(fs::path(out) / "metrics.json"));
   EXPECT_THAT(read_text(fs::path(out) / ".gaitopt-report"), ::testing::Not(HasSubstr("notes.txt")));
+}
+
+TEST(Cli, ConcurrentFirstRunsCompileEachKernelOnce) {
+  // Four solves of one spec start together on an empty cache: one compiles each kernel, the
+  // others wait for its lock and load it; all succeed.
+  const std::string cache = tmp("shared_cache");
+  fs::remove_all(cache);
+  std::string script;
+  for (int i = 0; i < 4; ++i) {
+    script += std::string(GAITOPT_BINARY) + " solve " + spec(2) + " -q -o " + tmp("concurrent" + std::to_string(i)) +
+              " --set codegen.cache_dir=" + cache + " > " + tmp("concurrent" + std::to_string(i) + ".log") + " 2>&1 & ";
+  }
+  script += "fail=0; for j in 1 2 3 4; do wait -n || fail=1; done; exit $fail";
+  const CliRun r = run_shell(script);
+  EXPECT_EQ(r.code, 0) << r.output;
+  int compiled = 0, loaded = 0;
+  for (int i = 0; i < 4; ++i) {
+    const nlohmann::json m = metrics(tmp("concurrent" + std::to_string(i)));
+    ASSERT_FALSE(m.empty()) << read_text(tmp("concurrent" + std::to_string(i) + ".log"));
+    EXPECT_EQ(m["solver"]["status"], "Solve_Succeeded");
+    const std::string summary = read_text(fs::path(tmp("concurrent" + std::to_string(i))) / "summary.md");
+    for (std::size_t at = summary.find("compiled (cc"); at != std::string::npos; at = summary.find("compiled (cc", at + 1)) ++compiled;
+    for (std::size_t at = summary.find("loaded from the cache"); at != std::string::npos; at = summary.find("loaded from the cache", at + 1)) ++loaded;
+  }
+  EXPECT_EQ(compiled, 2) << "the interval and boundary kernels, once each";
+  EXPECT_EQ(loaded, 6);
+}
+
+TEST(Cli, AnUnwritableKernelCacheFallsBackToAPrivateOne) {
+  // A cache folder that cannot be created (under a regular file: even root cannot).
+  const std::string blocker = tmp("not_a_folder");
+  fs::create_directories(fs::path(blocker).parent_path());
+  std::ofstream(blocker) << "x";
+  const CliRun r = gaitopt("solve " + spec(2) + " -q -o " + tmp("private_cache_run") +
+                           " --set codegen.cache_dir=" + blocker + "/cache");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("cannot write the kernel cache " + blocker + "/cache"));
+  EXPECT_THAT(r.output, HasSubstr("compiling into the private cache"));
+}
+
+TEST(Cli, SolveRefusesAFolderOfOtherFilesUnlessOverwrite) {
+  const std::string out = tmp("user_data");
+  fs::remove_all(out);
+  fs::create_directories(out);
+  std::ofstream(fs::path(out) / "trial.mot") << "mine";
+  const CliRun refused = gaitopt("solve " + spec(2) + " -q -o " + out);
+  EXPECT_EQ(refused.code, 2) << refused.output;
+  EXPECT_THAT(refused.output, HasSubstr("the folder holds files that are not a gaitopt report (e.g. 'trial.mot')"));
+  EXPECT_FALSE(fs::exists(fs::path(out) / "metrics.json"));
+  const CliRun forced = gaitopt("solve " + spec(2) + " -q --overwrite -o " + out);
+  EXPECT_EQ(forced.code, 0) << forced.output;
+  EXPECT_EQ(read_text(fs::path(out) / "trial.mot"), "mine");
+  // Its own earlier report is no obstacle.
+  EXPECT_EQ(gaitopt("solve " + spec(2) + " -q -o " + out).code, 0);
+}
+
+TEST(Cli, AKilledSolveNeverLeavesAReportThatLooksComplete) {
+  // SIGKILL at moments spread over set-up, solve and report writing, into a folder that held a
+  // complete report: afterwards metrics.json is either absent or this run's complete file.
+  std::mt19937 rng(3);
+  const std::string out = tmp("killed");
+  fs::remove_all(out);
+  ASSERT_EQ(gaitopt("solve " + spec(10) + " -q -o " + out).code, 0);
+  for (int trial = 0; trial < 6; ++trial) {
+    const double delay = std::uniform_real_distribution<double>(0.0, 2.5)(rng);
+    run_shell(std::string(GAITOPT_BINARY) + " solve " + spec(10) + " -q -o " + out +
+              " --set initial_guess.number=" + std::to_string(2 + trial) + " > /dev/null 2>&1 & pid=$!; sleep " +
+              std::to_string(delay) + "; kill -KILL $pid; wait $pid");
+    const fs::path metrics_file = fs::path(out) / "metrics.json";
+    if (!fs::exists(metrics_file)) continue;
+    const nlohmann::json m = nlohmann::json::parse(read_text(metrics_file));  // complete JSON
+    EXPECT_EQ(m["solver"]["status"], "Solve_Succeeded") << "after " << delay << " s";
+    EXPECT_THAT(read_text(fs::path(out) / "summary.md"),
+                HasSubstr("initial_guess:\n  number: " + std::to_string(2 + trial) + "\n"))
+        << "the metrics of an earlier run were left as this run's (killed after " << delay << " s)";
+    for (const auto& e : fs::directory_iterator(out)) {
+      EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+    }
+  }
 }
 
 TEST(Cli, WarmCacheSkipsCompilation) {
