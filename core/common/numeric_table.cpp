@@ -1,12 +1,28 @@
 #include "core/common/numeric_table.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "core/common/error.hpp"
 
 namespace gaitopt {
+
+double parse_table_cell(const std::string& text, const std::string& file, int line, int column,
+                        const std::string& name) {
+  const std::string where =
+      name.empty() ? fmt::format("{}:{}:{}", file, line, column) : fmt::format("{}:{}:{} ({})", file, line, column, name);
+  if (text.empty()) throw Error(fmt::format("{}: empty cell, expected a number", where));
+  double value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end) {
+    throw Error(fmt::format("{}: expected a number, found '{}'", where, text));
+  }
+  if (!std::isfinite(value)) throw Error(fmt::format("{}: '{}' is not a finite number", where, text));
+  return value;
+}
 
 NumericTable read_numeric_table(const std::string& path) {
   std::ifstream in(path);
@@ -26,14 +42,9 @@ NumericTable read_numeric_table(const std::string& path) {
       const auto b = cell.find_first_not_of(" \t");
       const auto e = cell.find_last_not_of(" \t");
       const std::string text = b == std::string::npos ? "" : cell.substr(b, e - b + 1);
-      double value = 0;
-      const char* end = text.data() + text.size();
-      const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-      if (ec != std::errc() || ptr != end) {
-        throw Error(fmt::format("{}:{}: expected a number, found '{}'", path, line_no, text));
-      }
-      row.push_back(value);
+      row.push_back(parse_table_cell(text, path, line_no, static_cast<int>(row.size()) + 1));
     }
+    if (line.back() == ',') parse_table_cell("", path, line_no, static_cast<int>(row.size()) + 1);
     if (!table.rows.empty() && row.size() != table.rows.front().size()) {
       throw Error(fmt::format("{}:{}: expected {} columns like the first data row, found {}",
                               path, line_no, table.rows.front().size(), row.size()));

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/common/numeric_table.hpp"
 
 namespace gaitopt {
 
@@ -49,6 +50,7 @@ MotionTable read_motion_table(const std::string& path) {
     if (separator == ',') {
       std::stringstream s(line);
       for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+      if (!line.empty() && line.back() == ',') cells.emplace_back();  // a last, empty cell
     } else {
       std::stringstream s(line);
       for (std::string c; s >> c;) cells.push_back(c);
@@ -60,6 +62,7 @@ MotionTable read_motion_table(const std::string& path) {
     return cells;
   };
   t.columns = split(lines[first]);
+  const int time = t.column("time");
   for (std::size_t i = first + 1; i < lines.size(); ++i) {
     if (lines[i].find_first_not_of(" \t") == std::string::npos) continue;
     const auto cells = split(lines[i]);
@@ -68,13 +71,12 @@ MotionTable read_motion_table(const std::string& path) {
                               t.columns.size(), cells.size()));
     }
     std::vector<double> row;
-    for (const auto& c : cells) {
-      double v = 0;
-      const auto r = std::from_chars(c.data(), c.data() + c.size(), v);
-      if (r.ec != std::errc() || r.ptr != c.data() + c.size()) {
-        throw Error(fmt::format("{}:{}: expected a number, found '{}'", path, i + 1, c));
-      }
-      row.push_back(v);
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      row.push_back(parse_table_cell(cells[k], path, static_cast<int>(i + 1), static_cast<int>(k + 1), t.columns[k]));
+    }
+    if (time >= 0 && !t.rows.empty() && !(row[time] > t.rows.back()[time])) {
+      throw Error(fmt::format("{}:{}:{} (time): {} is not after the previous row's {} (time must increase)",
+                              path, i + 1, time + 1, row[time], t.rows.back()[time]));
     }
     t.rows.push_back(std::move(row));
   }
