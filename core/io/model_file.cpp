@@ -1,5 +1,7 @@
 #include "core/io/model_file.hpp"
 
+#include <Eigen/Dense>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -190,6 +192,29 @@ void write_model_yaml(const ModelFile& file, const std::string& path, const std:
   out << model_yaml(file, origin);
 }
 
+namespace {
+
+// Why an inertia (about the COM) cannot be a rigid body's, or "" when it can: its principal
+// moments must be non-negative and each at most the sum of the other two.
+std::string inertia_problem(const Mat3<double>& inertia) {
+  Eigen::Matrix3d J;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) J(i, j) = inertia.m[i][j];
+  const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(J, Eigen::EigenvaluesOnly).eigenvalues();
+  const double tol = 1e-9 * std::max(1e-12, p.cwiseAbs().sum());
+  if (p.minCoeff() < -tol) {
+    return fmt::format("expected a positive semi-definite inertia; its principal moments are "
+                       "{:.6g}, {:.6g}, {:.6g}", p[0], p[1], p[2]);
+  }
+  if (p[2] > p[0] + p[1] + tol) {
+    return fmt::format("expected principal moments that satisfy the triangle inequality; {:.6g} > "
+                       "{:.6g} + {:.6g}", p[2], p[0], p[1]);
+  }
+  return "";
+}
+
+}  // namespace
+
 ModelFile read_model_file(const std::string& path) {
   const YAML::Node root = load_yaml_file(path, "model file");
   auto source = std::make_shared<SpecSource>();
@@ -209,6 +234,7 @@ ModelFile read_model_file(const std::string& path) {
     const auto range = c.numbers("range", 2);
     co.range_min = range[0];
     co.range_max = range[1];
+    if (range[0] > range[1]) c.fail("range", "expected [lower, upper] with lower ≤ upper");
     co.locked = c.boolean("locked", false);
     co.rotational = c.boolean("rotational", true);
     c.finish();
@@ -224,6 +250,7 @@ ModelFile read_model_file(const std::string& path) {
     body.com = {com[0], com[1], com[2]};
     const auto I = b.numbers("inertia", 6);  // Ixx Iyy Izz Ixy Ixz Iyz about the COM
     body.inertia = inertia_from_moments(I.data());
+    if (const std::string problem = inertia_problem(body.inertia); !problem.empty()) b.fail("inertia", problem);
     b.finish();
     body_of[body.name] = static_cast<int>(m.bodies.size());
     m.bodies.push_back(body);
@@ -315,6 +342,11 @@ ModelFile read_model_file(const std::string& path) {
     p.optimal_fiber_length = mr.number("optimal_fiber_length", 0, 0, 10);
     p.tendon_slack_length = mr.number("tendon_slack_length", 0, 0, 10);
     p.pennation_angle = mr.number("pennation_angle", 0, -2, 2);
+    for (const auto& [key, value] : {std::pair{"max_isometric_force", p.max_isometric_force},
+                                     std::pair{"optimal_fiber_length", p.optimal_fiber_length},
+                                     std::pair{"tendon_slack_length", p.tendon_slack_length}}) {
+      if (!(value > 0)) mr.fail(key, fmt::format("expected a positive value for muscle '{}', got {}", mu.name, value));
+    }
     p.max_contraction_velocity = mr.number("max_contraction_velocity", 0, 0, 100);
     for (MapReader pr : mr.list_of_maps("path")) {
       PathPoint pp;

@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <random>
+#include <sstream>
 
 #include "core/common/error.hpp"
 #include "core/io/osim_import.hpp"
@@ -209,6 +210,49 @@ TEST(ModelFile, ErrorsNameTheKey) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("m.yaml:4:"));
     EXPECT_THAT(e.what(), ::testing::HasSubstr("bodies[0].com: expected a list of 3 numbers, got 2 values"));
   }
+}
+
+}  // namespace
+}  // namespace gaitopt
+
+namespace gaitopt {
+namespace {
+
+// The shipped 2D model with one edit; the error read_model_file gives (or "").
+std::string model_error(const std::string& from, const std::string& to) {
+  std::ifstream in(testing::source_dir() + "/data/models/gait2d.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const auto at = yaml.find(from);
+  if (at == std::string::npos) return "edit not applied: " + from;
+  yaml.replace(at, from.size(), to);
+  const std::string path = (std::filesystem::temp_directory_path() / "edited_model.yaml").string();
+  std::ofstream(path) << yaml;
+  try {
+    read_model_file(path);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ModelFile, LoadTimeChecksNameTheComponent) {
+  using ::testing::HasSubstr;
+  EXPECT_EQ(model_error("", ""), "");  // the shipped model loads
+  EXPECT_THAT(model_error("inertia: [0.081492884605030597, 0.081492884605030597, 0.044542759153066699",
+                          "inertia: [0.0001, 0.0001, 0.044542759153066699"),
+              HasSubstr("bodies[0].inertia: expected principal moments that satisfy the triangle inequality"));
+  EXPECT_THAT(model_error("inertia: [0.081492884605030597, 0.081492884605030597, 0.044542759153066699",
+                          "inertia: [-0.08, 0.081492884605030597, 0.044542759153066699"),
+              HasSubstr("bodies[0].inertia: expected a positive semi-definite inertia"));
+  EXPECT_THAT(model_error("range: [-1.0471975511965981, 2.0943951023931948]", "range: [2.0943951023931948, -1.0471975511965981]"),
+              HasSubstr("coordinates[3].range: expected [lower, upper] with lower ≤ upper"));
+  EXPECT_THAT(model_error("optimal_fiber_length: 0.10905928770854099", "optimal_fiber_length: 0"),
+              HasSubstr("muscles[0].optimal_fiber_length: expected a positive value for muscle 'hamstrings_r'"));
+  EXPECT_THAT(model_error("max_isometric_force: 2700", "max_isometric_force: 0"),
+              HasSubstr("muscles[0].max_isometric_force: expected a positive value"));
+  EXPECT_THAT(model_error("parent: ground", "parent: nowhere"), HasSubstr("joints[0].parent"));
 }
 
 }  // namespace
