@@ -3,9 +3,9 @@
 // muscle's length from its path polynomial alone, moment arms and lengthening velocity by
 // central differences of that length (along each coordinate, and along the trajectory
 // q + t·q̇), and De Groote's equations written out below from FORMULATION §2.5. Checked for
-// MusculoskeletalDynamics (every kernel's muscle part) and for the walking problem's path
-// constraints (what the walking interval kernel evaluates at each mesh point, with the trunk
-// actuator and the activation-rate bounds). A swapped muscle, a flipped velocity sign or a 1 %
+// MusculoskeletalDynamics (every kernel's muscle part), the walking problem's path constraints
+// (with the trunk actuator and the activation-rate bounds) and the walking interval kernel's
+// path outputs, from its scaled inputs. A swapped muscle, a flipped velocity sign or a 1 %
 // moment-arm error in the assembly moves the residuals by 1e-3 to 1e2 of their scale; the
 // tolerances below are 1e-7 of it.
 
@@ -16,6 +16,7 @@
 
 #include "core/io/model_file.hpp"
 #include "core/io/surrogate_file.hpp"
+#include "core/ocp/radau_transcription.hpp"
 #include "core/problems/musculoskeletal/musculoskeletal_dynamics.hpp"
 #include "core/problems/predictive2d/predictive2d_problem.hpp"
 #include "tests/dynamics/simbody_contact_oracle.hpp"
@@ -160,12 +161,13 @@ TEST(MuscleAssembly, MusculoskeletalDynamicsMatchesSimbodyAndTheWrittenOutMuscle
   EXPECT_GE(loaded, 2) << "too few states with the feet on the ground: contact is untested";
 }
 
-TEST(MuscleAssembly, WalkingPathConstraintsMatchTheIndependentComputation) {
+TEST(MuscleAssembly, WalkingPathConstraintsAndIntervalKernelMatchTheIndependentComputation) {
   const Walking2d w;
   Predictive2dOptions options;
   options.paper_friction_min = true;  // Simbody's friction law
   const Predictive2dProblem problem(w.model, w.surrogates, options);
   const OcpDescription& d = problem.description();
+  const RadauIntervalKernel<Predictive2dProblem> kernel(problem);
   const int n_dof = problem.n_dof(), n_m = problem.n_muscle();
   ASSERT_EQ(d.n_path, n_dof + 3 * n_m);
   const std::vector<int> dofs = w.model.model.dofs();
@@ -192,6 +194,14 @@ TEST(MuscleAssembly, WalkingPathConstraintsMatchTheIndependentComputation) {
     }
     problem.path(x.data(), u.data(), static_cast<const double*>(nullptr),
                  static_cast<const double*>(nullptr), c.data());
+    // The walking interval kernel evaluates the same constraints from its scaled inputs
+    // [X_k, U_k, X_k1..3, X_k+1, trailing (duration, endpoint states)] at its mesh point.
+    std::vector<double> in(kernel.n_in(), 1.0), out(kernel.n_out()), param(kernel.n_param(), 0.02);
+    for (int i = 0; i < d.nx; ++i) in[i] = x[i] / d.x_scale[i];
+    for (int i = 0; i < d.nu; ++i) in[d.nx + i] = u[i] / d.u_scale[i];
+    double objective = 0;
+    kernel.eval(in.data(), param.data(), out.data(), &objective);
+    const double* kernel_path = out.data() + 3 * d.nx;
 
     Residuals expected = independent(w.model, w.surrogates, s);
     // The trunk actuator: (τ − Σ r F_T)/gain − a_act, with gain = optimal force · max |control|.
@@ -205,9 +215,12 @@ TEST(MuscleAssembly, WalkingPathConstraintsMatchTheIndependentComputation) {
     for (int k = 0; k < n_dof; ++k) {
       EXPECT_NEAR(c[k], expected.torque[k], 1e-7 * expected.scale[k] + 1e-9)
           << w.model.model.coordinates[dofs[k]].name;
+      EXPECT_NEAR(kernel_path[k], expected.torque[k], 1e-7 * expected.scale[k] + 1e-9)
+          << "interval kernel, " << w.model.model.coordinates[dofs[k]].name;
     }
     for (int m = 0; m < n_m; ++m) {
       EXPECT_NEAR(c[n_dof + m], expected.hill[m], 1e-8) << w.model.muscles[m].name;
+      EXPECT_NEAR(kernel_path[n_dof + m], expected.hill[m], 1e-8) << "interval kernel, " << w.model.muscles[m].name;
       // −a/τ_d ≤ ȧ ≤ (1 − a)/τ_a as ȧ + a/0.06 ≥ 0 and ȧ + a/0.015 ≤ 1/0.015 (§2.6).
       EXPECT_NEAR(c[n_dof + n_m + m], a_dot[m] + s.a[m] / 0.06, 1e-12);
       EXPECT_NEAR(c[n_dof + 2 * n_m + m], a_dot[m] + s.a[m] / 0.015, 1e-12);
