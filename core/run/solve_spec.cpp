@@ -58,6 +58,8 @@ void refuse_foreign_folder(const fs::path& dir) {
 void remove_previous_report(const fs::path& dir) {
   std::ifstream in(dir / kReportManifest);
   std::error_code ec;
+  // metrics.json first: a run killed while removing leaves no earlier report looking complete.
+  fs::remove(dir / "metrics.json", ec);
   for (std::string line; std::getline(in, line);) {
     const fs::path relative(line);
     if (line.empty() || relative.is_absolute() || line.find("..") != std::string::npos) continue;

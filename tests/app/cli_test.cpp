@@ -326,26 +326,39 @@ TEST(Cli, SolveRefusesAFolderOfOtherFilesUnlessOverwrite) {
 
 TEST(Cli, AKilledSolveNeverLeavesAReportThatLooksComplete) {
   // SIGKILL at moments spread over set-up, solve and report writing, into a folder that held a
-  // complete report: afterwards metrics.json is either absent or this run's complete file.
+  // complete report. Afterwards metrics.json is absent, or it and summary.md are one complete
+  // report: this run's, or the last complete one's when the kill came before this run touched
+  // the folder — never a mixture, never an earlier report partly removed.
   std::mt19937 rng(3);
   const std::string out = tmp("killed");
   fs::remove_all(out);
   ASSERT_EQ(gaitopt("solve " + spec(10) + " -q -o " + out).code, 0);
+  int last_complete = 1;
+  auto guess_in = [](const std::string& summary) {
+    const std::string key = "initial_guess:\n  number: ";
+    const auto at = summary.find(key);
+    return at == std::string::npos ? -1 : std::atoi(summary.c_str() + at + key.size());
+  };
   for (int trial = 0; trial < 6; ++trial) {
+    const int guess = 2 + trial;
     const double delay = std::uniform_real_distribution<double>(0.0, 2.5)(rng);
     run_shell(std::string(GAITOPT_BINARY) + " solve " + spec(10) + " -q -o " + out +
-              " --set initial_guess.number=" + std::to_string(2 + trial) + " > /dev/null 2>&1 & pid=$!; sleep " +
+              " --set initial_guess.number=" + std::to_string(guess) + " > /dev/null 2>&1 & pid=$!; sleep " +
               std::to_string(delay) + "; kill -KILL $pid; wait $pid");
-    const fs::path metrics_file = fs::path(out) / "metrics.json";
-    if (!fs::exists(metrics_file)) continue;
-    const nlohmann::json m = nlohmann::json::parse(read_text(metrics_file));  // complete JSON
-    EXPECT_EQ(m["solver"]["status"], "Solve_Succeeded") << "after " << delay << " s";
-    EXPECT_THAT(read_text(fs::path(out) / "summary.md"),
-                HasSubstr("initial_guess:\n  number: " + std::to_string(2 + trial) + "\n"))
-        << "the metrics of an earlier run were left as this run's (killed after " << delay << " s)";
     for (const auto& e : fs::directory_iterator(out)) {
       EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
     }
+    const fs::path metrics_file = fs::path(out) / "metrics.json";
+    if (!fs::exists(metrics_file)) continue;
+    const nlohmann::json m = nlohmann::json::parse(read_text(metrics_file));  // complete JSON
+    ASSERT_TRUE(fs::exists(fs::path(out) / "summary.md")) << "killed after " << delay << " s";
+    const std::string summary = read_text(fs::path(out) / "summary.md");
+    const int g = guess_in(summary);
+    EXPECT_TRUE(g == guess || g == last_complete) << "guess " << g << " after a kill at " << delay << " s";
+    EXPECT_EQ(m["solver"]["status"], "Solve_Succeeded");
+    EXPECT_THAT(summary, HasSubstr(fmt::format("| objective | {:.10g} |", m["solver"]["objective"].get<double>())))
+        << "summary.md and metrics.json of different runs (killed after " << delay << " s)";
+    last_complete = g;
   }
 }
 
