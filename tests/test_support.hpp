@@ -80,13 +80,8 @@ inline bool shared_file_present(const std::string& path) {
 }  // namespace gaitopt::testing
 
 /// Skips the test when `path` (shared reference data) does not exist — fails instead under CI.
-#define GAITOPT_REQUIRE_SHARED(path)                                                   \
-  do {                                                                                 \
-    if (!std::filesystem::exists(path)) {                                              \
-      if (::gaitopt::testing::running_under_ci()) FAIL() << "shared data missing: " << (path); \
-      GTEST_SKIP() << "shared data not found: " << (path);                             \
-    }                                                                                  \
-  } while (0)
+#define GAITOPT_REQUIRE_SHARED(path) \
+  GAITOPT_REQUIRE(std::filesystem::exists(path), "shared data " + std::string(path))
 
 /// Skips the test when `available` is false (a backend or tool gaitopt was built or set up
 /// without) — fails instead under CI, where setup installs everything.

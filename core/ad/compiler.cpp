@@ -46,10 +46,6 @@ std::string fnv_hex(const std::string& s) {
   return fmt::format("{:016x}", h);
 }
 
-void write_atomically(const fs::path& path, const std::string& text) {
-  write_file_atomically(path.string(), text);
-}
-
 // An exclusive flock on a cache entry's lock file, held until destruction; waiting for it
 // gives way to a stop request.
 class CacheLock {
@@ -194,8 +190,12 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
   // One process compiles an entry; the others wait for its lock and load the result. flock
   // locks end with their process, so a killed compile never leaves the entry locked.
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  CacheLock lock(ec ? -1 : ::open((dir / "lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644));
+  // The lock file of an entry folder, created with the folder; -1 when it cannot be.
+  auto open_lock = [&ec](const fs::path& entry_dir) {
+    fs::create_directories(entry_dir, ec);
+    return ec ? -1 : ::open((entry_dir / "lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  };
+  CacheLock lock(open_lock(dir));
   if (!lock.valid()) {
     // A cache that cannot be written (read-only, full, not creatable): a private one.
     const fs::path private_cache = fs::temp_directory_path() / fmt::format("gaitopt-cache-{}", getpid());
@@ -205,9 +205,7 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
                cache, ec ? ec.message() : std::string(std::strerror(errno)), private_cache.string());
     dir = private_cache / "kernels" / entry;
     so = dir / "kernel.so";
-    ec.clear();
-    fs::create_directories(dir, ec);
-    lock = CacheLock(ec ? -1 : ::open((dir / "lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644));
+    lock = CacheLock(open_lock(dir));
     if (!lock.valid()) {
       throw Error(fmt::format("{}: cannot create a kernel cache folder; set GAITOPT_CACHE_DIR or "
                               "codegen.cache_dir", dir.string()));
@@ -225,16 +223,14 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
     const std::string stem = i == 0 ? "kernel" : fmt::format("kernel_{}", i);
     sources.push_back(dir / (stem + ".c"));
     objects.push_back(dir / fmt::format("{}.{}.o", stem, tag));
-    write_atomically(sources.back(), code.units[i]);
+    write_file_atomically(sources.back().string(), code.units[i]);
   }
   const fs::path tmp_so = so.string() + fmt::format(".{}.tmp", tag);
   // Called from several threads; a stop request ends the compiler (Interrupted below).
-  std::atomic<bool> stopped{false};
-  auto run = [&stopped](const std::string& cmd, const fs::path& log) {
+  auto run = [](const std::string& cmd, const fs::path& log) {
     std::error_code ignored;
     fs::remove(log, ignored);
     const CommandResult r = run_command(cmd, log.string(), true);
-    if (r.stopped) stopped = true;
     if (r.exit_code == 0 || r.stopped) {
       fs::remove(log, ignored);
       return std::string();
@@ -271,7 +267,7 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
     for (const std::string& f : failures) {
       if (failure.empty()) failure = f;
     }
-    if (failure.empty() && !stopped && !stop_requested()) {
+    if (failure.empty() && !stop_requested()) {
       std::string link = fmt::format("{} -shared -o {}", cc, shell_quote(tmp_so.string()));
       for (const fs::path& o : objects) link += " " + shell_quote(o.string());
       failure = run(link + " -lm", dir / fmt::format("link.{}.log", tag));
@@ -279,7 +275,7 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
     for (const fs::path& o : objects) fs::remove(o, ec);
   }
   const double seconds = wall_seconds() - t0;
-  if (stopped || stop_requested()) {
+  if (stop_requested()) {  // a compiler run_command ended, or units never started
     fs::remove(tmp_so, ec);
     throw Interrupted("compiling a kernel");
   }

@@ -9,6 +9,18 @@
 
 namespace gaitopt {
 
+std::vector<std::string> split_table_line(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream s(line);
+  for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  for (auto& c : cells) {
+    const auto b = c.find_first_not_of(" \t"), e = c.find_last_not_of(" \t");
+    c = b == std::string::npos ? "" : c.substr(b, e - b + 1);
+  }
+  return cells;
+}
+
 double parse_table_cell(const std::string& text, const std::string& file, int line, int column,
                         const std::string& name) {
   const std::string where =
@@ -36,15 +48,9 @@ NumericTable read_numeric_table(const std::string& path) {
     const auto first = line.find_first_not_of(" \t");
     if (first == std::string::npos || line[first] == '#') continue;
     std::vector<double> row;
-    std::stringstream cells(line);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) {
-      const auto b = cell.find_first_not_of(" \t");
-      const auto e = cell.find_last_not_of(" \t");
-      const std::string text = b == std::string::npos ? "" : cell.substr(b, e - b + 1);
-      row.push_back(parse_table_cell(text, path, line_no, static_cast<int>(row.size()) + 1));
+    for (const std::string& cell : split_table_line(line)) {
+      row.push_back(parse_table_cell(cell, path, line_no, static_cast<int>(row.size()) + 1));
     }
-    if (line.back() == ',') parse_table_cell("", path, line_no, static_cast<int>(row.size()) + 1);
     if (!table.rows.empty() && row.size() != table.rows.front().size()) {
       throw Error(fmt::format("{}:{}: expected {} columns like the first data row, found {}",
                               path, line_no, table.rows.front().size(), row.size()));

@@ -21,15 +21,10 @@ inline bool stop_requested() { return stop_request_flag().load(); }
 inline void clear_stop_request() { stop_request_flag().store(false); }
 
 /// Thrown where a stop request ends work before a solve starts; `phase` names that work
-/// ("compiling tracking3d_interval").
+/// ("compiling tracking3d_interval"), what() says "interrupted while <phase>".
 class Interrupted : public std::runtime_error {
  public:
-  explicit Interrupted(const std::string& phase)
-      : std::runtime_error("interrupted while " + phase), phase_(phase) {}
-  const std::string& phase() const { return phase_; }
-
- private:
-  std::string phase_;
+  explicit Interrupted(const std::string& phase) : std::runtime_error("interrupted while " + phase) {}
 };
 
 inline void throw_if_stop_requested(const std::string& phase) {

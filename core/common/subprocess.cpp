@@ -18,19 +18,17 @@ namespace gaitopt {
 namespace {
 
 // Ends the child's process group: SIGTERM, then SIGKILL if it has not gone within 2 s.
-int end_group(pid_t pid) {
+void end_group(pid_t pid) {
   kill(-pid, SIGTERM);
-  int status = 0;
   for (int i = 0; i < 200; ++i) {
-    if (waitpid(pid, &status, WNOHANG) == pid) {
+    if (waitpid(pid, nullptr, WNOHANG) == pid) {
       kill(-pid, SIGKILL);  // what the shell left behind
-      return status;
+      return;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   kill(-pid, SIGKILL);
-  waitpid(pid, &status, 0);
-  return status;
+  waitpid(pid, nullptr, 0);
 }
 
 }  // namespace

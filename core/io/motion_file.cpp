@@ -46,19 +46,10 @@ MotionTable read_motion_table(const std::string& path) {
   while (first < lines.size() && skippable(lines[first])) ++first;
   if (first >= lines.size()) throw Error(fmt::format("{}: no column header found", path));
   auto split = [&](const std::string& line) {
+    if (separator == ',') return split_table_line(line);
     std::vector<std::string> cells;
-    if (separator == ',') {
-      std::stringstream s(line);
-      for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
-      if (!line.empty() && line.back() == ',') cells.emplace_back();  // a last, empty cell
-    } else {
-      std::stringstream s(line);
-      for (std::string c; s >> c;) cells.push_back(c);
-    }
-    for (auto& c : cells) {
-      const auto b = c.find_first_not_of(" \t"), e = c.find_last_not_of(" \t");
-      c = b == std::string::npos ? "" : c.substr(b, e - b + 1);
-    }
+    std::stringstream s(line);
+    for (std::string c; s >> c;) cells.push_back(c);
     return cells;
   };
   t.columns = split(lines[first]);

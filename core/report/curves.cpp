@@ -52,8 +52,7 @@ bool run_gnuplot(const std::string& plots_dir, const std::string& script,
   fs::remove(log);
   const std::string command = fmt::format("cd '{}' && gnuplot '{}'", plots_dir, script);
   if (run_command(command, log, false).exit_code != 0) {
-    notes.push_back(fmt::format("gnuplot failed (see {}); the plot data and script are in plots/",
-                                (fs::path(plots_dir) / "gnuplot.log").string()));
+    notes.push_back(fmt::format("gnuplot failed (see {}); the plot data and script are in plots/", log));
     return false;
   }
   return true;

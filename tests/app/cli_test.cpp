@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/io/motion_file.hpp"
 #include "tests/app/cli_support.hpp"
 #include "tests/test_support.hpp"
 
@@ -368,12 +369,7 @@ TEST(Cli, WarmCacheSkipsCompilation) {
   const std::string cmd = "solve " + spec(2) + " -q --set codegen.cache_dir=" + cache + " -o ";
   ASSERT_EQ(gaitopt(cmd + tmp("cold")).code, 0);
   ASSERT_EQ(gaitopt(cmd + tmp("warm")).code, 0);
-  auto summary = [](const std::string& dir) {
-    std::ifstream in(fs::path(dir) / "summary.md");
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
+  auto summary = [](const std::string& dir) { return read_text(fs::path(dir) / "summary.md"); };
   EXPECT_THAT(summary(tmp("cold")), HasSubstr("compiled (cc -O1)"));
   EXPECT_THAT(summary(tmp("warm")), HasSubstr("loaded from the cache"));
   EXPECT_THAT(summary(tmp("warm")), ::testing::Not(HasSubstr("compiled (cc")));
@@ -457,23 +453,10 @@ TEST(Cli, EvalPathsMomentArmsAreMinusTheLengthDerivatives) {
     const std::string surrogate =
         route == "surrogate" ? " --surrogate " + testing::source_dir() + "/data/surrogates/gait2d.yaml" : "";
     ASSERT_EQ(gaitopt("eval-paths " + osim + " --coordinates " + q + surrogate + " -o " + out).code, 0);
-    std::ifstream in(out);
-    std::string header, line;
-    std::getline(in, header);
-    std::vector<std::string> names;
-    std::stringstream hs(header);
-    for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
-    std::vector<std::vector<double>> rows;
-    while (std::getline(in, line)) {
-      std::vector<double> row;
-      std::stringstream ls(line);
-      for (std::string c; std::getline(ls, c, ',');) row.push_back(std::stod(c));
-      rows.push_back(row);
-    }
+    const MotionTable table = read_motion_table(out);
+    const std::vector<std::string>& names = table.columns;
+    const std::vector<std::vector<double>>& rows = table.rows;
     ASSERT_EQ(rows.size(), 9u);
-    auto column = [&](const std::string& name) {
-      return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
-    };
     int checked = 0;
     for (std::size_t c = 0; c < names.size(); ++c) {
       if (names[c].rfind("ma_", 0) != 0) continue;
@@ -481,8 +464,8 @@ TEST(Cli, EvalPathsMomentArmsAreMinusTheLengthDerivatives) {
         const std::string suffix = "_" + coords[i];
         if (names[c].size() <= suffix.size() || names[c].compare(names[c].size() - suffix.size(), suffix.size(), suffix) != 0) continue;
         const std::string muscle = names[c].substr(3, names[c].size() - 3 - suffix.size());
-        const std::size_t l = column("lmt_" + muscle);
-        ASSERT_LT(l, names.size()) << muscle;
+        const int l = table.column("lmt_" + muscle);
+        ASSERT_GE(l, 0) << muscle;
         const double fd = -(rows[1 + 2 * i][l] - rows[2 + 2 * i][l]) / (2 * h);
         EXPECT_NEAR(rows[0][c], fd, 1e-4 * 0.06) << route << " " << names[c];
         ++checked;

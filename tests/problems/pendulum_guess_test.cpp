@@ -2,11 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <sstream>
-
-#include <fstream>
-
 #include "core/common/error.hpp"
+#include "core/common/numeric_table.hpp"
 #include "tests/test_support.hpp"
 
 namespace gaitopt {
@@ -57,17 +54,12 @@ TEST(PendulumGuess, ReadsThePapersTable) {
   GAITOPT_REQUIRE_SHARED(file);
   const JointTrajectories zero = read_guess_table(file, 2, 25, 1);
   for (const auto& row : zero.q) EXPECT_EQ(row, (std::vector<double>{0, 0}));
-  // Guess 2 holds the table's numbers at every grid point: read here line by line.
+  // Guess 2 holds the table's numbers at every grid point: the rows read back as plain numbers.
   const JointTrajectories g2 = read_guess_table(file, 2, 25, 2);
   ASSERT_EQ(g2.q.size(), 101u);
-  std::ifstream in(file);
   int rows = 0;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream ss(line);
-    std::vector<double> v;
-    for (std::string c; std::getline(ss, c, ',');) v.push_back(std::stod(c));
-    ASSERT_EQ(v.size(), 8u) << line;
+  for (const std::vector<double>& v : read_numeric_table(file).rows) {
+    ASSERT_EQ(v.size(), 8u);
     if (v[0] != 2) continue;
     const auto p = static_cast<std::size_t>(v[1]);
     EXPECT_EQ(g2.q[p], (std::vector<double>{v[2], v[3]})) << "point " << p;
