@@ -20,6 +20,16 @@ set(CMAKE_EXE_LINKER_FLAGS_DEBUGASAN "${sanitize}")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# Fuzz build (scripts/fuzz.sh, clang): every object instrumented for libFuzzer's coverage and
+# checked by ASan + UBSan; only the core library and the harnesses of tests/fuzz are built.
+option(GAITOPT_FUZZ "build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
+if(GAITOPT_FUZZ)
+  set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                 -fno-omit-frame-pointer -g -O1)
+  add_compile_options(${fuzz_flags})
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -30,6 +40,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(pugixml REQUIRED)
 
 add_subdirectory(core)
+if(GAITOPT_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(app)
 
 find_package(benchmark QUIET)

@@ -23,6 +23,7 @@
 #include "core/run/check_derivatives.hpp"
 #include "core/run/eval_paths.hpp"
 #include "core/run/solve_spec.hpp"
+#include "core/run/memory_estimate.hpp"
 #include "core/common/stop_request.hpp"
 
 namespace {
@@ -196,7 +197,11 @@ int run_eval_paths(const std::string& osim, const std::string& coordinates,
 int run_validate(const std::string& spec_file, const std::vector<std::string>& sets) {
   const gaitopt::Spec spec = gaitopt::load_spec(spec_file, sets);
   gaitopt::check_solvable(spec);
-  std::printf("%s: valid\n%s\n", spec_file.c_str(), gaitopt::effective_spec_yaml(spec).c_str());
+  const gaitopt::MemoryEstimate memory = gaitopt::estimate_solve_memory(spec);
+  std::printf("%s: valid (%lld variables, %lld constraints; a solve needs about %.2f GiB of memory)\n%s\n",
+              spec_file.c_str(), static_cast<long long>(memory.variables),
+              static_cast<long long>(memory.constraints), memory.bytes / (1024.0 * 1024 * 1024),
+              gaitopt::effective_spec_yaml(spec).c_str());
   return 0;
 }
 

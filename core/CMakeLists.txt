@@ -57,6 +57,7 @@ add_library(gaitopt_core STATIC
   report/trajectory_files.cpp
   run/check_derivatives.cpp
   run/eval_paths.cpp
+  run/memory_estimate.cpp
   run/solve_spec.cpp
 )
 target_include_directories(gaitopt_core PUBLIC ${PROJECT_SOURCE_DIR})

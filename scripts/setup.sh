@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Install gaitopt's build and run-time dependencies from Debian 12 packages.
 # Idempotent: does nothing (not even `apt-get update`) when everything is already installed.
-# Needs root (or sudo) only when something is missing.
+# Needs root (or sudo) only when something is missing. Extra package names given as arguments
+# are installed too (scripts/fuzz.sh adds clang and libFuzzer's runtime).
 set -euo pipefail
 
 packages=(
@@ -14,6 +15,7 @@ packages=(
   libtcc-dev tcc                       # codegen.compiler: libtcc (in-memory compilation)
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   gnuplot-nox                          # report plots (PNG via cairo, SVG)
+  "$@"
 )
 
 missing=()

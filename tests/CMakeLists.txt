@@ -16,6 +16,9 @@ function(gaitopt_test name source)
                        ENVIRONMENT "GAITOPT_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache")
 endfunction()
 
+# The fuzz harnesses replay their regression inputs and seeds (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
+
 gaitopt_test(scratch_test common/scratch_test.cpp)
 gaitopt_test(spline_test common/spline_test.cpp)
 gaitopt_test(signal_test common/signal_test.cpp)
@@ -36,6 +39,7 @@ gaitopt_test(skeleton_muscle_kernel_test problems/skeleton_muscle_kernel_test.cp
 gaitopt_test(predictive2d_test problems/predictive2d_test.cpp)
 gaitopt_test(tracked_trial_test problems/tracked_trial_test.cpp)
 gaitopt_test(tracking3d_test problems/tracking3d_test.cpp)
+gaitopt_test(memory_estimate_test run/memory_estimate_test.cpp)
 gaitopt_test(cli_test app/cli_test.cpp)
 add_dependencies(cli_test gaitopt)
 gaitopt_test(predictive2d_cli_test app/predictive2d_cli_test.cpp)

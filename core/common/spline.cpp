@@ -14,6 +14,11 @@ SimmSpline::SimmSpline(std::vector<double> x, std::vector<double> y) : x_(std::m
     throw Error(fmt::format("a spline needs at least two (x, y) points of equal count, got {} x and {} y",
                             x_.size(), y_.size()));
   }
+  // The knots' system is solved densely: bound its size (OpenSim's splines have tens of knots).
+  constexpr int kMaxKnots = 2000;
+  if (n > kMaxKnots) {
+    throw Error(fmt::format("a spline of {} knots is more than gaitopt takes ({})", n, kMaxKnots));
+  }
   for (int i = 0; i + 1 < n; ++i) {
     if (!(x_[i + 1] > x_[i])) throw Error(fmt::format("spline knots must increase (x[{}] = {}, x[{}] = {})", i, x_[i], i + 1, x_[i + 1]));
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -13,6 +14,13 @@
 
 namespace gaitopt {
 namespace {
+
+std::string trimmed(const char* s) {
+  std::string t(s);
+  const auto b = t.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  return t.substr(b, t.find_last_not_of(" \t\r\n") - b + 1);
+}
 
 class Reader {
  public:
@@ -40,9 +48,30 @@ class Reader {
     const pugi::xml_node n = owner.child(child);
     std::vector<double> v;
     std::stringstream s(n.child_value());
-    for (double x; s >> x;) v.push_back(x);
+    for (std::string word; s >> word;) {
+      char* end = nullptr;
+      v.push_back(std::strtod(word.c_str(), &end));
+      if (end != word.c_str() + word.size() || !std::isfinite(v.back())) {
+        fail(owner, fmt::format("<{}> should hold finite numbers, has '{}'", child, word));
+      }
+    }
     if (count > 0 && v.size() != count) {
       fail(owner, fmt::format("<{}> should hold {} numbers, has {}", child, count, v.size()));
+    }
+    return v;
+  }
+  /// The finite number held by `owner`'s element `child`; `fallback` when the element is absent
+  /// or empty, an error naming the line when there is no fallback or the text is no number.
+  double number(const pugi::xml_node& owner, const char* child, std::optional<double> fallback = {}) const {
+    const std::string text = trimmed(owner.child(child).child_value());
+    if (text.empty()) {
+      if (fallback) return *fallback;
+      fail(owner, fmt::format("<{}> is missing: expected a number", child));
+    }
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (end != text.c_str() + text.size() || !std::isfinite(v)) {
+      fail(owner, fmt::format("<{}> should be a finite number, is '{}'", child, text));
     }
     return v;
   }
@@ -60,18 +89,6 @@ class Reader {
   std::string path_, text_;
   pugi::xml_document doc_;
 };
-
-std::string trimmed(const char* s) {
-  std::string t(s);
-  const auto b = t.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  return t.substr(b, t.find_last_not_of(" \t\r\n") - b + 1);
-}
-
-// A number child, or `fallback` when absent.
-double number_or(const pugi::xml_node& n, const char* child, double fallback) {
-  return n.child(child) ? std::stod(trimmed(n.child_value(child))) : fallback;
-}
 
 // The 4.x socket's value, else the 3.x element's: the two formats name references differently.
 std::string socket_or(const pugi::xml_node& n, const std::string& socket, const std::string& v3) {
@@ -123,7 +140,7 @@ class Importer {
   void read_body(const pugi::xml_node& b, bool v4) {
     Body body;
     body.name = b.attribute("name").as_string();
-    body.mass = std::stod(trimmed(b.child_value("mass")).empty() ? "0" : trimmed(b.child_value("mass")));
+    body.mass = r_.number(b, "mass", 0.0);
     body.com = r_.vec3(b, "mass_center");
     double I[6] = {0, 0, 0, 0, 0, 0};  // xx yy zz xy xz yz
     if (v4) {
@@ -131,7 +148,7 @@ class Importer {
       std::copy(v.begin(), v.end(), I);
     } else {
       const char* names[6] = {"inertia_xx", "inertia_yy", "inertia_zz", "inertia_xy", "inertia_xz", "inertia_yz"};
-      for (int k = 0; k < 6; ++k) I[k] = number_or(b, names[k], 0.0);
+      for (int k = 0; k < 6; ++k) I[k] = r_.number(b, names[k], 0.0);
     }
     body.inertia = inertia_from_moments(I);
     for (int k = 0; k < 3; ++k) {
@@ -185,7 +202,7 @@ class Importer {
   int add_coordinate(const pugi::xml_node& c) {
     Coordinate co;
     co.name = c.attribute("name").as_string();
-    co.default_value = number_or(c, "default_value", 0.0);
+    co.default_value = r_.number(c, "default_value", 0.0);
     if (c.child("range")) {
       const auto v = r_.numbers(c, "range", 2);
       co.range_min = v[0];
@@ -208,12 +225,12 @@ class Importer {
     const std::string type = f.name();
     if (type.empty()) return {AxisFunction::Kind::kConstant, -1, {0.0}};
     if (type == "Constant") {
-      return {AxisFunction::Kind::kConstant, -1, {scale * std::stod(trimmed(f.child_value("value")))}};
+      return {AxisFunction::Kind::kConstant, -1, {scale * r_.number(f, "value")}};
     }
     if (type == "MultiplierFunction") {
       pugi::xml_node inner = f.child("function");
       if (inner && !inner.attribute("name")) inner = inner.first_child();
-      const double s = number_or(f, "scale", 1.0);
+      const double s = r_.number(f, "scale", 1.0);
       return parse_function(inner, axis, coordinate, scale * s);
     }
     if (coordinate < 0) r_.fail(axis, fmt::format("a {} needs a coordinate", type));
@@ -337,13 +354,13 @@ class Importer {
     CoordinateFunction cf;
     cf.coordinate = coordinate;
     while (std::string(f.name()) == "MultiplierFunction") {
-      cf.scale *= number_or(f, "scale", 1.0);
+      cf.scale *= r_.number(f, "scale", 1.0);
       f = f.child("function").first_child();
     }
     const std::string type = f.name();
     if (type == "Constant") {
       cf.kind = CoordinateFunction::Kind::kConstant;
-      cf.constant = std::stod(trimmed(f.child_value("value")));
+      cf.constant = r_.number(f, "value");
     } else if (type == "LinearFunction") {
       const auto c = r_.numbers(f, "coefficients", 2);
       cf.kind = CoordinateFunction::Kind::kLinear;
@@ -415,7 +432,7 @@ class Importer {
       Muscle mu;
       mu.name = m.attribute("name").as_string();
       mu.type = type;
-      auto number = [&](const char* key, double fallback) { return number_or(m, key, fallback); };
+      auto number = [&](const char* key, double fallback) { return r_.number(m, key, fallback); };
       MuscleParameters& p = mu.parameters;
       p.max_isometric_force = number("max_isometric_force", 0);
       p.optimal_fiber_length = number("optimal_fiber_length", 0);
@@ -451,7 +468,7 @@ class Importer {
         CoordinateActuatorSpec a;
         a.name = f.attribute("name").as_string();
         a.coordinate = coordinate_named(f, trimmed(f.child_value("coordinate")));
-        auto number = [&](const char* k, double d) { return number_or(f, k, d); };
+        auto number = [&](const char* k, double d) { return r_.number(f, k, d); };
         a.optimal_force = number("optimal_force", 1);
         a.min_control = number("min_control", -1);
         a.max_control = number("max_control", 1);
@@ -473,14 +490,14 @@ class Importer {
       const std::string frame = socket_or(sphere, "socket_frame", "body_name");
       c.body = body_named(sphere, frame);
       c.center = r_.vec3(sphere, "location");
-      c.radius = std::stod(trimmed(sphere.child_value("radius")));
+      c.radius = r_.number(sphere, "radius");
       const std::string half_frame = socket_or(half, "socket_frame", "body_name");
       if (body_named(half, half_frame) != -1) r_.fail(half, "only half spaces fixed to ground are supported");
       // Simbody's half space is x > 0 of its frame: the outward normal is −x of that frame.
       const Mat3<double> R = body_fixed_xyz(r_.vec3(half, "orientation"));
       c.normal = {-R.m[0][0], -R.m[1][0], -R.m[2][0]};
       c.offset = dot(c.normal, r_.vec3(half, "location"));
-      auto number = [&](const char* k, double d) { return number_or(f, k, d); };
+      auto number = [&](const char* k, double d) { return r_.number(f, k, d); };
       SmoothContactParameters& p = c.parameters;
       p.stiffness = number("stiffness", p.stiffness);
       p.dissipation = number("dissipation", p.dissipation);

@@ -117,6 +117,8 @@ Spec load_spec(const std::string& file, const std::vector<std::string>& override
   source->base_dir = fs::path(file).parent_path().string();
   YAML::Node root = load_yaml_file(file, "spec file");
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  // A spec that is a single value or a list is refused before --set writes keys into it.
+  MapReader(root, "", source);
   for (const auto& o : overrides) apply_override(root, o, *source);
 
   MapReader top(root, "", source);

@@ -9,6 +9,7 @@
 #include "core/common/cpu_timer.hpp"
 #include "core/common/stop_request.hpp"
 #include "core/ocp/radau_transcription.hpp"
+#include "core/run/memory_estimate.hpp"
 
 #include "core/solve/derivative_backend.hpp"
 #include "core/solve/nlp_evaluator.hpp"
@@ -29,6 +30,7 @@ void check_solvable(const Spec& spec) {
   require_linear_solver_available(spec.solver.linear_solver,
                                   fmt::format("{}: solver.linear_solver", spec.file));
   check_ipopt_options(spec.solver);
+  refuse_if_too_large(spec);
 }
 
 namespace {

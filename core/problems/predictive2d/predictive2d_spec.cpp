@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/common/numeric_table.hpp"
 #include "core/io/model_file.hpp"
 
 namespace gaitopt {
@@ -27,17 +28,13 @@ std::vector<MetabolicMuscle> read_metabolic_table(const std::string& file, const
       header = false;
       continue;
     }
-    std::stringstream ss(line);
-    std::string name, tension, fraction;
-    std::getline(ss, name, ',');
-    std::getline(ss, tension, ',');
-    std::getline(ss, fraction, ',');
-    try {
-      table[name] = {std::stod(tension), std::stod(fraction)};
-    } catch (const std::exception&) {
+    const std::vector<std::string> cells = split_table_line(line);
+    if (cells.size() != 3) {
       where.fail(key, fmt::format("{}:{}: expected muscle,specific_tension_MPa,"
                                   "slow_twitch_fraction, got '{}'", file, line_no, line));
     }
+    table[cells[0]] = {parse_table_cell(cells[1], file, line_no, 2, "specific_tension_MPa"),
+                       parse_table_cell(cells[2], file, line_no, 3, "slow_twitch_fraction")};
   }
   std::vector<MetabolicMuscle> out;
   for (const Muscle& m : model.muscles) {

@@ -5,21 +5,12 @@
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/common/numeric_table.hpp"
 #include "core/common/signal.hpp"
 #include "core/problems/tracking3d/tracked_trial.hpp"
 
 namespace gaitopt {
 namespace {
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream ss(line);
-  for (std::string c; std::getline(ss, c, ',');) {
-    const auto b = c.find_first_not_of(" \t\r"), e = c.find_last_not_of(" \t\r");
-    cells.push_back(b == std::string::npos ? "" : c.substr(b, e - b + 1));
-  }
-  return cells;
-}
 
 /// Coordinates, speeds and accelerations per sample row (N × n_dof).
 struct JointRows {
@@ -126,7 +117,7 @@ MuscleGuessTable read_muscle_guess_table(const std::string& path) {
     // A header may also be written as a comment, '# time,...'.
     if (header.empty() && line.rfind("# time,", 0) == 0) line = line.substr(2);
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-    const std::vector<std::string> cells = split_csv(line);
+    const std::vector<std::string> cells = split_table_line(line);
     if (header.empty()) {
       header = cells;
       if (header.empty() || header[0] != "time") {
@@ -141,13 +132,7 @@ MuscleGuessTable read_muscle_guess_table(const std::string& path) {
                               header.size(), cells.size()));
     }
     for (std::size_t c = 0; c < cells.size(); ++c) {
-      try {
-        std::size_t used = 0;
-        target[c]->push_back(std::stod(cells[c], &used));
-        if (used != cells[c].size()) throw std::invalid_argument("trailing characters");
-      } catch (const std::exception&) {
-        throw Error(fmt::format("{}:{}: expected a number, found '{}'", path, line_no, cells[c]));
-      }
+      target[c]->push_back(parse_table_cell(cells[c], path, line_no, static_cast<int>(c) + 1, header[c]));
     }
   }
   if (t.time.size() < 2) throw Error(fmt::format("{}: fewer than two rows", path));

@@ -1,0 +1,3 @@
+name: x
+bodies:
+  - {name: b, mass: 1}
