@@ -185,7 +185,7 @@ int run_eval_paths(const std::string& osim, const std::string& coordinates,
   const gaitopt::ModelFile imp = gaitopt::load_model(osim);
   const gaitopt::MotionTable input = gaitopt::read_motion_table(coordinates);
   std::vector<gaitopt::MuscleSurrogate> surrogates;
-  if (!surrogate_file.empty()) surrogates = gaitopt::read_surrogates_yaml(surrogate_file, imp.model);
+  if (!surrogate_file.empty()) surrogates = gaitopt::read_surrogates_yaml(surrogate_file, imp.model, imp.muscles);
   const gaitopt::PathTable t =
       gaitopt::evaluate_paths(imp, input, surrogate_file.empty() ? nullptr : &surrogates);
   gaitopt::write_path_table_csv(out, t);

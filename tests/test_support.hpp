@@ -3,8 +3,10 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -54,6 +56,14 @@ inline std::vector<double> random_vector(int n, std::mt19937& rng, double lo = -
 
 /// gaitopt's source tree (for specs and data) and the shared reference data.
 inline std::string source_dir() { return GAITOPT_TEST_SOURCE_DIR; }
+
+/// A file's whole text ("" when it cannot be read).
+inline std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 inline std::string shared_data() {
   if (const char* env = std::getenv("GAITOPT_SHARED_DATA")) return env;
   return source_dir() + "/../shared/data";

@@ -39,7 +39,11 @@ void write_surrogates_yaml(const std::string& path, const std::string& origin,
                      "from {}\n{}\n", origin, e.c_str());
 }
 
-std::vector<MuscleSurrogate> read_surrogates_yaml(const std::string& path, const MultibodyModel& model) {
+namespace {
+
+// `muscles`, when given, are the names every surrogate must belong to.
+std::vector<MuscleSurrogate> read_surrogates(const std::string& path, const MultibodyModel& model,
+                                             const std::vector<Muscle>* muscles) {
   const YAML::Node root = load_yaml_file(path, "surrogate file");
   auto source = std::make_shared<SpecSource>();
   source->file = path;
@@ -50,6 +54,18 @@ std::vector<MuscleSurrogate> read_surrogates_yaml(const std::string& path, const
   for (MapReader m : top.list_of_maps("muscles")) {
     MuscleSurrogate s;
     s.muscle = m.string("muscle", "");
+    if (muscles != nullptr) {
+      std::vector<std::string> muscle_names;
+      for (const Muscle& mu : *muscles) muscle_names.push_back(mu.name);
+      if (std::find(muscle_names.begin(), muscle_names.end(), s.muscle) == muscle_names.end()) {
+        const std::string near = closest_match(s.muscle, muscle_names);
+        m.fail("muscle", fmt::format("'{}' is not a muscle of the model{}", s.muscle,
+                                     near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near)));
+      }
+      for (const MuscleSurrogate& earlier : out) {
+        if (earlier.muscle == s.muscle) m.fail("muscle", fmt::format("a second surrogate for '{}'", s.muscle));
+      }
+    }
     for (const auto& c : m.strings("coordinates")) {
       const auto it = std::find(names.begin(), names.end(), c);
       if (it == names.end()) m.fail("coordinates", fmt::format("'{}' is not a coordinate of the model", c));
@@ -65,6 +81,29 @@ std::vector<MuscleSurrogate> read_surrogates_yaml(const std::string& path, const
   }
   top.finish();
   return out;
+}
+
+}  // namespace
+
+std::vector<MuscleSurrogate> read_surrogates_yaml(const std::string& path, const MultibodyModel& model) {
+  return read_surrogates(path, model, nullptr);
+}
+
+std::vector<MuscleSurrogate> read_surrogates_yaml(const std::string& path, const MultibodyModel& model,
+                                                  const std::vector<Muscle>& muscles) {
+  std::vector<MuscleSurrogate> read = read_surrogates(path, model, &muscles);
+  std::vector<MuscleSurrogate> ordered;
+  for (const Muscle& mu : muscles) {
+    const auto it = std::find_if(read.begin(), read.end(),
+                                 [&](const MuscleSurrogate& s) { return s.muscle == mu.name; });
+    if (it == read.end()) {
+      throw Error(fmt::format("{}: no surrogate for muscle '{}' of the model ({} muscles, {} "
+                              "surrogates; refit with gaitopt fit-surrogates)",
+                              path, mu.name, muscles.size(), read.size()));
+    }
+    ordered.push_back(std::move(*it));
+  }
+  return ordered;
 }
 
 std::string surrogate_fit_report(const MultibodyModel& model, const std::vector<MuscleSurrogate>& fits) {

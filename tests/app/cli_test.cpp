@@ -32,12 +32,7 @@ using testing::CliRun;
 using testing::gaitopt;
 
 std::string spec(int n) { return testing::source_dir() + "/specs/pendulum/pendulum" + std::to_string(n) + ".yaml"; }
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_text;
 std::string tmp(const std::string& name) { return (fs::temp_directory_path() / "gaitopt_cli_test" / name).string(); }
 
 TEST(Cli, VersionAndHelp) {

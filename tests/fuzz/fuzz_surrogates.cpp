@@ -1,5 +1,5 @@
 // Fuzz harness: surrogate coefficient files, read against the bundled 2D model (their
-// coordinate names must exist in it).
+// coordinate and muscle names must exist in it).
 
 #include "core/io/model_file.hpp"
 #include "core/io/surrogate_file.hpp"
@@ -7,8 +7,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace gaitopt::fuzz;
-  static const gaitopt::MultibodyModel model =
-      gaitopt::read_model_yaml(source_dir() + "/data/models/gait2d.yaml");
+  static const gaitopt::ModelFile model =
+      gaitopt::read_model_file(source_dir() + "/data/models/gait2d.yaml");
   const std::string file = write_input(data, size, "surrogates.yaml");
-  return read_or_reject([&] { (void)gaitopt::read_surrogates_yaml(file, model); });
+  return read_or_reject([&] { (void)gaitopt::read_surrogates_yaml(file, model.model, model.muscles); });
 }

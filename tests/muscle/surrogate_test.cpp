@@ -1,13 +1,17 @@
 // Polynomial surrogates: the paper's basis enumeration, exact recovery of a polynomial path,
 // and the 3 mm fit on every muscle of the 2D subject.
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "core/common/error.hpp"
 
+#include "core/io/model_file.hpp"
 #include "core/io/osim_import.hpp"
+#include "core/io/surrogate_file.hpp"
 #include "core/muscle/surrogate.hpp"
 #include "tests/test_support.hpp"
 
@@ -155,6 +159,49 @@ TEST(Surrogate, HipMusclesOfThe3dSubjectWithin3mmOverGaitRanges) {
     EXPECT_LE(s.rms_length, 0.003) << mu.name;
     for (double r : s.rms_moment_arm) EXPECT_LE(r, 0.003) << mu.name;
   }
+}
+
+}  // namespace
+}  // namespace gaitopt
+
+namespace gaitopt {
+namespace {
+
+// The shipped 2D surrogate file with one edit, read against the 2D model's muscles.
+std::string edited_surrogate_file(const std::string& from, const std::string& to, const std::string& name) {
+  const std::string text = testing::read_text(testing::source_dir() + "/data/surrogates/gait2d.yaml");
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos);
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(path) << text.substr(0, at) + to + text.substr(at + from.size());
+  return path;
+}
+
+TEST(SurrogateFile, MusclesMustBeTheModelsOneEach) {
+  const ModelFile model = read_model_file(testing::source_dir() + "/data/models/gait2d.yaml");
+  const auto all = read_surrogates_yaml(testing::source_dir() + "/data/surrogates/gait2d.yaml",
+                                        model.model, model.muscles);
+  ASSERT_EQ(all.size(), model.muscles.size());
+  for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(all[i].muscle, model.muscles[i].name);
+
+  const std::string unknown = edited_surrogate_file("muscle: bifemsh_r", "muscle: bifemsh_x", "unknown.yaml");
+  EXPECT_THAT([&] { read_surrogates_yaml(unknown, model.model, model.muscles); },
+              ::testing::ThrowsMessage<Error>(::testing::AllOf(
+                  ::testing::HasSubstr("unknown.yaml:10:"),
+                  ::testing::HasSubstr("'bifemsh_x' is not a muscle of the model (did you mean 'bifemsh_r'?)"))));
+
+  const std::string twice = edited_surrogate_file("muscle: bifemsh_r", "muscle: hamstrings_r", "twice.yaml");
+  EXPECT_THAT([&] { read_surrogates_yaml(twice, model.model, model.muscles); },
+              ::testing::ThrowsMessage<Error>(::testing::HasSubstr("a second surrogate for 'hamstrings_r'")));
+
+  const std::string text = testing::read_text(testing::source_dir() + "/data/surrogates/gait2d.yaml");
+  const std::size_t first = text.find("  - muscle: bifemsh_r"), next = text.find("  - muscle:", first + 5);
+  const std::string missing = (std::filesystem::temp_directory_path() / "missing.yaml").string();
+  std::ofstream(missing) << text.substr(0, first) + text.substr(next);
+  EXPECT_THAT([&] { read_surrogates_yaml(missing, model.model, model.muscles); },
+              ::testing::ThrowsMessage<Error>(::testing::AllOf(
+                  ::testing::HasSubstr("missing.yaml: no surrogate for muscle 'bifemsh_r'"),
+                  ::testing::HasSubstr("18 muscles, 17 surrogates"))));
 }
 
 }  // namespace

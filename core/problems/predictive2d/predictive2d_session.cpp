@@ -26,7 +26,7 @@ class Predictive2dSession : public ProblemSession {
   explicit Predictive2dSession(const Spec& spec)
       : spec_(spec), section_(spec.section<Predictive2dSpec>()),
         model_(load_model(section_.model_file)),
-        problem_(model_, read_surrogates_yaml(section_.surrogate_file, model_.model),
+        problem_(model_, read_surrogates_yaml(section_.surrogate_file, model_.model, model_.muscles),
                  section_.options) {
     const int N = spec.intervals;
     CoordinateGuess coords;

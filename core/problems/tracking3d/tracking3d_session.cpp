@@ -28,7 +28,7 @@ std::unique_ptr<Tracking3dProblem> make_problem(const Spec& spec, const Tracking
       read_motion_table(s.files.ik), read_motion_table(s.files.id), read_motion_table(s.files.grf),
       Tracking3dProblem::dof_names(model), Tracking3dProblem::dof_rotational(model),
       spec.intervals, s.processing);
-  return std::make_unique<Tracking3dProblem>(model, read_surrogates_yaml(s.files.surrogates, model.model),
+  return std::make_unique<Tracking3dProblem>(model, read_surrogates_yaml(s.files.surrogates, model.model, model.muscles),
                                              std::move(trial), s.options);
 }
 
