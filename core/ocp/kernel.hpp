@@ -39,6 +39,13 @@ class Kernel {
   virtual int n_out() const = 0;
   virtual bool has_objective() const = 0;
 
+  /// What input i and output k are, for messages ("x_k,2 soleus_r activation",
+  /// "hill_equilibrium soleus_r"); the physical value of input i is its value times
+  /// input_scale(i). Kernels that say nothing more are named by index.
+  virtual std::string input_name(int i) const { return "input " + std::to_string(i); }
+  virtual std::string output_name(int k) const { return "output " + std::to_string(k); }
+  virtual double input_scale(int) const { return 1.0; }
+
   virtual void eval(const double* in, const double* param, double* out,
                     double* objective) const = 0;
   virtual void eval(const Dep* in, const Dep* param, Dep* out, Dep* objective) const = 0;

@@ -25,7 +25,8 @@ int Nlp::add_kernel(std::unique_ptr<Kernel> kernel) {
 }
 
 void Nlp::add_instance(int id, std::vector<int> inputs, std::vector<double> param,
-                       const std::vector<double>& lower, const std::vector<double>& upper) {
+                       const std::vector<double>& lower, const std::vector<double>& upper,
+                       std::string label) {
   GAITOPT_ASSERT(id >= 0 && id < static_cast<int>(kernels_.size()), "kernel id {}", id);
   const Kernel& k = *kernels_[id];
   GAITOPT_ASSERT(static_cast<int>(inputs.size()) == k.n_in(), "{}: inputs", k.name());
@@ -34,7 +35,7 @@ void Nlp::add_instance(int id, std::vector<int> inputs, std::vector<double> para
                      static_cast<int>(upper.size()) == k.n_out(),
                  "{}: bounds", k.name());
   for (int v : inputs) GAITOPT_ASSERT(v >= 0 && v < n_variables(), "{}: input {}", k.name(), v);
-  KernelInstance inst{id, std::move(inputs), std::move(param), n_constraints()};
+  KernelInstance inst{id, std::move(inputs), std::move(param), n_constraints(), std::move(label)};
   g_lower_.insert(g_lower_.end(), lower.begin(), lower.end());
   g_upper_.insert(g_upper_.end(), upper.begin(), upper.end());
   instances_.push_back(std::move(inst));

@@ -19,6 +19,7 @@ struct KernelInstance {
   std::vector<int> inputs;    ///< NLP variable index of each kernel input (dim n_in)
   std::vector<double> param;  ///< constant data (dim n_param)
   int first_row = 0;          ///< rows [first_row, first_row + n_out) of g
+  std::string label;          ///< where it sits, for messages (e.g. "mesh interval 17")
 };
 
 class Nlp {
@@ -32,7 +33,8 @@ class Nlp {
   /// Appends an instance of kernel `id` whose outputs become new constraint rows with the
   /// given bounds (dim n_out each; equal bounds make an equality).
   void add_instance(int id, std::vector<int> inputs, std::vector<double> param,
-                    const std::vector<double>& lower, const std::vector<double>& upper);
+                    const std::vector<double>& lower, const std::vector<double>& upper,
+                    std::string label = "");
 
   int n_variables() const { return static_cast<int>(x_lower_.size()); }
   int n_constraints() const { return static_cast<int>(g_lower_.size()); }

@@ -73,6 +73,8 @@ struct OcpDescription {
   std::vector<std::string> state_names, control_names;  ///< for reports
   std::vector<std::string> state_units, control_units;
   std::vector<std::string> parameter_names, parameter_units;
+  /// Names of the path and boundary constraints (empty: named by index), for messages.
+  std::vector<std::string> path_names, boundary_names;
 
   double parameter_offset(int i) const { return p_offset.empty() ? 0.0 : p_offset[i]; }
 };

@@ -43,6 +43,26 @@ class RadauLayout {
   int n_;
 };
 
+namespace detail {
+/// names[i], or "<kind> i" when the problem gave no names.
+inline std::string entry_name(const std::vector<std::string>& names, const char* kind, int i) {
+  return i < static_cast<int>(names.size()) ? names[i] : std::string(kind) + " " + std::to_string(i);
+}
+/// The trailing inputs after the states and controls: [P, T?, E0?, EN?].
+inline std::string trailing_input_name(const OcpDescription& d, int i) {
+  if (i < d.n_parameters) return entry_name(d.parameter_names, "parameter", i);
+  if (d.free_final_time && i == d.n_parameters) return "final time";
+  return "objective endpoint state " + std::to_string(i - d.n_parameters - (d.free_final_time ? 1 : 0));
+}
+inline double trailing_input_scale(const OcpDescription& d, int i) {
+  if (i < d.n_parameters) return d.p_scale[i];
+  if (d.free_final_time && i == d.n_parameters) return d.final_time_scale;
+  const int n_ends = static_cast<int>(d.objective_endpoint_states.size());
+  const int e = i - d.n_parameters - (d.free_final_time ? 1 : 0);
+  return d.x_scale[d.objective_endpoint_states[e % n_ends]];
+}
+}  // namespace detail
+
 /// Unscaling shared by the kernels: the trailing inputs [P (n_parameters), T (if free)].
 template <class S>
 struct TrailingInputs {
@@ -76,6 +96,34 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
   int n_param() const override { return 1 + d_.n_data; }
   int n_out() const override { return 4 * d_.nx + d_.n_path; }
   bool has_objective() const override { return true; }
+
+  std::string input_name(int i) const override {
+    const int nx = d_.nx, nu = d_.nu;
+    if (i < nx) return "x_k " + detail::entry_name(d_.state_names, "state", i);
+    if (i < nx + nu) return "u_k " + detail::entry_name(d_.control_names, "control", i - nx);
+    if (i < 4 * nx + nu) {
+      const int j = (i - nx - nu) / nx + 1;
+      return "x_k," + std::to_string(j) + " " + detail::entry_name(d_.state_names, "state", (i - nx - nu) % nx);
+    }
+    if (i < 5 * nx + nu) return "x_k+1 " + detail::entry_name(d_.state_names, "state", i - 4 * nx - nu);
+    return detail::trailing_input_name(d_, i - 5 * nx - nu);
+  }
+  std::string output_name(int k) const override {
+    const int nx = d_.nx;
+    if (k < 3 * nx) {
+      return "collocation of " + detail::entry_name(d_.state_names, "state", k % nx) +
+             " at point " + std::to_string(k / nx + 1);
+    }
+    if (k < 3 * nx + d_.n_path) return detail::entry_name(d_.path_names, "path constraint", k - 3 * nx);
+    return "continuity of " + detail::entry_name(d_.state_names, "state", k - 3 * nx - d_.n_path);
+  }
+  double input_scale(int i) const override {
+    const int nx = d_.nx, nu = d_.nu;
+    if (i < nx) return d_.x_scale[i];
+    if (i < nx + nu) return d_.u_scale[i - nx];
+    if (i < 5 * nx + nu) return d_.x_scale[(i - nx - nu) % nx];
+    return detail::trailing_input_scale(d_, i - 5 * nx - nu);
+  }
 
   template <class S>
   void compute(const S* in, const S* param, S* out, S* objective) const {
@@ -160,6 +208,19 @@ class RadauBoundaryKernel : public KernelFor<RadauBoundaryKernel<Problem>> {
   int n_out() const override { return d_.n_boundary; }
   bool has_objective() const override { return false; }
 
+  std::string input_name(int i) const override {
+    if (i < d_.nx) return "x_0 " + detail::entry_name(d_.state_names, "state", i);
+    if (i < 2 * d_.nx) return "x_N " + detail::entry_name(d_.state_names, "state", i - d_.nx);
+    return detail::trailing_input_name(d_, i - 2 * d_.nx);
+  }
+  std::string output_name(int k) const override {
+    return detail::entry_name(d_.boundary_names, "boundary constraint", k);
+  }
+  double input_scale(int i) const override {
+    if (i < 2 * d_.nx) return d_.x_scale[i % d_.nx];
+    return detail::trailing_input_scale(d_, i - 2 * d_.nx);
+  }
+
   template <class S>
   void compute(const S* in, const S*, S* out, S*) const {
     Scratch<S> scratch;
@@ -191,6 +252,10 @@ void append_trailing_inputs(const OcpDescription& d, const RadauLayout& layout,
 template <class Problem>
 Nlp transcribe_radau(const Problem& problem, int intervals, const OcpGuess& guess) {
   const OcpDescription& d = problem.description();
+  GAITOPT_ASSERT(d.path_names.empty() || static_cast<int>(d.path_names.size()) == d.n_path,
+                 "{} path names for {} path constraints", d.path_names.size(), d.n_path);
+  GAITOPT_ASSERT(d.boundary_names.empty() || static_cast<int>(d.boundary_names.size()) == d.n_boundary,
+                 "{} boundary names for {} boundary constraints", d.boundary_names.size(), d.n_boundary);
   const RadauLayout layout(d, intervals);
   const int N = intervals;
   Nlp nlp;
@@ -207,7 +272,7 @@ Nlp transcribe_radau(const Problem& problem, int intervals, const OcpGuess& gues
     range(layout.mesh_state(N), d.nx, inputs);
     detail::append_trailing_inputs(d, layout, inputs);
     nlp.add_instance(boundary, std::move(inputs), {}, d.boundary_bounds.lower,
-                     d.boundary_bounds.upper);
+                     d.boundary_bounds.upper, "boundary");
   }
 
   const int interval = nlp.add_kernel(std::make_unique<RadauIntervalKernel<Problem>>(problem));
@@ -230,7 +295,8 @@ Nlp transcribe_radau(const Problem& problem, int intervals, const OcpGuess& gues
     const std::vector<double> data = problem.interval_data(k, k * d.duration / N);
     GAITOPT_ASSERT(static_cast<int>(data.size()) == d.n_data, "interval data size");
     param.insert(param.end(), data.begin(), data.end());
-    nlp.add_instance(interval, std::move(inputs), std::move(param), lower, upper);
+    nlp.add_instance(interval, std::move(inputs), std::move(param), lower, upper,
+                     fmt::format("mesh interval {} of {}", k, N));
   }
   return nlp;
 }

@@ -53,6 +53,7 @@ void write_metrics_json(const std::string& path, const RunRecord& r) {
   j["spec"] = r.spec_file;
   j["notes"] = r.notes;
   if (!s.callback_error.empty()) j["error"] = s.callback_error;
+  if (!s.non_finite.empty()) j["non_finite"] = s.non_finite;
   write_file_atomically(path, j.dump(2) + "\n");
 }
 
@@ -63,6 +64,7 @@ void write_summary_md(const std::string& path, const RunRecord& r) {
   out << fmt::format("# {} — {}\n\n", r.problem_name, s.success ? "solved" : "NOT solved");
   out << fmt::format("Spec: `{}`\n\n", r.spec_file);
   if (!s.callback_error.empty()) out << fmt::format("**Error:** {}\n\n", s.callback_error);
+  if (!s.non_finite.empty()) out << fmt::format("**Non-finite value:** {}\n\n", s.non_finite);
   for (const auto& n : r.notes) out << "- Note: " << n << '\n';
   if (!r.notes.empty()) out << '\n';
 

@@ -173,6 +173,14 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   record.result = solve_with_ipopt(*evaluator, spec.solver,
                                    (fs::path(output_dir) / "ipopt.log").string(), progress);
   record.files.push_back("ipopt.log — IPOPT's own output");
+  if (!record.result.non_finite_x.empty()) {
+    const auto found = evaluator->find_non_finite(record.result.non_finite_x.data());
+    record.result.non_finite =
+        found ? fmt::format("the {} held a NaN or infinity first: {}", record.result.non_finite_callback,
+                            evaluator->describe(*found, record.result.non_finite_x.data()))
+              : fmt::format("the {} held a NaN or infinity, which did not recur when the kernel "
+                            "instances were evaluated one by one", record.result.non_finite_callback);
+  }
   if (record.result.x_is_start) {
     record.notes.push_back(fmt::format("IPOPT returned no final point ({}): the result files "
                                        "show the initial guess; the objective is the last "

@@ -1,5 +1,6 @@
 #include "core/solve/ipopt_solver.hpp"
 
+#include <cmath>
 #include <malloc.h>
 
 #include <chrono>
@@ -91,13 +92,22 @@ class GaitoptTnlp : public Ipopt::TNLP {
   }
 
   bool eval_f(Index, const Number* x, bool, Number& obj) override {
-    return guarded("objective", [&] { obj = ev_.f(x); });
+    return guarded("objective", [&] {
+      obj = ev_.f(x);
+      check_finite("objective", x, &obj, 1);
+    });
   }
   bool eval_grad_f(Index, const Number* x, bool, Number* grad) override {
-    return guarded("objective gradient", [&] { ev_.grad_f(x, grad); });
+    return guarded("objective gradient", [&] {
+      ev_.grad_f(x, grad);
+      check_finite("objective gradient", x, grad, nlp_.n_variables());
+    });
   }
   bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
-    return guarded("constraints", [&] { ev_.g(x, g); });
+    return guarded("constraints", [&] {
+      ev_.g(x, g);
+      check_finite("constraints", x, g, nlp_.n_constraints());
+    });
   }
   bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols,
                   Number* values) override {
@@ -107,7 +117,10 @@ class GaitoptTnlp : public Ipopt::TNLP {
       std::copy(s.col.begin(), s.col.end(), cols);
       return true;
     }
-    return guarded("constraint Jacobian", [&] { ev_.jac_g(x, values); });
+    return guarded("constraint Jacobian", [&] {
+      ev_.jac_g(x, values);
+      check_finite("constraint Jacobian", x, values, ev_.jacobian_sparsity().nnz());
+    });
   }
 
   bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
@@ -119,7 +132,10 @@ class GaitoptTnlp : public Ipopt::TNLP {
       std::copy(s.col.begin(), s.col.end(), cols);
       return true;
     }
-    return guarded("Hessian of the Lagrangian", [&] { ev_.hess_l(x, obj_factor, lambda, values); });
+    return guarded("Hessian of the Lagrangian", [&] {
+      ev_.hess_l(x, obj_factor, lambda, values);
+      check_finite("Hessian of the Lagrangian", x, values, ev_.hessian_sparsity().nnz());
+    });
   }
 
   bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj_value,
@@ -149,6 +165,19 @@ class GaitoptTnlp : public Ipopt::TNLP {
   }
 
  private:
+  // Keeps the point of the first NaN or infinity IPOPT is handed (IPOPT then cuts the step or
+  // stops with Invalid_Number_Detected), so that the report can say where it came from.
+  void check_finite(const char* what, const Number* x, const Number* values, Index count) {
+    if (!result_.non_finite_x.empty()) return;
+    for (Index i = 0; i < count; ++i) {
+      if (!std::isfinite(values[i])) {
+        result_.non_finite_callback = what;
+        result_.non_finite_x.assign(x, x + nlp_.n_variables());
+        return;
+      }
+    }
+  }
+
   template <class F>
   bool guarded(const char* what, F&& f) {
     try {

@@ -29,6 +29,11 @@ struct SolveResult {
   double cpu_total = 0;   ///< CPU seconds in IPOPT's optimize call, callbacks included
   double wall_total = 0;
   std::string callback_error;  ///< why a callback failed, when one did
+  /// The first callback that returned a NaN or an infinity, and the point it was given
+  /// (empty when every value was finite); solve_spec turns them into `non_finite`.
+  std::string non_finite_callback;
+  std::vector<double> non_finite_x;
+  std::string non_finite;  ///< which kernel, interval, output and inputs (see NlpEvaluator)
 };
 
 /// Checks options against IPOPT's registry (names, types, valid strings) without solving;

@@ -1,11 +1,14 @@
 #include "core/solve/nlp_evaluator.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <thread>
 
 #include "core/common/cpu_timer.hpp"
 #include "core/common/error.hpp"
+
+#include <fmt/ranges.h>
 
 namespace gaitopt {
 
@@ -220,6 +223,78 @@ void NlpEvaluator::hess_l(const double* x, double sigma, const double* lambda, d
   for (std::size_t t = 1; t < workers_.size(); ++t) {
     for (int k = 0; k < nnz; ++k) values[k] += workers_[t].accumulator[k];
   }
+}
+
+std::optional<NonFiniteValue> NlpEvaluator::find_non_finite(const double* x) {
+  Worker& w = workers_[0];
+  const auto& instances = nlp_.instances();
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    const KernelInstance& inst = instances[i];
+    const Kernel& kernel = *nlp_.kernels()[inst.kernel];
+    KernelDerivatives& d = *w.derivs[inst.kernel];
+    const double* in = w.gather(inst, x);
+    double objective = 0;
+    d.values(in, inst.param.data(), w.out.data(), &objective);
+    for (int k = 0; k < kernel.n_out(); ++k) {
+      if (!std::isfinite(w.out[k])) return NonFiniteValue{i, k, -1, w.out[k]};
+    }
+    if (!std::isfinite(objective)) return NonFiniteValue{i, -1, -1, objective};
+    const Sparsity& jac = structures_[inst.kernel].jacobian;
+    d.jacobian(in, inst.param.data(), w.block.data());
+    for (int k = 0; k < jac.nnz(); ++k) {
+      if (!std::isfinite(w.block[k])) return NonFiniteValue{i, jac.row[k], jac.col[k], w.block[k]};
+    }
+    if (kernel.has_objective()) {
+      const auto& deps = structures_[inst.kernel].gradient_deps;
+      d.gradient(in, inst.param.data(), w.block.data());
+      for (std::size_t k = 0; k < deps.size(); ++k) {
+        if (!std::isfinite(w.block[k])) return NonFiniteValue{i, -1, deps[k], w.block[k]};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+std::string NlpEvaluator::describe(const NonFiniteValue& v, const double* x) const {
+  const KernelInstance& inst = nlp_.instances()[v.instance];
+  const Kernel& kernel = *nlp_.kernels()[inst.kernel];
+  const std::string output = v.output < 0 ? "the objective" : "'" + kernel.output_name(v.output) + "'";
+  std::string text =
+      v.input < 0
+          ? fmt::format("{} = {} in kernel {} at {}", output, v.value, kernel.name(), inst.label)
+          : fmt::format("the derivative of {} with respect to '{}' = {} in kernel {} at {}", output,
+                        kernel.input_name(v.input), v.value, kernel.name(), inst.label);
+  // Inputs at or beyond their bounds are the usual cause; IPOPT keeps iterates inside them
+  // up to bound_relax_factor, so "at" means within 1e-6 of the range.
+  std::vector<std::string> at_bounds;
+  for (int j = 0; j < kernel.n_in(); ++j) {
+    const int var = inst.inputs[j];
+    const double value = x[var], lo = nlp_.x_lower()[var], hi = nlp_.x_upper()[var];
+    const double tolerance = 1e-6 * std::max(1.0, hi - lo);
+    if (lo == hi) continue;  // a fixed variable
+    if (!std::isfinite(value) || value <= lo + tolerance || value >= hi - tolerance) {
+      const double scale = kernel.input_scale(j);
+      at_bounds.push_back(fmt::format("{} = {:.6g} (bounds [{:.6g}, {:.6g}])", kernel.input_name(j),
+                                      value * scale, lo * scale, hi * scale));
+    }
+  }
+  // Constant data (measured perturbations, tracked samples) can overflow too.
+  std::vector<std::string> extreme_data;
+  for (std::size_t j = 0; j < inst.param.size(); ++j) {
+    if (!std::isfinite(inst.param[j]) || std::abs(inst.param[j]) > 1e100) {
+      extreme_data.push_back(fmt::format("entry {} = {:.6g}", j, inst.param[j]));
+    }
+  }
+  if (!extreme_data.empty()) text += fmt::format("; its constant data has {}", fmt::join(extreme_data, ", "));
+  if (at_bounds.empty()) {
+    text += "; every input of that instance was inside its bounds";
+  } else {
+    const std::size_t shown = std::min<std::size_t>(at_bounds.size(), 8);
+    text += fmt::format("; inputs at or beyond their bounds: {}{}",
+                        fmt::join(at_bounds.begin(), at_bounds.begin() + static_cast<long>(shown), "; "),
+                        at_bounds.size() > shown ? fmt::format(" and {} more", at_bounds.size() - shown) : "");
+  }
+  return text;
 }
 
 }  // namespace gaitopt

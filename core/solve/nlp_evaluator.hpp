@@ -4,6 +4,8 @@
 // of each callback (the seed paper's t_proc_* columns).
 
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/ocp/kernel_structure.hpp"
@@ -12,6 +14,14 @@
 #include "core/solve/derivative_backend.hpp"
 
 namespace gaitopt {
+
+/// The first NaN or infinity among the kernel instances' values and derivatives at a point.
+struct NonFiniteValue {
+  std::size_t instance = 0;
+  int output = -1;  ///< the kernel output; -1 = its objective contribution
+  int input = -1;   ///< for a derivative: with respect to this kernel input; -1 = a value
+  double value = 0;
+};
 
 struct CallbackTimes {
   double nlp_f = 0, nlp_g = 0, grad_f = 0, jac_g = 0, hess_l = 0;  ///< CPU seconds
@@ -43,6 +53,13 @@ class NlpEvaluator {
   void jac_g(const double* x, double* values);
   /// ∇²(σ f + λᵀ g) at x, lower triangle in hessian_sparsity() order.
   void hess_l(const double* x, double sigma, const double* lambda, double* values);
+
+  /// Evaluates the instances one by one at x (values, then Jacobian and gradient blocks) and
+  /// returns the first non-finite entry; nullopt when all are finite.
+  std::optional<NonFiniteValue> find_non_finite(const double* x);
+  /// A message naming the kernel, the instance's label, the output (by its constraint name),
+  /// the derivative's input, and the inputs at or beyond their bounds (physical values).
+  std::string describe(const NonFiniteValue& v, const double* x) const;
 
   const CallbackTimes& times() const { return times_; }
   void reset_times() { times_ = {}; }

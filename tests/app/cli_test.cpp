@@ -470,6 +470,27 @@ TEST(Cli, EvalPathsMomentArmsAreMinusTheLengthDerivatives) {
   }
 }
 
+TEST(Cli, ANonFiniteValueIsTracedToItsKernelIntervalAndConstraint) {
+  // The perturbation at t = 0.68 s overflows the inertial forces of mesh interval 17 of 25
+  // (t_17 = 17/25 s) and of no other.
+  const std::string text = read_text(testing::source_dir() + "/data/pendulum/perturbation.csv");
+  const std::size_t row = text.find("\n0.68,");
+  ASSERT_NE(row, std::string::npos);
+  const std::string bad = tmp("overflowing_perturbation.csv");
+  fs::create_directories(fs::path(bad).parent_path());
+  std::ofstream(bad) << text.substr(0, row) + "\n0.68,1e308" + text.substr(text.find('\n', row + 1));
+  const std::string out = tmp("non_finite");
+  const CliRun r = gaitopt("solve " + spec(2) + " -o " + out + " -q --set model.perturbation=" + bad);
+  EXPECT_EQ(r.code, 1) << r.output;
+  std::ifstream in(fs::path(out) / "metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(in);
+  EXPECT_EQ(m["solver"]["status"], "Invalid_Number_Detected");
+  const std::string where = m.value("non_finite", "");
+  EXPECT_THAT(where, HasSubstr("'torque_balance joint 1' = inf in kernel pendulum2_interval at mesh interval 17 of 25"));
+  EXPECT_THAT(where, HasSubstr("its constant data has entry 1 = 1e+308"));
+  EXPECT_THAT(read_text(fs::path(out) / "summary.md"), HasSubstr("**Non-finite value:** "));
+}
+
 TEST(Cli, BadInputExitsTwoWithTheLocation) {
   const CliRun r = gaitopt("solve " + spec(2) + " -q --set solver.linear_solver=foo");
   EXPECT_EQ(r.code, 2);

@@ -39,6 +39,16 @@ void MuscleDrivenLayout::set_activation_rate_bounds(OcpDescription& d, int first
   }
 }
 
+void MuscleDrivenLayout::name_path_constraints(OcpDescription& d,
+                                               const std::vector<std::string>& dof_names,
+                                               const std::vector<Muscle>& muscles) const {
+  d.path_names.clear();
+  for (const std::string& dof : dof_names) d.path_names.push_back("force_balance " + dof);
+  for (const Muscle& m : muscles) d.path_names.push_back("hill_equilibrium " + m.name);
+  for (const Muscle& m : muscles) d.path_names.push_back("deactivation_rate_bound " + m.name);
+  for (const Muscle& m : muscles) d.path_names.push_back("activation_rate_bound " + m.name);
+}
+
 void MuscleDrivenLayout::set_state(OcpDescription& d, int i, double lower, double upper,
                                    double scale, std::string name, std::string unit) {
   d.x_bounds.lower[i] = lower;

@@ -69,6 +69,12 @@ class MuscleDrivenLayout {
   /// ActivationDynamics::bounds_residuals computes them; d.path_bounds must be sized.
   void set_activation_rate_bounds(OcpDescription& d, int first, const ActivationDynamics& a) const;
 
+  /// Names of the path constraints of both muscle-driven problems, in their order: one
+  /// generalized-force balance per degree of freedom, then per muscle its Hill equilibrium
+  /// and its two activation-rate bounds.
+  void name_path_constraints(OcpDescription& d, const std::vector<std::string>& dof_names,
+                             const std::vector<Muscle>& muscles) const;
+
   /// One state or control: bounds and scale (physical units), name and unit for reports.
   static void set_state(OcpDescription& d, int i, double lower, double upper, double scale,
                         std::string name, std::string unit);

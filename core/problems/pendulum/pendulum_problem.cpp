@@ -59,6 +59,7 @@ PendulumProblem::PendulumProblem(PendulumOptions options)
     d_.control_names.push_back("qddot" + std::to_string(i + 1));
     d_.control_units.push_back("rad/s^2");
   }
+  for (int i = 0; i < n_; ++i) d_.path_names.push_back("torque_balance joint " + std::to_string(i + 1));
   d_.path_bounds.lower.assign(n_, 0.0);
   d_.path_bounds.upper.assign(n_, 0.0);
   d_.boundary_bounds.lower.assign(d_.n_boundary, 0.0);

@@ -128,6 +128,9 @@ Predictive2dProblem::Predictive2dProblem(const ModelFile& model,
     set_x(d, x_actuator(j), -1, 1, 1, "a_" + name, "-");
     set_u(d, u_excitation(j), -1, 1, 1, "e_" + name, "-");
   }
+  std::vector<std::string> dof_names;
+  for (int k = 0; k < n_dof_; ++k) dof_names.push_back(coords[dofs[k]].name);
+  name_path_constraints(d, dof_names, model.muscles);
   d.x0_bounds = d.x_bounds;
   d.x0_bounds.lower[x_q(forward_dof_)] = d.x0_bounds.upper[x_q(forward_dof_)] = 0.0;
 

@@ -220,6 +220,9 @@ Tracking3dProblem::Tracking3dProblem(const ModelFile& model,
     set_u(d, u_excitation(j), -1, 1, 1, "e_" + name + "_actuator", "-");
   }
 
+  std::vector<std::string> dof_names;
+  for (int k = 0; k < n_dof_; ++k) dof_names.push_back(mb.coordinates[dofs[k]].name);
+  name_path_constraints(d, dof_names, model_.muscles);
   d.path_bounds.lower.assign(d.n_path, 0.0);
   d.path_bounds.upper.assign(d.n_path, 0.0);
   set_activation_rate_bounds(d, n_dof_ + n_m_, act);
