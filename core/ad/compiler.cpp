@@ -1,3 +1,4 @@
+#include "core/common/text_hash.hpp"
 #include "core/ad/compiler.hpp"
 
 #include <dlfcn.h>
@@ -35,15 +36,6 @@ std::string shell_quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
-}
-
-std::string fnv_hex(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return fmt::format("{:016x}", h);
 }
 
 // An exclusive flock on a cache entry's lock file, held until destruction; waiting for it
@@ -180,7 +172,7 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
 #endif
   }
   const std::string cache = options.cache_dir.empty() ? default_cache_dir() : options.cache_dir;
-  const std::string entry = hash + "-" + fnv_hex(options.compiler + " " + options.flags);
+  const std::string entry = hash + "-" + fnv1a_hex(options.compiler + " " + options.flags);
   fs::path dir = fs::path(cache) / "kernels" / entry;
   fs::path so = dir / "kernel.so";
   if (void* h = load_if_valid(so, hash)) {
