@@ -20,6 +20,7 @@
 #include "core/io/motion_file.hpp"
 #include "core/io/osim_import.hpp"
 #include "core/io/surrogate_file.hpp"
+#include "app/sweep_command.hpp"
 #include "core/run/check_derivatives.hpp"
 #include "core/run/eval_paths.hpp"
 #include "core/run/solve_spec.hpp"
@@ -304,6 +305,8 @@ int main(int argc, char** argv) {
   eval_paths->add_option("--surrogate", surrogate_in, "Surrogate file from fit-surrogates")->check(CLI::ExistingFile);
   eval_paths->add_option("-o,--output", path_out, "CSV to write")->required();
 
+  gaitopt_app::SweepCommand& sweep = gaitopt_app::add_sweep_command(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -313,6 +316,7 @@ int main(int argc, char** argv) {
 
   try {
     if (solve->parsed()) return run_solve(spec_file, out_dir, sets, quiet, overwrite);
+    if (sweep.command->parsed()) return gaitopt_app::run_sweep_command(sweep);
     if (validate->parsed()) return run_validate(spec_file, sets);
     if (check->parsed()) return run_check_derivatives(spec_file, sets, points, seed);
     if (import->parsed()) return run_import_osim(osim_file, model_out);

@@ -59,6 +59,10 @@ add_library(gaitopt_core STATIC
   run/eval_paths.cpp
   run/memory_estimate.cpp
   run/solve_spec.cpp
+  sweep/slurm.cpp
+  sweep/sweep_report.cpp
+  sweep/sweep_runner.cpp
+  sweep/sweep_spec.cpp
 )
 target_include_directories(gaitopt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(gaitopt_core PRIVATE GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

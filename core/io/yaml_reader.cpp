@@ -238,6 +238,13 @@ std::vector<MapReader> MapReader::list_of_maps(const std::string& key) {
   return out;
 }
 
+std::vector<std::string> MapReader::keys() const {
+  std::vector<std::string> out;
+  if (!node_ || !node_.IsMap()) return out;
+  for (const auto& kv : node_) out.push_back(kv.first.Scalar());
+  return out;
+}
+
 std::vector<std::array<std::string, 3>> MapReader::scalar_entries() {
   std::vector<std::array<std::string, 3>> out;
   if (!node_ || !node_.IsMap()) return out;

@@ -53,6 +53,8 @@ class MapReader {
   MapReader map(const std::string& key);
   /// The sequence of maps at key (empty when absent).
   std::vector<MapReader> list_of_maps(const std::string& key);
+  /// The keys of this map in the file's order (not marked read).
+  std::vector<std::string> keys() const;
   /// Every key of this map as (key, scalar text, location), marking them read.
   std::vector<std::array<std::string, 3>> scalar_entries();
 

@@ -1,0 +1,192 @@
+#include "core/sweep/sweep_spec.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "core/common/error.hpp"
+#include "core/io/yaml_reader.hpp"
+#include "core/problems/registry.hpp"
+
+namespace gaitopt {
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& sweep_metric_names() {
+  static const std::vector<std::string> names{
+      "total", "ipopt_other", "nlp_f", "nlp_g", "grad_f", "jac_g", "hess_l",
+      "iterations", "time_per_iteration", "objective", "wall", "setup"};
+  return names;
+}
+
+std::string id_text(const std::string& value) {
+  std::string out;
+  for (char c : value) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' ||
+                      c == '+' || c == '-';
+    out += keep ? c : '-';
+  }
+  return out.empty() ? "-" : out;
+}
+
+namespace {
+
+std::vector<Setting> settings_of(MapReader& map) {
+  std::vector<Setting> out;
+  for (const auto& [key, text, where] : map.scalar_entries()) {
+    if (key.empty()) map.fail(key, "empty key");
+    out.emplace_back(key, text);
+  }
+  return out;
+}
+
+void read_comparison(MapReader& c, SweepSpec& s) {
+  SweepComparison& cmp = s.compare;
+  std::vector<std::string> axes;
+  for (const SweepAxis& a : s.grid) axes.push_back(a.key);
+  std::vector<std::string> with_spec = axes;
+  with_spec.insert(with_spec.begin(), "spec");
+  if (!c.has("axis")) c.fail("axis", "required: the grid key whose values are compared");
+  cmp.axis = c.choice("axis", "", with_spec);
+  const auto& values = cmp.axis == "spec" ? s.specs : std::find_if(s.grid.begin(), s.grid.end(), [&](const SweepAxis& a) {
+    return a.key == cmp.axis;
+  })->values;
+  std::vector<std::string> reference_choices = values;
+  if (cmp.axis == "spec") {
+    reference_choices.clear();
+    for (const auto& f : s.specs) reference_choices.push_back(fs::path(f).stem().string());
+  }
+  if (!c.has("reference")) c.fail("reference", "required: the value the others are divided by");
+  cmp.reference = c.choice("reference", "", reference_choices);
+  std::vector<std::string> per_choices;
+  for (const auto& a : with_spec) {
+    if (a != cmp.axis) per_choices.push_back(a);
+  }
+  per_choices.push_back("repeat");
+  cmp.per = c.choice("per", "initial_guess.number", per_choices);
+  if (c.has("metrics")) {
+    cmp.metrics = c.strings("metrics");
+    for (const std::string& m : cmp.metrics) {
+      if (std::find(sweep_metric_names().begin(), sweep_metric_names().end(), m) == sweep_metric_names().end()) {
+        c.fail("metrics", fmt::format("'{}' is not a metric; valid: {}", m, fmt::join(sweep_metric_names(), ", ")));
+      }
+    }
+  } else {
+    cmp.metrics = {"total", "iterations", "time_per_iteration"};
+  }
+  cmp.exclusion = c.number("exclusion", 1.01, 1.0, 10.0);
+  c.finish();
+}
+
+}  // namespace
+
+SweepSpec load_sweep_spec(const std::string& file) {
+  const YAML::Node root = load_yaml_file(file, "sweep spec");
+  auto source = std::make_shared<SpecSource>();
+  source->file = file;
+  source->base_dir = fs::path(file).parent_path().string();
+  MapReader top(root, "", source);
+  SweepSpec s;
+  s.file = file;
+  s.name = top.string("name", fs::path(file).stem().string());
+  if (!top.has("specs")) top.fail("specs", "required key missing: expected a list of problem spec files");
+  const std::vector<std::string> listed = top.strings("specs");
+  if (listed.empty()) top.fail("specs", "expected at least one problem spec file");
+  std::set<std::string> stems;
+  for (const std::string& f : listed) {
+    fs::path p(f);
+    if (p.is_relative()) p = fs::path(source->base_dir) / p;
+    if (!fs::is_regular_file(p)) top.fail("specs", fmt::format("file '{}' does not exist", p.string()));
+    s.specs.push_back(fs::weakly_canonical(p).string());
+    if (!stems.insert(p.stem().string()).second) {
+      top.fail("specs", fmt::format("two specs named '{}': run ids start with the spec's name", p.stem().string()));
+    }
+  }
+  MapReader fixed = top.map("set");
+  s.fixed = settings_of(fixed);
+  MapReader grid = top.map("grid");
+  for (const std::string& key : grid.keys()) {
+    SweepAxis axis{key, grid.strings(key)};
+    if (axis.values.empty()) grid.fail(key, "expected at least one value");
+    std::set<std::string> distinct(axis.values.begin(), axis.values.end());
+    if (distinct.size() != axis.values.size()) grid.fail(key, "a value is listed twice");
+    s.grid.push_back(std::move(axis));
+  }
+  for (MapReader e : top.list_of_maps("extra")) {
+    std::vector<Setting> combo = settings_of(e);
+    for (const auto& [key, value] : combo) {
+      if (std::none_of(s.grid.begin(), s.grid.end(), [&](const SweepAxis& a) { return a.key == key; })) {
+        e.fail(key, "extra combinations set grid keys only (add the key to grid: with its values)");
+      }
+    }
+    s.extra.push_back(std::move(combo));
+  }
+  s.repeat = top.integer("repeat", 1, 1, 1000);
+  s.run_timeout_s = top.number("run_timeout", 0, 0, 1e7);
+  if (top.has("compare")) {
+    MapReader c = top.map("compare");
+    s.has_comparison = true;
+    read_comparison(c, s);
+  }
+  top.finish();
+
+  // Every run must be a valid solve: load each spec with its overrides now, before anything
+  // is solved, and say which run and which sweep key a failure comes from.
+  for (const SweepRun& run : expand_runs(s)) {
+    try {
+      (void)load_spec(run.spec, run.overrides);
+    } catch (const Error& e) {
+      throw Error(fmt::format("{}: run {}: {}", file, run.id, e.what()));
+    }
+  }
+  return s;
+}
+
+std::vector<SweepRun> expand_runs(const SweepSpec& sweep) {
+  std::vector<std::vector<Setting>> combos{{}};
+  for (const SweepAxis& axis : sweep.grid) {
+    std::vector<std::vector<Setting>> next;
+    for (const auto& combo : combos) {
+      for (const std::string& v : axis.values) {
+        auto c = combo;
+        c.emplace_back(axis.key, v);
+        next.push_back(std::move(c));
+      }
+    }
+    combos = std::move(next);
+  }
+  for (const auto& extra : sweep.extra) {
+    // In axis order, so that an extra run's id reads like the grid's.
+    std::vector<Setting> ordered;
+    for (const SweepAxis& axis : sweep.grid) {
+      for (const auto& kv : extra) {
+        if (kv.first == axis.key) ordered.push_back(kv);
+      }
+    }
+    if (std::find(combos.begin(), combos.end(), ordered) == combos.end()) combos.push_back(ordered);
+  }
+  std::vector<SweepRun> runs;
+  for (const std::string& spec : sweep.specs) {
+    const std::string stem = fs::path(spec).stem().string();
+    for (const auto& combo : combos) {
+      for (int r = 1; r <= sweep.repeat; ++r) {
+        SweepRun run;
+        run.spec = spec;
+        run.spec_name = stem;
+        run.settings = combo;
+        run.repeat = r;
+        run.id = id_text(stem);
+        for (const auto& [key, value] : combo) run.id += "__" + id_text(key) + "=" + id_text(value);
+        run.id += "__r" + std::to_string(r);
+        for (const auto& [key, value] : sweep.fixed) run.overrides.push_back(key + "=" + value);
+        for (const auto& [key, value] : combo) run.overrides.push_back(key + "=" + value);
+        runs.push_back(std::move(run));
+      }
+    }
+  }
+  return runs;
+}
+
+}  // namespace gaitopt
