@@ -1,0 +1,176 @@
+// Sweep specs and the comparison arithmetic: grid expansion and run ids, located errors, and
+// the seed paper's ratio statistics (FORMULATION §4.3–4.4) on runs whose numbers are set here.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "core/common/error.hpp"
+#include "core/sweep/sweep_report.hpp"
+#include "core/sweep/sweep_spec.hpp"
+#include "tests/test_support.hpp"
+
+namespace gaitopt {
+namespace {
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+std::string write_sweep(const std::string& name, const std::string& text) {
+  const fs::path path = fs::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string pendulum(int n) {
+  return testing::source_dir() + "/specs/pendulum/pendulum" + std::to_string(n) + ".yaml";
+}
+
+TEST(SweepSpec, GridTimesSpecsTimesRepeatsWithStableIds) {
+  const std::string file = write_sweep("grid.yaml", "specs: [" + pendulum(2) + ", " + pendulum(3) +
+                                                        "]\n"
+                                                        "set: {solver.tol: 1e-7}\n"
+                                                        "grid:\n  derivatives: [fd, codegen]\n"
+                                                        "  initial_guess.number: [1, 3]\n"
+                                                        "extra:\n  - {initial_guess.number: 1, derivatives: vm}\n"
+                                                        "  - {derivatives: fd, initial_guess.number: 3}\n"
+                                                        "repeat: 2\n");
+  const SweepSpec s = load_sweep_spec(file);
+  const std::vector<SweepRun> runs = expand_runs(s);
+  // 2 specs × (4 grid + 1 new extra; the second extra is already in the grid) × 2 repeats
+  ASSERT_EQ(runs.size(), 20u);
+  EXPECT_EQ(runs[0].id, "pendulum2__derivatives=fd__initial_guess.number=1__r1");
+  EXPECT_EQ(runs[1].id, "pendulum2__derivatives=fd__initial_guess.number=1__r2");
+  EXPECT_EQ(runs[2].id, "pendulum2__derivatives=fd__initial_guess.number=3__r1");
+  EXPECT_EQ(runs[4].id, "pendulum2__derivatives=codegen__initial_guess.number=1__r1");
+  EXPECT_EQ(runs[8].id, "pendulum2__derivatives=vm__initial_guess.number=1__r1");
+  EXPECT_EQ(runs[10].id, "pendulum3__derivatives=fd__initial_guess.number=1__r1");
+  EXPECT_THAT(runs[2].overrides, ::testing::ElementsAre("solver.tol=1e-7", "derivatives=fd",
+                                                         "initial_guess.number=3"));
+  EXPECT_EQ(id_text("a b/c"), "a-b-c");
+}
+
+TEST(SweepSpec, ErrorsNameTheSweepFileTheRunAndTheKey) {
+  const std::string bad_value = write_sweep("bad_value.yaml", "specs: [" + pendulum(2) +
+                                                                  "]\ngrid:\n  derivatives: [fd, codegenn]\n");
+  EXPECT_THAT([&] { load_sweep_spec(bad_value); },
+              ::testing::ThrowsMessage<Error>(::testing::AllOf(
+                  HasSubstr("bad_value.yaml: run pendulum2__derivatives=codegenn__r1:"),
+                  HasSubstr("derivatives"), HasSubstr("did you mean 'codegen'"))));
+  const std::string typo = write_sweep("typo.yaml", "specs: [" + pendulum(2) + "]\ngird: {}\n");
+  EXPECT_THAT([&] { load_sweep_spec(typo); },
+              ::testing::ThrowsMessage<Error>(::testing::AllOf(HasSubstr("typo.yaml:2:1"), HasSubstr("gird"))));
+  const std::string reference = write_sweep(
+      "reference.yaml", "specs: [" + pendulum(2) +
+                            "]\ngrid:\n  derivatives: [fd, codegen]\ncompare:\n  axis: derivatives\n  reference: adolc\n");
+  EXPECT_THAT([&] { load_sweep_spec(reference); },
+              ::testing::ThrowsMessage<Error>(::testing::AllOf(HasSubstr("compare.reference"),
+                                                               HasSubstr("valid choices: fd, codegen"))));
+  const std::string missing = write_sweep("missing.yaml", "specs: [no_such_spec.yaml]\n");
+  EXPECT_THAT([&] { load_sweep_spec(missing); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("no_such_spec.yaml' does not exist")));
+}
+
+// Rows of a made-up derivative sweep over three guesses: totals and objectives set here.
+struct Made {
+  std::vector<SweepRun> runs;
+  std::vector<SweepRow> rows;
+  void add(const std::string& backend, int guess, int repeat, double total, double objective,
+           bool success = true) {
+    SweepRun r;
+    r.spec_name = "pendulum2";
+    r.id = fmt::format("{}_{}_{}", backend, guess, repeat);
+    r.settings = {{"derivatives", backend}, {"initial_guess.number", std::to_string(guess)}};
+    r.repeat = repeat;
+    runs.push_back(r);
+    SweepRow row;
+    row.has_report = true;
+    row.success = success;
+    row.metrics = {{"total", total}, {"iterations", 10.0 * guess}, {"objective", objective}};
+    rows.push_back(row);
+  }
+  std::vector<SweepRow>& finish() {
+    for (std::size_t i = 0; i < rows.size(); ++i) rows[i].run = &runs[i];
+    return rows;
+  }
+};
+
+SweepSpec derivative_comparison() {
+  SweepSpec s;
+  s.grid = {{"derivatives", {"fd", "codegen"}}, {"initial_guess.number", {"1", "2", "3"}}};
+  s.has_comparison = true;
+  s.compare = {"derivatives", "codegen", "initial_guess.number", {"total", "iterations"}, 1.01};
+  return s;
+}
+
+TEST(SweepComparison, RatiosPerGuessThenMeanAndSampleSd) {
+  Made m;
+  m.runs.reserve(16);
+  for (int g = 1; g <= 3; ++g) m.add("codegen", g, 1, std::pow(2.0, g - 1), 1.0);
+  m.add("fd", 1, 1, 1.8, 1.0);
+  m.add("fd", 2, 1, 3.8, 1.0);
+  m.add("fd", 3, 1, 7.0, 1.0);
+  const auto groups = compare_runs(derivative_comparison(), m.finish());
+  ASSERT_EQ(groups.size(), 1u);
+  EXPECT_EQ(groups[0].label, "pendulum2");
+  const std::vector<double>& r = groups[0].ratios.at("fd").at("total");
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_DOUBLE_EQ(r[0], 1.8);
+  EXPECT_DOUBLE_EQ(r[1], 1.9);
+  EXPECT_DOUBLE_EQ(r[2], 1.75);
+  const RatioStats s = mean_sd(r);
+  EXPECT_EQ(s.n, 3);
+  EXPECT_NEAR(s.mean, 1.816666666666667, 1e-12);
+  // Σ (r − mean)² = 0.0116667, over n − 1 = 2
+  EXPECT_NEAR(s.sd, std::sqrt(0.011666666666666667 / 2), 1e-12);
+  EXPECT_TRUE(groups[0].excluded.empty());
+  EXPECT_TRUE(groups[0].warnings.empty());
+}
+
+TEST(SweepComparison, RunsOnAnotherOptimumAreExcludedAndFailedOnesMissing) {
+  Made m;
+  m.runs.reserve(16);
+  m.add("codegen", 1, 1, 1.0, 1.000);
+  m.add("codegen", 2, 1, 2.0, 1.005);  // within 1 % of the setting's best: kept
+  m.add("codegen", 3, 1, 4.0, 1.000);
+  m.add("fd", 1, 1, 2.0, 1.000);
+  m.add("fd", 2, 1, 4.0, 1.000);
+  m.add("fd", 3, 1, 8.0, 1.0101);      // > 1.01 × 1.000: excluded
+  const auto groups = compare_runs(derivative_comparison(), m.finish());
+  ASSERT_EQ(groups.size(), 1u);
+  const std::vector<double>& r = groups[0].ratios.at("fd").at("total");
+  EXPECT_DOUBLE_EQ(r[0], 2.0);
+  EXPECT_DOUBLE_EQ(r[1], 2.0);
+  EXPECT_TRUE(std::isnan(r[2]));
+  EXPECT_EQ(mean_sd(r).n, 2);
+  ASSERT_EQ(groups[0].excluded.size(), 1u);
+  EXPECT_THAT(groups[0].excluded[0], HasSubstr("derivatives = fd, initial_guess.number = 3"));
+
+  Made failed;
+  failed.runs.reserve(16);
+  for (int g = 1; g <= 3; ++g) failed.add("codegen", g, 1, 1.0, 1.0);
+  failed.add("fd", 1, 1, 3.0, 1.0);
+  failed.add("fd", 2, 1, 3.0, 1.0, false);
+  failed.add("fd", 3, 1, 3.0, 1.0);
+  EXPECT_EQ(mean_sd(compare_runs(derivative_comparison(), failed.finish())[0].ratios.at("fd").at("total")).n, 2);
+}
+
+TEST(SweepComparison, RepeatsAreReducedToTheirMedianAndDistinctOptimaWarned) {
+  Made m;
+  m.runs.reserve(16);
+  for (int g = 1; g <= 3; ++g) m.add("codegen", g, 1, 1.0, 1.0);
+  m.add("fd", 1, 1, 1.0, 1.03);
+  m.add("fd", 1, 2, 10.0, 1.03);
+  m.add("fd", 1, 3, 2.0, 1.03);
+  SweepSpec s = derivative_comparison();
+  s.grid[1].values = {"1"};
+  const auto groups = compare_runs(s, m.finish());
+  EXPECT_DOUBLE_EQ(groups[0].ratios.at("fd").at("total")[0], 2.0);  // median of 1, 10, 2
+  ASSERT_EQ(groups[0].warnings.size(), 1u);
+  EXPECT_THAT(groups[0].warnings[0], HasSubstr("differ by 3.0 %"));
+}
+
+}  // namespace
+}  // namespace gaitopt
