@@ -59,7 +59,7 @@ target_compile_options(planar_chain_simbody_test PRIVATE -UNDEBUG)
 set_target_properties(planar_chain_simbody_test PROPERTIES CXX_STANDARD 17)
 
 gaitopt_test(inverse_dynamics_simbody_test dynamics/inverse_dynamics_simbody_test.cpp)
-target_link_libraries(inverse_dynamics_simbody_test PRIVATE SimTKsimbody SimTKmath SimTKcommon)
+target_link_libraries(inverse_dynamics_simbody_test PRIVATE SimTKsimbody SimTKmath SimTKcommon pugixml::pugixml)
 target_compile_options(inverse_dynamics_simbody_test PRIVATE -UNDEBUG)
 set_target_properties(inverse_dynamics_simbody_test PROPERTIES CXX_STANDARD 17)
 

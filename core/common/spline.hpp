@@ -3,7 +3,9 @@
 // last interval equals that of the cubic through the first (last) four points (the Forsythe,
 // Malcolm & Moler end conditions), so cubic data are reproduced exactly. Three points: zero
 // third derivative at both ends (a parabola); two points: a line. Outside the knots it is
-// extended linearly with the end slopes, as OpenSim does.
+// extended linearly with the end slopes, as OpenSim does. OpenSim's NaturalCubicSpline, despite
+// its name, computes the same coefficients (its calcCoefficients is SimmSpline's), so both are
+// this class. One implementation serves joint axes (core/dynamics) and moving path points.
 
 #include <vector>
 
@@ -23,15 +25,35 @@ class SimmSpline {
   /// S(v), templated so that it can be traced: the segment is chosen with select_less.
   template <class S>
   S operator()(const S& v) const {
+    S f(0.0), df(0.0), ddf(0.0);
+    evaluate(v, f, df, ddf);
+    return f;
+  }
+
+  /// S(v), S'(v) and S''(v) at once, for any scalar: the coefficients of v's segment (the
+  /// end lines outside the knots) are chosen with select_less, then one cubic is evaluated,
+  /// so a traced graph holds one polynomial and its exact derivatives, valid on every segment.
+  template <class S>
+  void evaluate(const S& v, S& f, S& df, S& ddf) const {
     const int n = static_cast<int>(x_.size());
-    // Right of the last knot: the line with the end slope.
-    S r = S(y_[n - 1]) + S(slope_end_) * (v - S(x_[n - 1]));
+    // Right of the last knot: the line with the end slope (c = d = 0).
+    S xk(x_[n - 1]), yk(y_[n - 1]), bk(slope_end_), ck(0.0), dk(0.0);
     for (int k = n - 2; k >= 0; --k) {
-      const S dx = v - S(x_[k]);
-      const S poly = S(y_[k]) + dx * (S(b_[k]) + dx * (S(c_[k]) + dx * S(d_[k])));
-      r = select_less(v, S(x_[k + 1]), poly, r);
+      const S right(x_[k + 1]);
+      xk = select_less(v, right, S(x_[k]), xk);
+      yk = select_less(v, right, S(y_[k]), yk);
+      bk = select_less(v, right, S(b_[k]), bk);
+      ck = select_less(v, right, S(c_[k]), ck);
+      dk = select_less(v, right, S(d_[k]), dk);
     }
-    return select_less(v, S(x_[0]), S(y_[0]) + S(b_[0]) * (v - S(x_[0])), r);
+    // Left of the first knot: the line with the start slope.
+    const S left(x_[0]);
+    ck = select_less(v, left, S(0.0), ck);
+    dk = select_less(v, left, S(0.0), dk);
+    const S dx = v - xk;
+    f = yk + dx * (bk + dx * (ck + dx * dk));
+    df = bk + dx * (S(2.0) * ck + S(3.0) * (dx * dk));
+    ddf = S(2.0) * ck + S(6.0) * (dx * dk);
   }
 
   /// S(v) for doubles by binary search (no traced branches needed).

@@ -28,6 +28,20 @@ struct PointForce {
 
 namespace detail {
 
+/// A spline's value at v for any scalar (the segment chosen by select_less).
+template <class T>
+T spline_value(const SimmSpline& s, const T& v) {
+  return s(v);
+}
+/// On a time series q(t): (S(q), S'(q) q̇, S''(q) q̇² + S'(q) q̈) with the exact derivatives of
+/// q's segment, so joint velocities and accelerations need no differentiation of the branches.
+template <class S>
+Taylor2<S> spline_value(const SimmSpline& s, const Taylor2<S>& q) {
+  S f(0.0), df(0.0), ddf(0.0);
+  s.evaluate(q.v, f, df, ddf);
+  return {f, df * q.d, ddf * (q.d * q.d) + df * q.dd};
+}
+
 /// An axis function's value for coordinates c (any scalar: double, Sym, Taylor2, …).
 template <class T>
 T axis_value(const AxisFunction& f, const std::vector<T>& c) {
@@ -43,6 +57,8 @@ T axis_value(const AxisFunction& f, const std::vector<T>& c) {
       }
       return r;
     }
+    case AxisFunction::Kind::kSpline:
+      return spline_value(f.spline, c[f.coordinate]);
   }
   return T(0.0);
 }

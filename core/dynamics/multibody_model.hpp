@@ -12,17 +12,19 @@
 #include <string>
 #include <vector>
 
+#include "core/common/spline.hpp"
 #include "core/dynamics/spatial.hpp"
 
 namespace gaitopt {
 
 /// A function of one coordinate used by a transform axis.
 struct AxisFunction {
-  enum class Kind { kConstant, kLinear, kPolynomial };
+  enum class Kind { kConstant, kLinear, kPolynomial, kSpline };
   Kind kind = Kind::kConstant;
   int coordinate = -1;               ///< index into MultibodyModel::coordinates (unused: constant)
   std::vector<double> coefficients;  ///< constant {c}; linear {slope, intercept};
-                                     ///< polynomial {c0, c1, …} (ascending powers)
+                                     ///< polynomial {c0, c1, …} (ascending powers); spline: none
+  SimmSpline spline{};               ///< kSpline: OpenSim's SimmSpline / NaturalCubicSpline
 };
 
 struct TransformAxis {

@@ -115,7 +115,12 @@ void emit_contacts_and_actuators(YAML::Emitter& e, const ModelFile& f) {
       e << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << a.name << YAML::Key
         << "coordinate" << YAML::Value << m.coordinates[a.coordinate].name << YAML::Key << "optimal_force"
         << YAML::Value << a.optimal_force << YAML::Key << "control" << YAML::Value << YAML::Flow
-        << YAML::BeginSeq << a.min_control << a.max_control << YAML::EndSeq << YAML::EndMap;
+        << YAML::BeginSeq << a.min_control << a.max_control << YAML::EndSeq;
+      if (a.activation_dynamics) {
+        e << YAML::Key << "activation_time_constant" << YAML::Value << a.activation_time_constant
+          << YAML::Key << "default_activation" << YAML::Value << a.default_activation;
+      }
+      e << YAML::EndMap;
     }
     e << YAML::EndSeq;
   }
@@ -167,9 +172,16 @@ std::string model_yaml(const ModelFile& file, const std::string& origin) {
         << YAML::Key << "axis" << YAML::Value;
       emit_vec(e, j.axes[k].axis);
       const char* kind = f.kind == AxisFunction::Kind::kConstant ? "constant"
-                         : f.kind == AxisFunction::Kind::kLinear ? "linear" : "polynomial";
+                         : f.kind == AxisFunction::Kind::kLinear   ? "linear"
+                         : f.kind == AxisFunction::Kind::kSpline   ? "spline"
+                                                                   : "polynomial";
       e << YAML::Key << "function" << YAML::Value << kind;
       if (f.coordinate >= 0) e << YAML::Key << "coordinate" << YAML::Value << m.coordinates[f.coordinate].name;
+      if (f.kind == AxisFunction::Kind::kSpline) {
+        e << YAML::Key << "x" << YAML::Value << YAML::Flow << f.spline.x() << YAML::Key << "y"
+          << YAML::Value << YAML::Flow << f.spline.y() << YAML::EndMap;
+        continue;
+      }
       e << YAML::Key << "coefficients" << YAML::Value << YAML::Flow << YAML::BeginSeq;
       for (double c : f.coefficients) e << c;
       e << YAML::EndSeq << YAML::EndMap;
@@ -290,11 +302,21 @@ ModelFile read_model_file(const std::string& path) {
       const int k = static_cast<int>(std::find(kSlots, kSlots + 6, slot) - kSlots);
       const auto axis = a.numbers("axis", 3);
       j.axes[k].axis = {axis[0], axis[1], axis[2]};
-      const std::string kind = a.choice("function", "", {"constant", "linear", "polynomial"});
+      const std::string kind = a.choice("function", "", {"constant", "linear", "polynomial", "spline"});
       AxisFunction& f = j.axes[k].function;
       f.kind = kind == "constant" ? AxisFunction::Kind::kConstant
-               : kind == "linear" ? AxisFunction::Kind::kLinear : AxisFunction::Kind::kPolynomial;
-      f.coefficients = a.numbers("coefficients", kind == "constant" ? 1 : (kind == "linear" ? 2 : 0));
+               : kind == "linear" ? AxisFunction::Kind::kLinear
+               : kind == "spline" ? AxisFunction::Kind::kSpline : AxisFunction::Kind::kPolynomial;
+      if (kind == "spline") {
+        f.coefficients.clear();
+        try {
+          f.spline = SimmSpline(a.numbers("x", 0), a.numbers("y", 0));
+        } catch (const Error& e) {
+          a.fail("x", e.what());
+        }
+      } else {
+        f.coefficients = a.numbers("coefficients", kind == "constant" ? 1 : (kind == "linear" ? 2 : 0));
+      }
       f.coordinate = kind == "constant" ? -1 : coordinate_of.at(a.choice("coordinate", "", names));
       a.finish();
     }
@@ -409,6 +431,12 @@ ModelFile read_model_file(const std::string& path) {
     const auto control = ar.numbers("control", 2);
     a.min_control = control[0];
     a.max_control = control[1];
+    if (control[0] > control[1]) ar.fail("control", "expected [lower, upper] with lower ≤ upper");
+    if (ar.has("activation_time_constant")) {
+      a.activation_dynamics = true;
+      a.activation_time_constant = ar.number("activation_time_constant", 0.01, 1e-6, 10);
+      a.default_activation = ar.number("default_activation", 0.5, -1e9, 1e9);
+    }
     ar.finish();
     file.actuators.push_back(a);
   }

@@ -227,9 +227,27 @@ class Importer {
       for (double& x : c) x *= scale;
       return {AxisFunction::Kind::kPolynomial, coordinate, c};
     }
+    if (type == "SimmSpline" || type == "NaturalCubicSpline") {
+      // A spline is linear in its y values, so a MultiplierFunction's scale folds into them.
+      SimmSpline inner = spline_of(f);
+      std::vector<double> y = inner.y();
+      for (double& v : y) v *= scale;
+      AxisFunction a{AxisFunction::Kind::kSpline, coordinate, {}};
+      a.spline = SimmSpline(inner.x(), std::move(y));
+      return a;
+    }
     r_.fail(axis, fmt::format("transform axis function {} (line {}) is not supported in joints "
                               "(supported: LinearFunction, Constant, MultiplierFunction, "
-                              "PolynomialFunction)", type, r_.line(f)));
+                              "PolynomialFunction, SimmSpline, NaturalCubicSpline)", type, r_.line(f)));
+  }
+
+  // A SimmSpline or NaturalCubicSpline (OpenSim computes both alike: core/common/spline.hpp).
+  SimmSpline spline_of(const pugi::xml_node& f) const {
+    try {
+      return SimmSpline(r_.numbers(f, "x", 0), r_.numbers(f, "y", 0));
+    } catch (const Error& e) {
+      r_.fail(f, e.what());
+    }
   }
 
   Joint build_joint(const JointSpec& s) {
@@ -264,7 +282,16 @@ class Importer {
         if (norm > 0) a = Vec3<double>{a.x / norm, a.y / norm, a.z / norm};
         j.axes[k].axis = a;
         j.axes[k].function = function_of(ax, ci);
-        if (k >= 3 && ci >= 0) out_.model.coordinates[ci].rotational = false;
+      }
+      // A coordinate is translational when it drives translations only (a knee angle drives
+      // its rotation and, through splines, its translations: rotational, as in OpenSim).
+      for (int k = 3; k < 6; ++k) {
+        const int ci = j.axes[k].function.kind == AxisFunction::Kind::kConstant ? -1 : j.axes[k].function.coordinate;
+        bool drives_rotation = false;
+        for (int r = 0; r < 3; ++r) {
+          drives_rotation |= j.axes[r].function.kind != AxisFunction::Kind::kConstant && j.axes[r].function.coordinate == ci;
+        }
+        if (ci >= 0 && !drives_rotation) out_.model.coordinates[ci].rotational = false;
       }
     } else if (s.type == "PinJoint") {
       need(1);
@@ -351,18 +378,10 @@ class Importer {
       cf.intercept = c[1];
     } else if (type == "SimmSpline" || type == "NaturalCubicSpline") {
       cf.kind = CoordinateFunction::Kind::kSpline;
-      try {
-        cf.spline = SimmSpline(r_.numbers(f, "x", 0), r_.numbers(f, "y", 0));
-      } catch (const Error& e) {
-        r_.fail(f, e.what());
-      }
-      if (type == "NaturalCubicSpline") {
-        out_.messages.push_back({ImportMessage::Severity::kWarning, "", type, r_.line(f),
-                                 "evaluated as a SimmSpline (different end conditions)"});
-      }
+      cf.spline = spline_of(f);
     } else {
-      r_.fail(holder, fmt::format("path point function {} is not supported (supported: "
-                                  "Constant, LinearFunction, SimmSpline, MultiplierFunction)", type));
+      r_.fail(holder, fmt::format("path point function {} is not supported (supported: Constant, "
+                                  "LinearFunction, SimmSpline, NaturalCubicSpline, MultiplierFunction)", type));
     }
     if (cf.kind != CoordinateFunction::Kind::kConstant && coordinate < 0) {
       r_.fail(holder, "a moving path point function needs a coordinate");
@@ -409,9 +428,30 @@ class Importer {
     std::vector<pugi::xml_node> candidates;
     for (const auto& c : model.child("components").children()) candidates.push_back(c);
     for (const auto& c : model.child("ForceSet").child("objects").children()) candidates.push_back(c);
+    auto ends_with = [](const std::string& s, const std::string& tail) {
+      return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+    };
+    // Per OpenSim muscle class other than De Groote's: count, first line, properties not used.
+    struct Mapped {
+      int count = 0, line = 0;
+      std::set<std::string> unused;
+    };
+    std::map<std::string, Mapped> mapped;
+    const std::set<std::string> used{"max_isometric_force", "optimal_fiber_length", "tendon_slack_length",
+                                     "pennation_angle_at_optimal", "pennation_angle", "max_contraction_velocity",
+                                     "GeometryPath"};
     for (const auto& m : candidates) {
       const std::string type = m.name();
-      if (type.size() < 6 || type.compare(type.size() - 6, 6, "Muscle") != 0) continue;
+      // Thelen2003Muscle, Millard2012EquilibriumMuscle, DeGrooteFregly2016Muscle, and the
+      // deprecated ones (Schutte1993Muscle_Deprecated; 3.x: Schutte1993Muscle).
+      if (!ends_with(type, "Muscle") && !ends_with(type, "Muscle_Deprecated")) continue;
+      if (type != "DeGrooteFregly2016Muscle") {
+        Mapped& e = mapped[type];
+        if (e.count++ == 0) e.line = r_.line(m);
+        for (const auto& property : m.children()) {
+          if (property.type() == pugi::node_element && !used.count(property.name())) e.unused.insert(property.name());
+        }
+      }
       Muscle mu;
       mu.name = m.attribute("name").as_string();
       mu.type = type;
@@ -420,7 +460,7 @@ class Importer {
       p.max_isometric_force = number("max_isometric_force", 0);
       p.optimal_fiber_length = number("optimal_fiber_length", 0);
       p.tendon_slack_length = number("tendon_slack_length", 0);
-      p.pennation_angle = number("pennation_angle_at_optimal", 0);
+      p.pennation_angle = number("pennation_angle_at_optimal", number("pennation_angle", 0));
       // OpenSim states it in optimal fiber lengths per second.
       p.max_contraction_velocity = number("max_contraction_velocity", 10) * p.optimal_fiber_length;
       for (const auto& pt : m.child("GeometryPath").child("PathPointSet").child("objects").children()) {
@@ -433,6 +473,17 @@ class Importer {
       }
       imported_.insert(m.internal_object());
       out_.muscles.push_back(std::move(mu));
+    }
+    for (const auto& [type, e] : mapped) {
+      std::string unused;
+      for (const std::string& name : e.unused) unused += (unused.empty() ? "" : ", ") + name;
+      out_.messages.push_back(
+          {ImportMessage::Severity::kWarning, "", type, e.line,
+           fmt::format("{} muscle(s) imported as De Groote et al. 2016 muscles: their max_isometric_force, "
+                       "optimal_fiber_length, tendon_slack_length, pennation_angle_at_optimal and "
+                       "max_contraction_velocity are kept, the force-length, force-velocity, passive and "
+                       "tendon curves become De Groote's (docs/models.md){}{}",
+                       e.count, unused.empty() ? "" : "; not used: ", unused)});
     }
   }
 
@@ -447,14 +498,28 @@ class Importer {
     for (const auto& c : model.child("ForceSet").child("objects").children()) forces.push_back(c);
     for (const auto& f : forces) {
       const std::string type = f.name();
-      if (type == "CoordinateActuator") {
+      if (type == "CoordinateActuator" || type == "ActivationCoordinateActuator") {
         CoordinateActuatorSpec a;
         a.name = f.attribute("name").as_string();
-        a.coordinate = coordinate_named(f, trimmed(f.child_value("coordinate")));
+        const std::string coordinate = trimmed(f.child_value("coordinate"));
+        if (coordinate.empty()) r_.fail(f, "expected a <coordinate> naming the actuated coordinate");
+        a.coordinate = coordinate_named(f, coordinate);
         auto number = [&](const char* k, double d) { return number_or(f, k, d); };
         a.optimal_force = number("optimal_force", 1);
         a.min_control = number("min_control", -1);
         a.max_control = number("max_control", 1);
+        if (!(a.min_control <= a.max_control)) {
+          r_.fail(f, fmt::format("expected min_control ≤ max_control, got {} and {}", a.min_control, a.max_control));
+        }
+        if (type == "ActivationCoordinateActuator") {
+          // OpenSim's defaults: τ = 0.01 s, default activation 0.5.
+          a.activation_dynamics = true;
+          a.activation_time_constant = number("activation_time_constant", 0.01);
+          a.default_activation = number("default_activation", 0.5);
+          if (!(a.activation_time_constant > 0)) {
+            r_.fail(f, fmt::format("expected a positive activation_time_constant, got {}", a.activation_time_constant));
+          }
+        }
         out_.actuators.push_back(a);
         imported_.insert(f.internal_object());
         continue;

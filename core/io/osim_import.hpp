@@ -3,12 +3,14 @@
 // format with a JointSet and sockets) into gaitopt's MultibodyModel.
 //
 // Imported: bodies (mass, COM, inertia), joints CustomJoint (SpatialTransform with
-// LinearFunction, Constant, MultiplierFunction and PolynomialFunction axes), PinJoint,
-// PlanarJoint, WeldJoint, FreeJoint, and their coordinates (default value, range, locked);
-// muscles of any *Muscle class (max isometric force, optimal fiber length, tendon slack
-// length, pennation, max contraction velocity) with their PathPoint, ConditionalPathPoint
-// and MovingPathPoint paths.
-// Everything else is reported as a message naming the component, its type and its line.
+// LinearFunction, Constant, MultiplierFunction, PolynomialFunction, SimmSpline and
+// NaturalCubicSpline axes), PinJoint, PlanarJoint, WeldJoint, FreeJoint, and their coordinates
+// (default value, range, locked); muscles of any *Muscle class (max isometric force, optimal
+// fiber length, tendon slack length, pennation, max contraction velocity), which become
+// De Groote 2016 muscles, with their PathPoint, ConditionalPathPoint and MovingPathPoint paths;
+// SmoothSphereHalfSpaceForce contacts; CoordinateActuator and ActivationCoordinateActuator.
+// Everything else is reported once per type, naming the type, its count and its first line
+// (docs/models.md).
 
 #include <string>
 #include <vector>
@@ -27,11 +29,16 @@ struct ImportMessage {
   std::string what;
 };
 
-/// An ideal torque (or force) actuator on one coordinate: optimal_force × control.
+/// An ideal torque (or force) actuator on one coordinate: optimal_force × control
+/// (CoordinateActuator), or optimal_force × activation with first-order activation dynamics
+/// ȧ = (u − a)/τ (ActivationCoordinateActuator; the control bounds then bound u).
 struct CoordinateActuatorSpec {
   std::string name;
   int coordinate = -1;
   double optimal_force = 1, min_control = -1, max_control = 1;
+  bool activation_dynamics = false;     ///< ActivationCoordinateActuator
+  double activation_time_constant = 0;  ///< τ [s], when activation_dynamics
+  double default_activation = 0;        ///< a in the default state, when activation_dynamics
 };
 
 struct OsimImport {

@@ -12,6 +12,10 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include <pugixml.hpp>
+
+#include <sstream>
+
 #include "core/dynamics/inverse_dynamics.hpp"
 #include "core/io/osim_import.hpp"
 #include "tests/dynamics/simbody_oracle.hpp"
@@ -19,6 +23,7 @@
 namespace gaitopt {
 namespace {
 
+using testing::OpenSimSpline;
 using testing::SimbodyOracle;
 
 Vec3<double> random_unit(std::mt19937& rng) {
@@ -184,16 +189,174 @@ TEST(InverseDynamicsVsSimbody, FeatureByFeature) {
   }
 }
 
-TEST(InverseDynamicsVsSimbody, ImportedOpenSimModels) {
+// A spline through n knots in [-0.8, 0.8] of a smooth random curve of amplitude `size`;
+// coordinates drawn in [-1, 1] then also reach the linear extensions outside the knots.
+SimmSpline random_spline(int n, double size, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<double> x(n), y(n);
+  for (int i = 0; i < n; ++i) x[i] = -0.8 + 1.6 * (i + 0.35 * u(rng) * (i > 0 && i + 1 < n)) / (n - 1);
+  const double a = u(rng), b = u(rng), phase = 3 * u(rng);
+  for (int i = 0; i < n; ++i) y[i] = size * (a + 1.3 * x[i] + b * std::sin(2.5 * x[i] + phase));
+  return SimmSpline(x, y);
+}
+
+// Every second linear axis of a random tree becomes a spline of its coordinate (2, 3, 4 or
+// 5–12 knots: OpenSim's line, parabola and cubic end-condition cases).
+MultibodyModel with_spline_axes(MultibodyModel m, std::mt19937& rng) {
+  int count = 0;
+  for (Joint& j : m.joints) {
+    for (int k = 0; k < 6; ++k) {
+      AxisFunction& f = j.axes[k].function;
+      if (f.kind != AxisFunction::Kind::kLinear || count++ % 2 == 1) continue;
+      const int n = std::vector<int>{2, 3, 4, 5, 8, 12}[count % 6];
+      f.kind = AxisFunction::Kind::kSpline;
+      f.coefficients.clear();
+      f.spline = random_spline(n, k < 3 ? 1.0 : 0.1, rng);
+    }
+  }
+  return m;
+}
+
+TEST(InverseDynamicsVsSimbody, SplineAxes) {
+  std::mt19937 rng(23);
+  for (int model = 0; model < 6; ++model) {
+    compare(with_spline_axes(random_tree(3 + model, rng), rng), rng, true, "random tree with splines " + std::to_string(model));
+  }
+  TreeOptions offsets{true, true, false, true};
+  compare(with_spline_axes(simple_model(offsets, 2, 2, rng), rng), rng, true, "two bodies with splines");
+}
+
+std::string shared_models() {
   const char* env = std::getenv("GAITOPT_SHARED_DATA");
-  const std::string shared = env ? env : std::string(GAITOPT_TEST_SOURCE_DIR) + "/../shared/data";
+  return (env ? env : std::string(GAITOPT_TEST_SOURCE_DIR) + "/../shared/data") + "/models";
+}
+
+// tests/test_support.hpp is C++20 and this file C++17: the same rule, written out. True when
+// the file exists; otherwise a failure under CI, else a note, and the caller skips it.
+bool shared_model_present(const std::string& path) {
+  if (std::filesystem::exists(path)) return true;
+  const char* ci = std::getenv("CI");
+  if (ci && std::string(ci) == "true") {
+    ADD_FAILURE() << "shared data missing: " << path;
+  } else {
+    std::printf("note: shared model not found, its checks skipped: %s\n", path.c_str());
+  }
+  return false;
+}
+
+std::vector<double> numbers_of(const pugi::xml_node& n) {
+  std::vector<double> v;
+  std::stringstream text(n.child_value());
+  for (double x; text >> x;) v.push_back(x);
+  return v;
+}
+
+// The knee translations of OpenSim's standard models, read from the .osim directly: at the
+// knots they are the file's y values, between and beyond them OpenSim's spline (written out in
+// OpenSimSpline); gaitopt's body poses and Simbody's FunctionBased mobilizer (its X_FM and
+// its velocity across the joint) must both give them.
+TEST(InverseDynamicsVsSimbody, KneeTranslationsAreOpenSimsSplines) {
+  for (const char* file : {"gait10dof18musc.osim", "gait2392_thelen2003muscle.osim"}) {
+    const std::string path = shared_models() + "/" + file;
+    if (!shared_model_present(path)) continue;
+    pugi::xml_document doc;
+    ASSERT_TRUE(doc.load_file(path.c_str())) << path;
+    MultibodyModel m = import_osim(path).model;
+    SimbodyOracle oracle(m);
+    const std::vector<int> dofs = m.dofs();
+    int knees = 0;
+    for (const pugi::xpath_node& xj : doc.select_nodes("//CustomJoint[starts-with(@name, 'knee_')]")) {
+      const pugi::xml_node xml_joint = xj.node();
+      const std::string name = xml_joint.attribute("name").as_string();
+      const auto ji = std::find_if(m.joints.begin(), m.joints.end(), [&](const Joint& j) { return j.name == name; });
+      ASSERT_NE(ji, m.joints.end()) << name;
+      const Joint& joint = *ji;
+      std::vector<OpenSimSpline> splines;
+      std::vector<Vec3<double>> axes;
+      std::vector<std::vector<double>> knots_x, knots_y;
+      std::string coordinate;
+      for (const pugi::xml_node& ax : xml_joint.child("SpatialTransform").children("TransformAxis")) {
+        const pugi::xml_node f = ax.child("SimmSpline");
+        if (!f) continue;
+        knots_x.push_back(numbers_of(f.child("x")));
+        knots_y.push_back(numbers_of(f.child("y")));
+        splines.emplace_back(knots_x.back(), knots_y.back());
+        const std::vector<double> a = numbers_of(ax.child("axis"));
+        axes.push_back({a[0], a[1], a[2]});
+        coordinate = ax.child_value("coordinates");
+      }
+      ASSERT_EQ(splines.size(), 2u) << file << " " << name << ": two spline translations";
+      ++knees;
+      const int ci = static_cast<int>(std::find_if(m.coordinates.begin(), m.coordinates.end(),
+                                                   [&](const Coordinate& c) { return c.name == coordinate; }) -
+                                      m.coordinates.begin());
+      const int dof = static_cast<int>(std::find(dofs.begin(), dofs.end(), ci) - dofs.begin());
+      ASSERT_LT(dof, static_cast<int>(dofs.size())) << coordinate;
+      // Knee angles: every knot of either spline, midpoints, and beyond both ends.
+      std::vector<std::pair<double, bool>> angles;  // (angle, is a knot of spline 0 and 1)
+      for (std::size_t s = 0; s < 2; ++s) {
+        const std::vector<double>& x = knots_x[s];
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          angles.push_back({x[i], true});
+          if (i + 1 < x.size()) angles.push_back({0.5 * (x[i] + x[i + 1]), false});
+          angles.push_back({x[i] + 0.3 * (i + 1 < x.size() ? x[i + 1] - x[i] : 1.0), false});
+        }
+        angles.push_back({x.front() - 0.25, false});
+      }
+      for (const auto& [angle, knot] : angles) {
+        std::vector<double> c;
+        for (const Coordinate& co : m.coordinates) c.push_back(co.default_value);
+        c[ci] = angle;
+        std::vector<Mat3<double>> R;
+        std::vector<Vec3<double>> p;
+        body_poses(m, c, R, p);
+        const Mat3<double> R_GP = joint.parent < 0 ? Mat3<double>::identity() : R[joint.parent];
+        const Vec3<double> p_GP = joint.parent < 0 ? Vec3<double>() : p[joint.parent];
+        const Mat3<double> R_GF = R_GP * joint.X_PF.R;
+        const Vec3<double> p_GF = p_GP + R_GP * joint.X_PF.p;
+        const Vec3<double> p_GM = p[joint.child] + R[joint.child] * joint.X_BM.p;
+        const Vec3<double> p_FM = transpose(R_GF) * (p_GM - p_GF);  // gaitopt's knee translation, in F
+        Vec3<double> expected{0, 0, 0}, rate{0, 0, 0};
+        for (std::size_t s = 0; s < 2; ++s) {
+          double value = splines[s].eval(angle, 0);
+          // At its own knots OpenSim's spline is the file's y exactly.
+          const auto at = std::find(knots_x[s].begin(), knots_x[s].end(), angle);
+          if (knot && at != knots_x[s].end()) value = knots_y[s][at - knots_x[s].begin()];
+          expected = expected + Vec3<double>{value * axes[s].x, value * axes[s].y, value * axes[s].z};
+          const double slope = splines[s].eval(angle, 1);
+          rate = rate + Vec3<double>{slope * axes[s].x, slope * axes[s].y, slope * axes[s].z};
+        }
+        for (int r = 0; r < 3; ++r) {
+          EXPECT_NEAR(p_FM[r], expected[r], 1e-12) << file << " " << name << " at " << angle << " axis " << r;
+        }
+        // Simbody: the same translation and, at knee rate 1.7 rad/s, its rate.
+        std::vector<double> q(dofs.size()), qd(dofs.size(), 0.0);
+        for (std::size_t k = 0; k < dofs.size(); ++k) q[k] = c[dofs[k]];
+        qd[dof] = 1.7;
+        const SimTK::State state = oracle.state(q, qd);
+        const SimTK::MobilizedBody& tibia = oracle.mobilized_body(joint.child);
+        const SimTK::Vec3 p_sim = tibia.getMobilizerTransform(state).p();
+        const SimTK::Vec3 v_sim = tibia.getMobilizerVelocity(state)[1];
+        for (int r = 0; r < 3; ++r) {
+          EXPECT_NEAR(p_sim[r], expected[r], 1e-12) << file << " " << name << " Simbody at " << angle;
+          EXPECT_NEAR(v_sim[r], 1.7 * rate[r], 1e-12) << file << " " << name << " Simbody rate at " << angle;
+        }
+      }
+    }
+    EXPECT_EQ(knees, 2) << file;
+  }
+}
+
+TEST(InverseDynamicsVsSimbody, ImportedOpenSimModels) {
+  const std::string shared = shared_models() + "/..";
   std::mt19937 rng(11);
   if (!std::filesystem::exists(shared + "/models")) {
     const char* ci = std::getenv("CI");
     if (ci && std::string(ci) == "true") FAIL() << "shared data missing: " << shared << "/models";
     GTEST_SKIP() << "shared data not found: " << shared << "/models";
   }
-  for (const char* file : {"2D_gait.osim", "subject1_3d.osim", "Falisse_et_al_2022.osim"}) {
+  for (const char* file : {"2D_gait.osim", "subject1_3d.osim", "Falisse_et_al_2022.osim", "gait10dof18musc.osim",
+                           "gait2392_thelen2003muscle.osim"}) {
     const std::string path = shared + "/models/" + file;
     if (!std::filesystem::exists(path)) {  // tests/test_support.hpp is C++20; this file C++17
       const char* ci = std::getenv("CI");

@@ -13,7 +13,7 @@
 namespace gaitopt {
 namespace {
 
-MultibodyModel two_link_3d() {
+MultibodyModel two_link_3d(bool spline_knee = false) {
   MultibodyModel m;
   for (int b = 0; b < 2; ++b) {
     Body body{"b" + std::to_string(b), 3.0 - b, {0.05, -0.2, 0.01}, {}};
@@ -28,9 +28,17 @@ MultibodyModel two_link_3d() {
     const Vec3<double> axes[3] = {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}};
     for (int k = 0; k < 6; ++k) {
       j.axes[k].axis = k < 3 ? axes[k] : Vec3<double>{k == 3 ? 1.0 : 0.0, k == 4 ? 1.0 : 0.0, k == 5 ? 1.0 : 0.0};
-      const bool used = k < 3 || b == 0;
+      const bool used = k < 3 || b == 0 || (spline_knee && k < 5);
       if (!used) {
         j.axes[k].function = {AxisFunction::Kind::kConstant, -1, {0.0}};
+        continue;
+      }
+      if (spline_knee && b == 1 && k >= 3) {
+        // A knee: the translations are splines of the joint's first rotation coordinate.
+        j.axes[k].function.kind = AxisFunction::Kind::kSpline;
+        j.axes[k].function.coordinate = static_cast<int>(m.coordinates.size()) - 3;
+        j.axes[k].function.spline = k == 3 ? SimmSpline({-1.0, -0.4, 0.1, 0.5, 0.8}, {-0.003, 0.002, 0.004, -0.001, -0.005})
+                                           : SimmSpline({-0.9, -0.2, 0.3, 0.7}, {-0.42, -0.40, -0.397, -0.395});
         continue;
       }
       m.coordinates.push_back({"q" + std::to_string(m.coordinates.size())});
@@ -43,8 +51,7 @@ MultibodyModel two_link_3d() {
   return m;
 }
 
-TEST(InverseDynamicsTraced, GraphMatchesDoubleAndDifferences) {
-  const MultibodyModel m = two_link_3d();
+void check_traced(const MultibodyModel& m, int points, double spread) {
   const int n = static_cast<int>(m.dofs().size());
   ad::Graph g;
   ad::GraphScope scope(g);
@@ -62,27 +69,37 @@ TEST(InverseDynamicsTraced, GraphMatchesDoubleAndDifferences) {
   const ad::Function f("id", g, inputs, outputs);
   const Sparsity pattern = ad::jacobian_sparsity(g, outputs, inputs);
   const ad::Function jac("id_jac", g, inputs, ad::sparse_jacobian(g, outputs, inputs, pattern));
-  RecordProperty("operations", f.n_operations());
+  ::testing::Test::RecordProperty("operations", f.n_operations());
 
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<double> x(3 * n), w(std::max(f.n_work(), jac.n_work())), out(n), ref(n), J(pattern.nnz());
-  for (double& v : x) v = u(rng);
-  f.eval(x.data(), out.data(), w.data());
-  inverse_dynamics<double>(m, x.data(), x.data() + n, x.data() + 2 * n, {}, ref.data());
-  for (int k = 0; k < n; ++k) EXPECT_NEAR(out[k], ref[k], 1e-12 * std::max(1.0, std::abs(ref[k])));
-  jac.eval(x.data(), J.data(), w.data());
-  for (int e = 0; e < pattern.nnz(); ++e) {
-    auto plus = x, minus = x;
-    plus[pattern.col[e]] += 1e-6;
-    minus[pattern.col[e]] -= 1e-6;
-    std::vector<double> tp(n), tm(n);
-    inverse_dynamics<double>(m, plus.data(), plus.data() + n, plus.data() + 2 * n, {}, tp.data());
-    inverse_dynamics<double>(m, minus.data(), minus.data() + n, minus.data() + 2 * n, {}, tm.data());
-    const double fd = (tp[pattern.row[e]] - tm[pattern.row[e]]) / 2e-6;
-    EXPECT_NEAR(J[e], fd, 1e-6 * std::max(1.0, std::abs(fd))) << e;
+  for (int point = 0; point < points; ++point) {
+    for (double& v : x) v = u(rng);
+    for (int k = 0; k < n; ++k) x[k] *= spread;  // coordinates: every segment and beyond the knots
+    f.eval(x.data(), out.data(), w.data());
+    inverse_dynamics<double>(m, x.data(), x.data() + n, x.data() + 2 * n, {}, ref.data());
+    for (int k = 0; k < n; ++k) EXPECT_NEAR(out[k], ref[k], 1e-12 * std::max(1.0, std::abs(ref[k])));
+    jac.eval(x.data(), J.data(), w.data());
+    for (int e = 0; e < pattern.nnz(); ++e) {
+      auto plus = x, minus = x;
+      plus[pattern.col[e]] += 1e-6;
+      minus[pattern.col[e]] -= 1e-6;
+      std::vector<double> tp(n), tm(n);
+      inverse_dynamics<double>(m, plus.data(), plus.data() + n, plus.data() + 2 * n, {}, tp.data());
+      inverse_dynamics<double>(m, minus.data(), minus.data() + n, minus.data() + 2 * n, {}, tm.data());
+      const double fd = (tp[pattern.row[e]] - tm[pattern.row[e]]) / 2e-6;
+      EXPECT_NEAR(J[e], fd, 1e-6 * std::max(1.0, std::abs(fd))) << e << " at point " << point;
+    }
   }
 }
+
+TEST(InverseDynamicsTraced, GraphMatchesDoubleAndDifferences) { check_traced(two_link_3d(), 1, 1.0); }
+
+// One graph, recorded once, holds every segment of the knee's splines: evaluated at random
+// states inside, between and beyond the knots it reproduces the double code, and its Jacobian
+// (through the selected cubic's exact derivatives) matches differences.
+TEST(InverseDynamicsTraced, SplineKneeGraphIsValidOnEverySegment) { check_traced(two_link_3d(true), 40, 1.3); }
 
 }  // namespace
 }  // namespace gaitopt

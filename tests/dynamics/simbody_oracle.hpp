@@ -49,6 +49,87 @@ class PolynomialOf1 : public SimTK::Function {
   std::vector<double> c_;
 };
 
+/// OpenSim's SimmSpline (and NaturalCubicSpline, computed alike) written out independently of
+/// core/common/spline.cpp, as a Simbody Function: the Forsythe–Malcolm–Moler cubic spline in
+/// their σ = S''/6 form, the tridiagonal system solved by elimination, the third derivative on
+/// each end interval that of the cubic through the four end points (zero for three points, a
+/// line for two), linear outside the knots with the end slopes (second derivative 0 there),
+/// the segment found by bisection.
+class OpenSimSpline : public SimTK::Function {
+ public:
+  OpenSimSpline(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)) {
+    const int n = static_cast<int>(x_.size());
+    b_.assign(n, 0.0);
+    c_.assign(n, 0.0);
+    d_.assign(n, 0.0);
+    if (n == 2) {
+      b_[0] = b_[1] = (y_[1] - y_[0]) / (x_[1] - x_[0]);
+      return;
+    }
+    std::vector<double> h(n - 1), slope(n - 1);
+    for (int i = 0; i + 1 < n; ++i) {
+      h[i] = x_[i + 1] - x_[i];
+      slope[i] = (y_[i + 1] - y_[i]) / h[i];
+    }
+    // Rows: diag[i] σ_i + h[i] σ_{i+1} + h[i-1] σ_{i-1} = rhs[i] (sub- and super-diagonal
+    // both h, as the end rows are written with the sign that keeps the system symmetric).
+    std::vector<double> diag(n), rhs(n, 0.0), sigma(n);
+    diag[0] = -h[0];
+    diag[n - 1] = -h[n - 2];
+    for (int i = 1; i + 1 < n; ++i) {
+      diag[i] = 2 * (h[i - 1] + h[i]);
+      rhs[i] = slope[i] - slope[i - 1];
+    }
+    if (n > 3) {
+      auto second = [&](int i) { return (slope[i + 1] - slope[i]) / (x_[i + 2] - x_[i]); };  // f[x_i..x_i+2]
+      const double third0 = (second(1) - second(0)) / (x_[3] - x_[0]);
+      const double third1 = (second(n - 3) - second(n - 4)) / (x_[n - 1] - x_[n - 4]);
+      rhs[0] = h[0] * h[0] * third0;
+      rhs[n - 1] = -h[n - 2] * h[n - 2] * third1;
+    }
+    for (int i = 1; i < n; ++i) {  // elimination below the diagonal
+      const double m = h[i - 1] / diag[i - 1];
+      diag[i] -= m * h[i - 1];
+      rhs[i] -= m * rhs[i - 1];
+    }
+    sigma[n - 1] = rhs[n - 1] / diag[n - 1];
+    for (int i = n - 2; i >= 0; --i) sigma[i] = (rhs[i] - h[i] * sigma[i + 1]) / diag[i];
+    for (int i = 0; i + 1 < n; ++i) {
+      b_[i] = slope[i] - h[i] * (sigma[i + 1] + 2 * sigma[i]);
+      c_[i] = 3 * sigma[i];
+      d_[i] = (sigma[i + 1] - sigma[i]) / h[i];
+    }
+    b_[n - 1] = slope[n - 2] + h[n - 2] * (sigma[n - 2] + 2 * sigma[n - 1]);
+    c_[n - 1] = 3 * sigma[n - 1];
+  }
+  SimTK::Real calcValue(const SimTK::Vector& x) const override { return eval(x[0], 0); }
+  SimTK::Real calcDerivative(const SimTK::Array_<int>& components, const SimTK::Vector& x) const override {
+    return eval(x[0], static_cast<int>(components.size()));
+  }
+  int getArgumentSize() const override { return 1; }
+  int getMaxDerivativeOrder() const override { return 2; }
+
+  double eval(double v, int order) const {
+    const int n = static_cast<int>(x_.size());
+    if (v < x_[0] || v > x_[n - 1]) {
+      const int e = v < x_[0] ? 0 : n - 1;
+      return order == 0 ? y_[e] + b_[e] * (v - x_[e]) : (order == 1 ? b_[e] : 0.0);
+    }
+    int lo = 0, hi = n - 1;  // x_[lo] ≤ v ≤ x_[hi]
+    while (hi - lo > 1) {
+      const int mid = (lo + hi) / 2;
+      (v < x_[mid] ? hi : lo) = mid;
+    }
+    const double t = v - x_[lo];
+    if (order == 0) return y_[lo] + t * (b_[lo] + t * (c_[lo] + t * d_[lo]));
+    if (order == 1) return b_[lo] + t * (2 * c_[lo] + 3 * t * d_[lo]);
+    return 2 * c_[lo] + 6 * t * d_[lo];
+  }
+
+ private:
+  std::vector<double> x_, y_, b_, c_, d_;
+};
+
 /// A MultibodyModel built in Simbody with FunctionBased mobilizers (what OpenSim builds for a
 /// CustomJoint). `add_forces` may add force elements (to forces()) before the topology is
 /// realized.
@@ -87,6 +168,8 @@ class SimbodyOracle {
         indices.push_back({static_cast<int>(it - local.begin())});
         if (f.kind == AxisFunction::Kind::kLinear) {
           functions.push_back(new SimTK::Function::Linear(SimTK::Vector(SimTK::Vec2(f.coefficients[0], f.coefficients[1]))));
+        } else if (f.kind == AxisFunction::Kind::kSpline) {
+          functions.push_back(new OpenSimSpline(f.spline.x(), f.spline.y()));
         } else {
           functions.push_back(new PolynomialOf1(f.coefficients));
         }

@@ -86,12 +86,134 @@ TEST(OsimImport, Subject3dHas29DegreesOfFreedom) {
   EXPECT_NEAR(hip_l.axes[1].axis.x, -1.0, 1e-12);
 }
 
+// The message the import gives for components of `type`, or "".
+std::string message_for(const OsimImport& imp, const std::string& type) {
+  for (const auto& m : imp.messages) {
+    if (m.type == type && m.component.empty()) return m.what;
+  }
+  return "";
+}
+
 TEST(OsimImport, Falisse2022Has31DegreesOfFreedom) {
   REQUIRE_MODEL("Falisse_et_al_2022.osim");
   const OsimImport imp = import_osim(model_path("Falisse_et_al_2022.osim"));
   EXPECT_EQ(imp.format, "4.x");
+  EXPECT_EQ(imp.model.bodies.size(), 20u);
   EXPECT_EQ(imp.model.dofs().size(), 31u);
+  EXPECT_EQ(imp.muscles.size(), 92u);  // the <defaults> template is not a muscle
   EXPECT_EQ(imp.contacts.size(), 12u);
+  // The 8 arm ActivationCoordinateActuators, with their parameters (file lines 10319–10430).
+  ASSERT_EQ(imp.actuators.size(), 8u);
+  const CoordinateActuatorSpec& arm = imp.actuators[0];
+  EXPECT_EQ(arm.name, "actuator_arm_flex_r");
+  EXPECT_EQ(imp.model.coordinates[arm.coordinate].name, "arm_flex_r");
+  EXPECT_EQ(arm.optimal_force, 150);
+  EXPECT_TRUE(arm.activation_dynamics);
+  EXPECT_EQ(arm.activation_time_constant, 0.035000000000000003);
+  EXPECT_EQ(arm.default_activation, 0);
+  EXPECT_EQ(arm.min_control, -1);
+  EXPECT_EQ(arm.max_control, 1);
+  EXPECT_EQ(imp.model.coordinates[imp.actuators[7].coordinate].name, "elbow_flex_l");
+  EXPECT_EQ(message_for(imp, "ActivationCoordinateActuator"), "");
+  EXPECT_THAT(message_for(imp, "Thelen2003Muscle"),
+              ::testing::HasSubstr("92 muscle(s) imported as De Groote et al. 2016 muscles"));
+}
+
+// OpenSim's generic models: knees whose translations are SimmSplines of the knee angle.
+TEST(OsimImport, Gait10dof18muscHasSplineKneesAndMillardMuscles) {
+  REQUIRE_MODEL("gait10dof18musc.osim");
+  const OsimImport imp = import_osim(model_path("gait10dof18musc.osim"));
+  const MultibodyModel& m = imp.model;
+  EXPECT_EQ(imp.format, "4.x");
+  EXPECT_EQ(m.bodies.size(), 12u);
+  EXPECT_EQ(m.dofs().size(), 10u);
+  EXPECT_NEAR(total_mass(m), 75.1646, 1e-4);
+  EXPECT_EQ(imp.muscles.size(), 18u);
+  EXPECT_EQ(imp.actuators.size(), 0u);
+  EXPECT_EQ(imp.contacts.size(), 0u);
+  const Joint& knee = joint(m, "knee_r");
+  ASSERT_EQ(knee.axes[3].function.kind, AxisFunction::Kind::kSpline);
+  ASSERT_EQ(knee.axes[4].function.kind, AxisFunction::Kind::kSpline);
+  EXPECT_EQ(m.coordinates[knee.axes[3].function.coordinate].name, "knee_angle_r");
+  EXPECT_TRUE(m.coordinates[knee.axes[3].function.coordinate].rotational);  // the angle drives them
+  // The file's knots (line 911): x from −2.0944, y(x_0) = −0.0032.
+  EXPECT_EQ(knee.axes[3].function.spline.x().size(), 12u);
+  EXPECT_EQ(knee.axes[3].function.spline.x()[0], -2.0944);
+  EXPECT_EQ(knee.axes[3].function.spline.value(-2.0944), -0.0032);
+  EXPECT_EQ(knee.axes[4].function.spline.y().back(), -0.396);
+  const auto soleus = std::find_if(imp.muscles.begin(), imp.muscles.end(), [](const Muscle& mu) { return mu.name == "soleus_r"; });
+  ASSERT_NE(soleus, imp.muscles.end());
+  EXPECT_EQ(soleus->type, "Millard2012EquilibriumMuscle");
+  EXPECT_GT(soleus->parameters.max_isometric_force, 0);
+  EXPECT_GT(soleus->parameters.optimal_fiber_length, 0);
+  EXPECT_GT(soleus->parameters.tendon_slack_length, 0);
+  const std::string note = message_for(imp, "Millard2012EquilibriumMuscle");
+  EXPECT_THAT(note, ::testing::HasSubstr("18 muscle(s) imported as De Groote et al. 2016 muscles"));
+  EXPECT_THAT(note, ::testing::HasSubstr("curves become De Groote's"));
+  EXPECT_THAT(note, ::testing::HasSubstr("not used: ActiveForceLengthCurve, FiberForceLengthCurve"));
+  EXPECT_THAT(note, ::testing::HasSubstr("deactivation_time_constant"));
+}
+
+TEST(OsimImport, Gait2392HasSplineKneesAndThelenMuscles) {
+  REQUIRE_MODEL("gait2392_thelen2003muscle.osim");
+  const OsimImport imp = import_osim(model_path("gait2392_thelen2003muscle.osim"));
+  const MultibodyModel& m = imp.model;
+  EXPECT_EQ(m.bodies.size(), 12u);
+  EXPECT_EQ(m.coordinates.size(), 23u);
+  EXPECT_EQ(m.dofs().size(), 23u);
+  EXPECT_NEAR(total_mass(m), 75.1646, 1e-4);
+  EXPECT_EQ(imp.muscles.size(), 92u);
+  EXPECT_EQ(imp.actuators.size(), 0u);
+  for (const char* name : {"knee_r", "knee_l"}) {
+    const Joint& knee = joint(m, name);
+    EXPECT_EQ(knee.axes[3].function.kind, AxisFunction::Kind::kSpline) << name;
+    EXPECT_EQ(knee.axes[4].function.kind, AxisFunction::Kind::kSpline) << name;
+  }
+  EXPECT_THAT(message_for(imp, "Thelen2003Muscle"), ::testing::HasSubstr("92 muscle(s)"));
+}
+
+// A MultiplierFunction around a knee spline scales it (a spline is linear in its y values);
+// bad spline data is an error naming the file, line and what was expected.
+TEST(OsimImport, SplineAxesScaleAndRejectBadKnots) {
+  const auto dir = std::filesystem::temp_directory_path() / "gaitopt_osim_spline";
+  std::filesystem::create_directories(dir);
+  auto model = [&](const std::string& name, const std::string& function) {
+    const auto path = (dir / name).string();
+    std::ofstream(path)
+        << "<OpenSimDocument Version=\"40000\"><Model name=\"m\">\n"
+           "<BodySet><objects><Body name=\"a\"><mass>1</mass><inertia>1 1 1 0 0 0</inertia></Body></objects></BodySet>\n"
+           "<JointSet><objects><CustomJoint name=\"j\"><socket_parent_frame>/ground</socket_parent_frame>\n"
+           "<socket_child_frame>/bodyset/a</socket_child_frame><coordinates><Coordinate name=\"q\"/></coordinates>\n"
+           "<SpatialTransform><TransformAxis name=\"rotation1\"><coordinates>q</coordinates><axis>0 0 1</axis>\n"
+           "<LinearFunction name=\"function\"><coefficients>1 0</coefficients></LinearFunction></TransformAxis>\n"
+           "<TransformAxis name=\"translation1\"><coordinates>q</coordinates><axis>1 0 0</axis>\n"
+        << function
+        << "</TransformAxis></SpatialTransform></CustomJoint></objects></JointSet></Model></OpenSimDocument>\n";
+    return path;
+  };
+  const std::string knots = "<x>-1 0 0.5 1.5</x><y>0.1 0.3 -0.2 0.4</y>";
+  const OsimImport plain = import_osim(model("plain.osim", "<SimmSpline name=\"function\">" + knots + "</SimmSpline>\n"));
+  const OsimImport scaled = import_osim(model("scaled.osim", "<MultiplierFunction name=\"function\"><function>"
+                                              "<NaturalCubicSpline name=\"function\">" + knots +
+                                              "</NaturalCubicSpline></function><scale>1.25</scale></MultiplierFunction>\n"));
+  const SimmSpline& a = plain.model.joints[0].axes[3].function.spline;
+  const SimmSpline& b = scaled.model.joints[0].axes[3].function.spline;
+  ASSERT_EQ(scaled.model.joints[0].axes[3].function.kind, AxisFunction::Kind::kSpline);
+  for (double v = -1.5; v <= 2.0; v += 0.05) EXPECT_NEAR(b.value(v), 1.25 * a.value(v), 1e-15) << v;
+  EXPECT_EQ(b.value(0.5), 1.25 * -0.2);
+  try {
+    import_osim(model("bad.osim", "<SimmSpline name=\"function\"><x>0 1 1</x><y>0 1 2</y></SimmSpline>\n"));
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("bad.osim:8: SimmSpline 'function': spline knots must increase"));
+  }
+  try {
+    import_osim(model("gcv.osim", "<GCVSpline name=\"function\"><half_order>3</half_order></GCVSpline>\n"));
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("gcv.osim:7: TransformAxis 'translation1': transform axis function "
+                                               "GCVSpline (line 8) is not supported"));
+  }
 }
 
 TEST(OsimImport, ErrorsNameFileLineAndComponent) {
@@ -152,6 +274,8 @@ void expect_same(const MultibodyModel& a, const MultibodyModel& b) {
       if (x.axes[k].function.kind != AxisFunction::Kind::kConstant || x.axes[k].function.coefficients[0] != 0) {
         EXPECT_EQ(x.axes[k].function.coefficients, y.axes[k].function.coefficients);
         EXPECT_EQ(x.axes[k].axis.z, y.axes[k].axis.z);
+        EXPECT_EQ(x.axes[k].function.spline.x(), y.axes[k].function.spline.x()) << x.name << " axis " << k;
+        EXPECT_EQ(x.axes[k].function.spline.y(), y.axes[k].function.spline.y()) << x.name << " axis " << k;
       }
     }
   }
@@ -159,9 +283,15 @@ void expect_same(const MultibodyModel& a, const MultibodyModel& b) {
 
 TEST(ModelFile, RoundTripIsExact) {
   GAITOPT_REQUIRE_SHARED(testing::shared_data() + "/models");
-  for (const char* file : {"2D_gait.osim", "subject1_3d.osim"}) {
+  for (const char* file : {"2D_gait.osim", "subject1_3d.osim", "gait10dof18musc.osim", "Falisse_et_al_2022.osim"}) {
     if (!testing::shared_file_present(model_path(file))) continue;
-    const OsimImport imp = import_osim(model_path(file));
+    OsimImport imp = import_osim(model_path(file));
+    // One toes body of the 2022 model violates the triangle inequality (the importer warns,
+    // the model reader refuses it): repaired before writing.
+    for (Body& b : imp.model.bodies) {
+      double* d[3] = {&b.inertia.m[0][0], &b.inertia.m[1][1], &b.inertia.m[2][2]};
+      for (int k = 0; k < 3; ++k) *d[k] = std::min(*d[k], *d[(k + 1) % 3] + *d[(k + 2) % 3]);
+    }
     const MultibodyModel& m = imp.model;
     const auto out = (std::filesystem::temp_directory_path() / "gaitopt_model_roundtrip.yaml").string();
     write_model_yaml({m, imp.muscles, imp.contacts, imp.actuators}, out, file);
@@ -173,6 +303,25 @@ TEST(ModelFile, RoundTripIsExact) {
       EXPECT_EQ(back.contacts[i].parameters.stiffness, imp.contacts[i].parameters.stiffness);
     }
     ASSERT_EQ(back.actuators.size(), imp.actuators.size());
+    for (std::size_t i = 0; i < imp.actuators.size(); ++i) {
+      EXPECT_EQ(back.actuators[i].activation_dynamics, imp.actuators[i].activation_dynamics);
+      EXPECT_EQ(back.actuators[i].activation_time_constant, imp.actuators[i].activation_time_constant);
+      EXPECT_EQ(back.actuators[i].default_activation, imp.actuators[i].default_activation);
+      EXPECT_EQ(back.actuators[i].optimal_force, imp.actuators[i].optimal_force);
+    }
+    // The same body poses (spline knees included) at random coordinates in and beyond the knots.
+    for (int trial = 0; trial < 5; ++trial) {
+      std::mt19937 pose_rng(trial);
+      std::vector<double> c;
+      for (std::size_t i = 0; i < m.coordinates.size(); ++i) c.push_back(std::uniform_real_distribution<double>(-2.5, 1.0)(pose_rng));
+      std::vector<Mat3<double>> Ra, Rb;
+      std::vector<Vec3<double>> pa, pb;
+      body_poses(m, c, Ra, pa);
+      body_poses(back.model, c, Rb, pb);
+      for (std::size_t b = 0; b < pa.size(); ++b) {
+        for (int r = 0; r < 3; ++r) EXPECT_EQ(pa[b][r], pb[b][r]) << file << " body " << b;
+      }
+    }
     // Muscles: the same parameters and the same lengths at random poses.
     ASSERT_EQ(back.muscles.size(), imp.muscles.size());
     std::mt19937 rng(5);
