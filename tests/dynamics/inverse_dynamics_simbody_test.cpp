@@ -254,7 +254,7 @@ std::vector<double> numbers_of(const pugi::xml_node& n) {
 // The knee translations of OpenSim's standard models, read from the .osim directly: at the
 // knots they are the file's y values, between and beyond them OpenSim's spline (written out in
 // OpenSimSpline); gaitopt's body poses and Simbody's FunctionBased mobilizer (its X_FM and
-// its velocity across the joint) must both give them.
+// its velocity across the joint) must both give them, and the same rates.
 TEST(InverseDynamicsVsSimbody, KneeTranslationsAreOpenSimsSplines) {
   for (const char* file : {"gait10dof18musc.osim", "gait2392_thelen2003muscle.osim"}) {
     const std::string path = shared_models() + "/" + file;
@@ -326,8 +326,16 @@ TEST(InverseDynamicsVsSimbody, KneeTranslationsAreOpenSimsSplines) {
           const double slope = splines[s].eval(angle, 1);
           rate = rate + Vec3<double>{slope * axes[s].x, slope * axes[s].y, slope * axes[s].z};
         }
+        // gaitopt's rate across the joint at knee rate 1.7 rad/s (the Taylor series the
+        // inverse dynamics composes).
+        std::vector<Taylor2<double>> series(c.begin(), c.end());
+        series[ci] = Taylor2<double>(angle, 1.7, 0.0);
+        Mat3<Taylor2<double>> R_FM_series;
+        Vec3<Taylor2<double>> p_FM_series;
+        detail::joint_transform(joint, series, R_FM_series, p_FM_series);
         for (int r = 0; r < 3; ++r) {
           EXPECT_NEAR(p_FM[r], expected[r], 1e-12) << file << " " << name << " at " << angle << " axis " << r;
+          EXPECT_NEAR(p_FM_series[r].d, 1.7 * rate[r], 1e-12) << file << " " << name << " rate at " << angle;
         }
         // Simbody: the same translation and, at knee rate 1.7 rad/s, its rate.
         std::vector<double> q(dofs.size()), qd(dofs.size(), 0.0);
