@@ -157,5 +157,74 @@ TEST(Surrogate, HipMusclesOfThe3dSubjectWithin3mmOverGaitRanges) {
   }
 }
 
+// OpenSim's generic models (Millard2012 and Thelen2003 muscles as De Groote's; spline knees):
+// every muscle's surrogate, fitted over the walking ranges of the 3D subject's trial (±10°),
+// checked on fresh samples against the path geometry: the length directly, the moment arms by
+// central differences of the geometric length; RMS within 3 mm for every muscle.
+TEST(Surrogate, StandardModelsWithin3mmOverWalkingRanges) {
+  const std::string mot = testing::shared_data() + "/experimental/subject1/IK_gait_1.mot";
+  GAITOPT_REQUIRE_SHARED(mot);
+  const MotionTable t = read_motion_table(mot);
+  for (const char* file : {"gait10dof18musc.osim", "gait2392_thelen2003muscle.osim"}) {
+    const std::string osim = testing::shared_data() + "/models/" + file;
+    if (!testing::shared_file_present(osim)) continue;
+    const OsimImport imp = import_osim(osim);
+    const MultibodyModel& m = imp.model;
+    SurrogateFitOptions o;
+    o.samples = 800;
+    std::vector<int> candidates;
+    for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
+      const Coordinate& co = m.coordinates[i];
+      if (co.locked || co.name.rfind("pelvis", 0) == 0) continue;
+      candidates.push_back(static_cast<int>(i));
+      const int col = t.column(co.name);
+      ASSERT_GE(col, 0) << file << ": the trial has no " << co.name;
+      double lo = 1e9, hi = -1e9;
+      for (const auto& row : t.rows) lo = std::min(lo, row[col] * M_PI / 180), hi = std::max(hi, row[col] * M_PI / 180);
+      o.ranges[static_cast<int>(i)] = {std::max(co.range_min, lo - 10 * M_PI / 180), std::min(co.range_max, hi + 10 * M_PI / 180)};
+    }
+    std::mt19937 rng(17);
+    double worst_length = 0, worst_arm = 0;
+    for (const Muscle& mu : imp.muscles) {
+      const MuscleSurrogate s = fit_surrogate(m, mu, candidates, o);
+      ASSERT_FALSE(s.coordinates.empty()) << file << " " << mu.name;
+      const int n = static_cast<int>(s.coordinates.size());
+      double sum_length = 0;
+      std::vector<double> sum_arm(n, 0.0);
+      const int checks = 150;
+      for (int k = 0; k < checks; ++k) {
+        std::vector<double> c;
+        for (const Coordinate& co : m.coordinates) c.push_back(co.default_value);
+        std::vector<double> q(n);
+        for (int i = 0; i < n; ++i) {
+          const auto [lo, hi] = o.ranges.at(s.coordinates[i]);
+          q[i] = c[s.coordinates[i]] = std::uniform_real_distribution<double>(lo, hi)(rng);
+        }
+        const double e = s.length(q.data()) - muscle_tendon_length(m, mu, c);
+        sum_length += e * e;
+        for (int i = 0; i < n; ++i) {
+          auto plus = c, minus = c;
+          plus[s.coordinates[i]] += 1e-6;
+          minus[s.coordinates[i]] -= 1e-6;
+          const double arm = -(muscle_tendon_length(m, mu, plus) - muscle_tendon_length(m, mu, minus)) / 2e-6;
+          const double ea = s.moment_arm(q.data(), i) - arm;
+          sum_arm[i] += ea * ea;
+        }
+      }
+      const double rms_length = std::sqrt(sum_length / checks);
+      EXPECT_LE(rms_length, 0.003) << file << " " << mu.name;
+      worst_length = std::max(worst_length, rms_length);
+      for (int i = 0; i < n; ++i) {
+        const double rms = std::sqrt(sum_arm[i] / checks);
+        EXPECT_LE(rms, 0.003) << file << " " << mu.name << " moment arm " << m.coordinates[s.coordinates[i]].name;
+        worst_arm = std::max(worst_arm, rms);
+      }
+    }
+    RecordProperty(std::string(file) + "_worst_rms_length_mm", std::to_string(1e3 * worst_length));
+    RecordProperty(std::string(file) + "_worst_rms_moment_arm_mm", std::to_string(1e3 * worst_arm));
+    std::printf("%s: worst held-out RMS %.3f mm (length), %.3f mm (moment arm)\n", file, 1e3 * worst_length, 1e3 * worst_arm);
+  }
+}
+
 }  // namespace
 }  // namespace gaitopt
