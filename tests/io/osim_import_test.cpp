@@ -340,7 +340,8 @@ TEST(ModelFile, RoundTripIsExact) {
 
 TEST(ModelFile, ShippedModelsMatchAFreshImport) {
   GAITOPT_REQUIRE_SHARED(testing::shared_data() + "/models");
-  for (const auto& [file, shipped] : {std::pair{"2D_gait.osim", "gait2d.yaml"}, std::pair{"subject1_3d.osim", "subject1_3d.yaml"}}) {
+  for (const auto& [file, shipped] : {std::pair{"2D_gait.osim", "gait2d.yaml"}, std::pair{"subject1_3d.osim", "subject1_3d.yaml"},
+                                      std::pair{"gait10dof18musc.osim", "gait10dof18musc.yaml"}}) {
     if (!testing::shared_file_present(model_path(file))) continue;
     expect_same(import_osim(model_path(file)).model,
                 read_model_yaml(testing::source_dir() + "/data/models/" + shipped));

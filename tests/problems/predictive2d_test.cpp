@@ -123,16 +123,15 @@ TEST(Predictive2d, WalkingGuessFromMeasuredHalfCycle) {
   EXPECT_FALSE(notes.empty());
 }
 
-TEST(Predictive2d, ExactDerivativesOfTheTranscriptionMatchDifferences) {
-  // Small mesh; the NLP's Jacobian and gradient (vm) against central differences of g and f,
-  // and the Lagrangian Hessian against differences of σ∇f + Jᵀλ. Covers the objective's
-  // 1/distance factor, which reads the first and last forward positions in every interval.
-  const Gait2d g;
+// Small mesh; the NLP's Jacobian and gradient (vm) against central differences of g and f,
+// and the Lagrangian Hessian against differences of σ∇f + Jᵀλ. Covers the objective's
+// 1/distance factor, which reads the first and last forward positions in every interval.
+void check_exact_derivatives(const Predictive2dProblem& problem) {
   const int N = 2;
   const MotionTable motion =
       read_motion_table(testing::source_dir() + "/data/predictive2d/ik_walking_half_cycle.mot");
   std::vector<std::string> notes;
-  const Nlp nlp = transcribe_radau(g.problem, N, predictive2d_guess(g.problem, motion_guess(g.problem, motion, N, {}, notes)));
+  const Nlp nlp = transcribe_radau(problem, N, predictive2d_guess(problem, motion_guess(problem, motion, N, {}, notes)));
   BackendOptions options;
   options.exact_hessian = true;
   auto backend = make_derivative_backend("vm", options);
@@ -188,6 +187,30 @@ TEST(Predictive2d, ExactDerivativesOfTheTranscriptionMatchDifferences) {
     }
   }
   EXPECT_LT(hdiff / hmax, 1e-6) << "normwise Hessian difference (max entry " << hmax << ")";
+}
+
+TEST(Predictive2d, ExactDerivativesOfTheTranscriptionMatchDifferences) { check_exact_derivatives(Gait2d().problem); }
+
+// OpenSim's generic gait10dof18musc (spline knees, its own muscles; data/models/
+// gait10dof18musc.yaml): the paper's sizes, and exact derivatives through the knees' splines.
+struct GenericGait2d {
+  ModelFile model = read_model_file(testing::source_dir() + "/data/models/gait10dof18musc.yaml");
+  Predictive2dProblem problem{
+      model, read_surrogates_yaml(testing::source_dir() + "/data/surrogates/gait10dof18musc.yaml", model.model),
+      Predictive2dOptions{}};
+};
+
+TEST(Predictive2d, GenericModelWithSplineKneesHasThePapersSizesAndExactDerivatives) {
+  const GenericGait2d g;
+  int spline_axes = 0;
+  for (const Joint& j : g.model.model.joints) {
+    for (const TransformAxis& ax : j.axes) spline_axes += ax.function.kind == AxisFunction::Kind::kSpline;
+  }
+  EXPECT_EQ(spline_axes, 4);  // two translations per knee
+  const Nlp nlp = transcribe_radau(g.problem, 50, predictive2d_guess(g.problem, quasi_random_guess(g.problem, 50)));
+  EXPECT_EQ(nlp.n_variables(), 13808);
+  EXPECT_EQ(nlp.n_equality_constraints(), 12857);
+  check_exact_derivatives(g.problem);
 }
 
 TEST(Predictive2d, GaitCycleReconstructionMirrorsTheHalfCycle) {
