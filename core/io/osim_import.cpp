@@ -457,9 +457,10 @@ class Importer {
       mu.type = type;
       auto number = [&](const char* key, double fallback) { return number_or(m, key, fallback); };
       MuscleParameters& p = mu.parameters;
-      p.max_isometric_force = number("max_isometric_force", 0);
-      p.optimal_fiber_length = number("optimal_fiber_length", 0);
-      p.tendon_slack_length = number("tendon_slack_length", 0);
+      // A property a file leaves out has OpenSim's Muscle default (1000 N, 0.1 m, 0.2 m, 0, 10).
+      p.max_isometric_force = number("max_isometric_force", 1000);
+      p.optimal_fiber_length = number("optimal_fiber_length", 0.1);
+      p.tendon_slack_length = number("tendon_slack_length", 0.2);
       p.pennation_angle = number("pennation_angle_at_optimal", number("pennation_angle", 0));
       // OpenSim states it in optimal fiber lengths per second.
       p.max_contraction_velocity = number("max_contraction_velocity", 10) * p.optimal_fiber_length;
