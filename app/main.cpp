@@ -121,11 +121,15 @@ int run_import_osim(const std::string& osim, const std::string& out) {
   }
   const gaitopt::ModelFile file{imp.model, imp.muscles, imp.contacts, imp.actuators};
   gaitopt::write_model_yaml(file, out, std::filesystem::path(osim).filename().string());
+  const auto with_activation = std::count_if(imp.actuators.begin(), imp.actuators.end(),
+                                             [](const auto& a) { return a.activation_dynamics; });
+  const std::string activation =
+      with_activation > 0 ? fmt::format(" ({} with activation dynamics)", with_activation) : "";
   std::printf("%s (OpenSim %s): %zu bodies, %zu joints, %zu coordinates (%zu degrees of freedom), "
-              "%zu muscles, %zu contact spheres, %zu coordinate actuators -> %s\n",
+              "%zu muscles, %zu contact spheres, %zu coordinate actuators%s -> %s\n",
               osim.c_str(), imp.format.c_str(), imp.model.bodies.size(), imp.model.joints.size(),
               imp.model.coordinates.size(), imp.model.dofs().size(), imp.muscles.size(),
-              imp.contacts.size(), imp.actuators.size(), out.c_str());
+              imp.contacts.size(), imp.actuators.size(), activation.c_str(), out.c_str());
   return 0;
 }
 

@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/io/model_file.hpp"
 #include "core/io/motion_file.hpp"
 #include "tests/app/cli_support.hpp"
 #include "tests/test_support.hpp"
@@ -385,6 +386,25 @@ TEST(Cli, ImportOsimWritesTheModelAndListsWhatItSkipped) {
   EXPECT_THAT(r.output, HasSubstr("4 contact spheres, 1 coordinate actuators"));
   EXPECT_TRUE(fs::exists(out));
   EXPECT_EQ(gaitopt("import-osim /no/such.osim -o " + out).code, 2);
+}
+
+// Issue 14: the generic models stopped at their spline knees; they import now, with one note
+// per muscle class, and the written model loads.
+TEST(Cli, ImportOsimReadsTheStandardModels) {
+  for (const char* file : {"gait10dof18musc.osim", "gait2392_thelen2003muscle.osim", "Falisse_et_al_2022.osim"}) {
+    const std::string osim = testing::shared_data() + "/models/" + file;
+    if (!testing::shared_file_present(osim)) continue;
+    const std::string out = tmp(std::string(file) + ".yaml");
+    const CliRun r = gaitopt("import-osim " + osim + " -o " + out);
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("muscle(s) imported as De Groote et al. 2016 muscles")) << file;
+    if (std::string(file) == "Falisse_et_al_2022.osim") {
+      EXPECT_THAT(r.output, HasSubstr("12 contact spheres, 8 coordinate actuators (8 with activation dynamics)"));
+      continue;  // its toes' inertias violate the triangle inequality: the model reader refuses them
+    }
+    EXPECT_THAT(r.output, HasSubstr("12 bodies, 12 joints"));
+    EXPECT_NO_THROW(read_model_file(out)) << file;
+  }
 }
 
 TEST(Cli, EvalPathsFromGeometryAndSurrogatesAgree) {
