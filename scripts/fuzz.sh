@@ -6,8 +6,10 @@
 # of tests/fuzz/regressions/<target>/ and the shipped files the reader takes (for osim also the
 # OpenSim models of ../shared/data/models, read in place), runs each target, and prints
 # executions, coverage and findings per target. A finding is a crash, a sanitizer report, an
-# exception other than gaitopt::Error, a leak, an input slower than 1 s, or an allocation above
-# 1 GiB; it is written to build/fuzz/findings/<target>/ — fix it and add the file to
+# exception other than gaitopt::Error, a leak, an input slower than 3 s in this instrumented
+# build (ASan + coverage run these readers 5–10× slower than the release build: 3 s here is
+# well under 1 s there), or an allocation above 1 GiB; it is written to
+# build/fuzz/findings/<target>/ (emptied at the start) — fix it and add the file to
 # tests/fuzz/regressions/<target>/ so ctest replays it. Exit status 1 when any target found one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -37,12 +39,13 @@ printf '|---|---|---|---|---|---|---|---|\n'
 found=0
 for t in "${targets[@]}"; do
   corpus=build/fuzz/corpus/$t findings=build/fuzz/findings/$t log=build/fuzz/$t.log
+  rm -rf "$findings"
   mkdir -p "$corpus" "$findings"
   cp -n tests/fuzz/regressions/"$t"/* "$corpus"/ 2>/dev/null || true
   for f in $(shipped "$t"); do cp -n "$f" "$corpus/shipped_$(basename "$f")"; done
   # The 2D model's 190 kB file is a seed; mutated inputs stay below 64 kB.
   set +e
-  build/fuzz/tests/fuzz/fuzz_"$t" "$corpus" -max_total_time="$seconds" -timeout=1 \
+  build/fuzz/tests/fuzz/fuzz_"$t" "$corpus" -max_total_time="$seconds" -timeout=3 \
     -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len=65536 -print_final_stats=1 \
     -artifact_prefix="$findings/" >"$log" 2>&1
   status=$?

@@ -271,7 +271,8 @@ std::vector<std::string> write_sweep_report(const SweepSpec& sweep, const std::v
         "|---|---|---|---|---|---|---|---|\n";
   for (const SweepRow& r : rows) {
     auto metric = [&](const std::string& k) { return r.metrics.count(k) ? number(r.metrics.at(k)) : "—"; };
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", r.run->id, r.state.state,
+    const std::string state = r.state.note.empty() ? r.state.state : r.state.state + ": " + r.state.note;
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", r.run->id, state,
                       r.has_report ? r.status : "no report", metric("iterations"), metric("objective"),
                       metric("total"), metric("time_per_iteration"), r.state.concurrent_runs - 1);
   }

@@ -73,7 +73,8 @@ void write_state(const std::string& out_dir, const SweepRun& run, const RunState
                            {"state", s.state},
                            {"exit_code", s.exit_code},
                            {"wall_s", s.wall_s},
-                           {"concurrent_runs", s.concurrent_runs}};
+                           {"concurrent_runs", s.concurrent_runs},
+                           {"note", s.note}};
   fs::create_directories(fs::path(state_file(out_dir, run)).parent_path());
   write_file_atomically(state_file(out_dir, run), j.dump(2) + "\n");
 }
@@ -177,7 +178,9 @@ bool run_is_complete(const SweepRun& run, const std::string& out_dir, std::strin
 std::vector<RunState> read_run_states(const std::vector<SweepRun>& runs, const std::string& out_dir) {
   std::vector<RunState> states;
   for (const SweepRun& run : runs) {
-    RunState s{run.id, "not_run"};
+    RunState s;
+    s.id = run.id;
+    s.state = "not_run";
     std::ifstream in(state_file(out_dir, run));
     if (in) {
       try {
@@ -186,6 +189,7 @@ std::vector<RunState> read_run_states(const std::vector<SweepRun>& runs, const s
         s.exit_code = j.value("exit_code", -1);
         s.wall_s = j.value("wall_s", 0.0);
         s.concurrent_runs = j.value("concurrent_runs", 1);
+        s.note = j.value("note", "");
       } catch (const std::exception&) {
       }
     }
@@ -200,7 +204,7 @@ std::vector<RunState> run_sweep(const std::vector<SweepRun>& runs, const SweepOp
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (o.only && static_cast<int>(i) != *o.only) continue;
     if (!o.force && run_is_complete(runs[i], o.out_dir)) {
-      if (states[i].state == "not_run") states[i].state = "reused";
+      states[i].state = "reused";  // its state file tells how it was solved then
       continue;
     }
     pending.push_back(i);
@@ -214,7 +218,8 @@ std::vector<RunState> run_sweep(const std::vector<SweepRun>& runs, const SweepOp
   std::size_t next = 0, done = 0, failed = 0;
   double solved_wall = 0;
   bool stop_forwarded = false;
-  while (next < pending.size() || !running.empty()) {
+  // After a stop request no run starts; the loop ends when the running ones have.
+  while ((next < pending.size() && !stop_requested()) || !running.empty()) {
     while (!stop_requested() && next < pending.size() && static_cast<int>(running.size()) < o.jobs) {
       const std::size_t i = pending[next++];
       const pid_t pid = spawn_run(runs[i], o);
@@ -259,6 +264,10 @@ std::vector<RunState> run_sweep(const std::vector<SweepRun>& runs, const SweepOp
         s.state = fmt::format("crashed (signal {})", WTERMSIG(status));
       } else if (s.exit_code >= 2) {
         s.state = fmt::format("failed (exit {})", s.exit_code);
+        std::ifstream log(fs::path(o.out_dir) / "logs" / (run.id + ".log"));
+        for (std::string line; std::getline(log, line);) {
+          if (line.rfind("gaitopt: ", 0) == 0 && line.find("error") != std::string::npos) s.note = line.substr(9);
+        }
       } else if (is_interruption(st)) {
         s.state = "interrupted";
       } else {

@@ -28,6 +28,7 @@ struct RunState {
   int exit_code = -1;
   double wall_s = 0;
   int concurrent_runs = 1;  ///< the most runs of this sweep that ran at once during it
+  std::string note;  ///< why a run failed: gaitopt's error line from its log
 };
 
 std::string run_dir(const std::string& out_dir, const SweepRun& run);

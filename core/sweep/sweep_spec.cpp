@@ -114,6 +114,26 @@ SweepSpec load_sweep_spec(const std::string& file) {
     if (distinct.size() != axis.values.size()) grid.fail(key, "a value is listed twice");
     s.grid.push_back(std::move(axis));
   }
+  MapReader per_spec = top.map("per_spec");
+  for (const std::string& name : per_spec.keys()) {
+    if (!stems.count(name)) {
+      per_spec.fail(name, fmt::format("'{}' is not the name of one of the specs", name));
+    }
+    MapReader axes = per_spec.map(name);
+    std::vector<SweepAxis> own;
+    std::vector<Setting> fixed_here;
+    for (const std::string& key : axes.keys()) {
+      if (std::any_of(s.grid.begin(), s.grid.end(), [&](const SweepAxis& a) { return a.key == key; })) {
+        own.push_back({key, axes.strings(key)});
+        if (own.back().values.empty()) axes.fail(key, "expected at least one value");
+      } else {
+        fixed_here.emplace_back(key, axes.string(key, ""));
+      }
+    }
+    axes.finish();
+    s.per_spec.emplace_back(name, std::move(own));
+    s.per_spec_fixed.emplace_back(name, std::move(fixed_here));
+  }
   for (MapReader e : top.list_of_maps("extra")) {
     std::vector<Setting> combo = settings_of(e);
     for (const auto& [key, value] : combo) {
@@ -144,12 +164,20 @@ SweepSpec load_sweep_spec(const std::string& file) {
   return s;
 }
 
-std::vector<SweepRun> expand_runs(const SweepSpec& sweep) {
+namespace {
+
+std::vector<std::vector<Setting>> combinations(const SweepSpec& sweep, const std::string& spec_name) {
   std::vector<std::vector<Setting>> combos{{}};
   for (const SweepAxis& axis : sweep.grid) {
+    const std::vector<std::string>* values = &axis.values;
+    for (const auto& [name, axes] : sweep.per_spec) {
+      for (const SweepAxis& own : axes) {
+        if (name == spec_name && own.key == axis.key) values = &own.values;
+      }
+    }
     std::vector<std::vector<Setting>> next;
     for (const auto& combo : combos) {
-      for (const std::string& v : axis.values) {
+      for (const std::string& v : *values) {
         auto c = combo;
         c.emplace_back(axis.key, v);
         next.push_back(std::move(c));
@@ -167,10 +195,16 @@ std::vector<SweepRun> expand_runs(const SweepSpec& sweep) {
     }
     if (std::find(combos.begin(), combos.end(), ordered) == combos.end()) combos.push_back(ordered);
   }
+  return combos;
+}
+
+}  // namespace
+
+std::vector<SweepRun> expand_runs(const SweepSpec& sweep) {
   std::vector<SweepRun> runs;
   for (const std::string& spec : sweep.specs) {
     const std::string stem = fs::path(spec).stem().string();
-    for (const auto& combo : combos) {
+    for (const auto& combo : combinations(sweep, stem)) {
       for (int r = 1; r <= sweep.repeat; ++r) {
         SweepRun run;
         run.spec = spec;
@@ -181,6 +215,10 @@ std::vector<SweepRun> expand_runs(const SweepSpec& sweep) {
         for (const auto& [key, value] : combo) run.id += "__" + id_text(key) + "=" + id_text(value);
         run.id += "__r" + std::to_string(r);
         for (const auto& [key, value] : sweep.fixed) run.overrides.push_back(key + "=" + value);
+        for (const auto& [name, settings] : sweep.per_spec_fixed) {
+          if (name != stem) continue;
+          for (const auto& [key, value] : settings) run.overrides.push_back(key + "=" + value);
+        }
         for (const auto& [key, value] : combo) run.overrides.push_back(key + "=" + value);
         runs.push_back(std::move(run));
       }

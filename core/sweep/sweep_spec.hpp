@@ -29,6 +29,11 @@ struct SweepSpec {
   std::vector<std::string> specs;  ///< absolute paths of the base problem specs
   std::vector<Setting> fixed;      ///< `set:` overrides for every run
   std::vector<SweepAxis> grid;
+  /// Per spec (by its name): grid axes whose values differ for it (e.g. the walking problem
+  /// has 3 initial guesses where the pendulums have 10).
+  std::vector<std::pair<std::string, std::vector<SweepAxis>>> per_spec;
+  /// Per spec: overrides of other keys for that spec only (e.g. a coarser mesh for one problem).
+  std::vector<std::pair<std::string, std::vector<Setting>>> per_spec_fixed;
   std::vector<std::vector<Setting>> extra;  ///< combinations beyond the grid
   int repeat = 1;
   double run_timeout_s = 0;  ///< 0 = none

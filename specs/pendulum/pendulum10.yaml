@@ -26,7 +26,7 @@ ocp:
 transcription:
   scheme: radau3
   intervals: 100
-derivatives: codegen             # fd, adolc, vm: the paper compared them (scripts/derivative_comparison.sh)
+derivatives: codegen             # fd, adolc, vm: the paper compared them (specs/sweeps/derivatives.yaml)
 solver:
   linear_solver: mumps
   hessian: limited-memory

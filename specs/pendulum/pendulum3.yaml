@@ -22,7 +22,7 @@ ocp:
 transcription:
   scheme: radau3
   intervals: 25
-derivatives: codegen             # fd, adolc, vm: the paper compared them (scripts/derivative_comparison.sh)
+derivatives: codegen             # fd, adolc, vm: the paper compared them (specs/sweeps/derivatives.yaml)
 solver:
   linear_solver: mumps
   hessian: limited-memory

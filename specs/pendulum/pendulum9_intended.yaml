@@ -11,7 +11,7 @@ ocp:
   scaling: intended
 transcription:
   intervals: 50
-derivatives: codegen             # fd, adolc, vm: the paper compared them (scripts/derivative_comparison.sh)
+derivatives: codegen             # fd, adolc, vm: the paper compared them (specs/sweeps/derivatives.yaml)
 solver:
   linear_solver: mumps
   hessian: limited-memory

@@ -13,6 +13,20 @@ struct CliRun {
   std::string output;  // stdout and stderr
 };
 
+/// Runs a bash script (written to `file`), stdout and stderr captured.
+inline CliRun run_shell_script(const std::string& script, const std::string& file) {
+  std::FILE* out_file = std::fopen(file.c_str(), "w");
+  std::fputs(script.c_str(), out_file);
+  std::fputs("\n", out_file);
+  std::fclose(out_file);
+  FILE* pipe = popen(("bash " + file + " 2>&1").c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
 inline CliRun gaitopt(const std::string& args, const std::string& env = "") {
   const std::string cmd = env + " " + GAITOPT_BINARY + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");

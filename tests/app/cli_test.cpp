@@ -122,13 +122,7 @@ TEST(Cli, BothLbfgsSystemsReachIpoptAndTheSameOptimum) {
 CliRun run_shell(const std::string& script) {
   const std::string file = tmp("script.sh");
   fs::create_directories(fs::path(file).parent_path());
-  std::ofstream(file) << script << "\n";
-  FILE* pipe = popen(("bash " + file + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return testing::run_shell_script(script, file);
 }
 
 // Runs `gaitopt solve ...` in the background with its output in `log`, waits until `ready`

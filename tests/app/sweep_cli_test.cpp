@@ -1,0 +1,130 @@
+// `gaitopt sweep` end to end on small pendulum sweeps: reports per run and across runs,
+// resuming (a run whose report is incomplete or whose spec changed is solved again, the
+// others are not), a Ctrl-C that stops the running solves cleanly, timeouts that never stop
+// the sweep, and the Slurm batch script with one task per pending run.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/app/cli_support.hpp"
+#include "tests/test_support.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using gaitopt::testing::CliRun;
+using gaitopt::testing::gaitopt;
+using gaitopt::testing::read_text;
+
+std::string tmp(const std::string& name) { return (fs::temp_directory_path() / name).string(); }
+
+// pendulum2 and pendulum3 × codegen × guesses 1 and 2, compared across guesses' specs.
+std::string small_sweep(const std::string& name, const std::string& extra = "") {
+  const std::string src = gaitopt::testing::source_dir();
+  const std::string path = tmp(name + ".yaml");
+  std::ofstream(path) << "name: " << name << "\nspecs: [" << src << "/specs/pendulum/pendulum2.yaml, " << src
+                      << "/specs/pendulum/pendulum3.yaml]\n"
+                         "grid:\n  initial_guess.number: [1, 2]\n"
+                      << extra;
+  return path;
+}
+
+nlohmann::json metrics(const std::string& dir) {
+  std::ifstream in(fs::path(dir) / "metrics.json");
+  return in ? nlohmann::json::parse(in) : nlohmann::json{};
+}
+
+CliRun shell(const std::string& script) { return gaitopt::testing::run_shell_script(script, tmp("script.sh")); }
+
+TEST(SweepCli, SolvesEveryRunAndWritesTheTables) {
+  const std::string out = tmp("sweep_tables");
+  const CliRun r = gaitopt("sweep " + small_sweep("tables") + " -o " + out + " -j 2");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("sweep: 4 runs, 4 to solve (0 complete), 2 at a time"));
+  EXPECT_THAT(r.output, HasSubstr("4/4 done (0 not solved)"));
+  for (const char* id : {"pendulum2__initial_guess.number=1__r1", "pendulum3__initial_guess.number=2__r1"}) {
+    EXPECT_EQ(metrics(out + "/runs/" + id)["solver"]["status"], "Solve_Succeeded") << id;
+  }
+  const std::string csv = read_text(out + "/runs.csv");
+  EXPECT_THAT(csv, HasSubstr("id,spec,initial_guess.number,repeat,state,status,success,total,"));
+  EXPECT_THAT(csv, HasSubstr("pendulum3__initial_guess.number=2__r1,pendulum3,2,1,solved,Solve_Succeeded,true,"));
+  // Both pendulum optima (FORMULATION §1.8: J* = 0.00513 for n = 2, 0.01746 for n = 3).
+  EXPECT_THAT(csv, HasSubstr(",0.00513092,"));
+  EXPECT_THAT(csv, HasSubstr(",0.0174566,"));
+  const nlohmann::json sweep = nlohmann::json::parse(read_text(out + "/sweep.json"));
+  EXPECT_EQ(sweep["runs"].size(), 4u);
+  EXPECT_THAT(read_text(out + "/summary.md"), HasSubstr("4 solved now, 0 reused from earlier, 0 not solved; 4 converged"));
+}
+
+TEST(SweepCli, ResumesOnlyIncompleteOrChangedRuns) {
+  const std::string out = tmp("sweep_resume");
+  const std::string file = small_sweep("resume");
+  ASSERT_EQ(gaitopt("sweep " + file + " -o " + out + " -j 2").code, 0);
+  // A run killed before its report was complete has no metrics.json (written last).
+  fs::remove(out + "/runs/pendulum2__initial_guess.number=2__r1/metrics.json");
+  const CliRun again = gaitopt("sweep " + file + " -o " + out + " -j 2");
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_THAT(again.output, HasSubstr("4 runs, 1 to solve (3 complete)"));
+  EXPECT_THAT(again.output, HasSubstr("[pendulum2__initial_guess.number=2__r1: solved"));
+  EXPECT_THAT(read_text(out + "/summary.md"), HasSubstr("1 solved now, 3 reused from earlier"));
+  // A changed setting for every run changes every effective spec.
+  const CliRun changed =
+      gaitopt("sweep " + small_sweep("resume_changed", "set: {solver.tol: 1e-7}\n") + " -o " + out);
+  EXPECT_THAT(changed.output, HasSubstr("4 runs, 4 to solve (0 complete)"));
+  EXPECT_THAT(gaitopt("sweep " + file + " -o " + out + " --dry-run").output,
+              HasSubstr("pending: its spec changed"));
+  EXPECT_THAT(gaitopt("sweep " + file + " -o " + out + " --force").output, HasSubstr("4 to solve"));
+}
+
+TEST(SweepCli, InterruptStopsTheRunningSolvesCleanlyAndTheirRunsResume) {
+  const std::string out = tmp("sweep_interrupt");
+  const std::string log = tmp("sweep_interrupt.log");
+  // Every solve holds at iteration 3 until it is stopped; the sweep forwards its SIGTERM.
+  const CliRun r = shell("GAITOPT_TEST_HOLD_AT_ITERATION=3 " + std::string(GAITOPT_BINARY) + " sweep " +
+                         small_sweep("interrupt") + " -o " + out + " -j 2 > " + log + " 2>&1 & pid=$!; " +
+                         "for i in $(seq 600); do [ $(grep -l 'holding at iteration 3' " + out +
+                         "/logs/*.log 2>/dev/null | wc -l) -ge 2 ] && break; sleep 0.05; done; kill -TERM $pid; "
+                         "wait $pid; code=$?; cat " + log + "; exit $code");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("interrupted"));
+  const nlohmann::json first = metrics(out + "/runs/pendulum2__initial_guess.number=1__r1");
+  ASSERT_FALSE(first.empty()) << r.output;
+  EXPECT_EQ(first["solver"]["status"], "User_Requested_Stop");
+  EXPECT_EQ(first["solver"]["iterations"], 3);
+  EXPECT_THAT(read_text(out + "/runs.csv"), HasSubstr(",not_run,"));  // never started
+  const CliRun resumed = gaitopt("sweep " + small_sweep("interrupt") + " -o " + out + " -j 2");
+  EXPECT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_THAT(resumed.output, HasSubstr("4 runs, 4 to solve (0 complete)"));
+}
+
+TEST(SweepCli, ATimedOutRunIsReportedAndTheSweepGoesOn) {
+  const std::string out = tmp("sweep_timeout");
+  const CliRun r = gaitopt("sweep " + small_sweep("timeout") + " -o " + out + " -j 2 --run-timeout 1",
+                           "GAITOPT_TEST_HOLD_AT_ITERATION=3");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("4/4 done (4 not solved)"));
+  EXPECT_THAT(read_text(out + "/runs.csv"), HasSubstr(",timed_out,User_Requested_Stop,false,"));
+}
+
+TEST(SweepCli, SlurmScriptHasOneTaskPerPendingRunAndEachTaskSolvesOne) {
+  const std::string out = tmp("sweep_slurm");
+  const std::string file = small_sweep("slurm");
+  ASSERT_EQ(gaitopt("sweep " + file + " -o " + out + " --only 2").code, 0);
+  EXPECT_EQ(metrics(out + "/runs/pendulum3__initial_guess.number=1__r1")["solver"]["status"], "Solve_Succeeded");
+  EXPECT_FALSE(fs::exists(out + "/runs/pendulum2__initial_guess.number=1__r1"));
+  const CliRun dry = gaitopt("sweep " + file + " -o " + out + " --slurm --dry-run --throttle 2 --mem 2G");
+  ASSERT_EQ(dry.code, 0) << dry.output;
+  EXPECT_THAT(dry.output, HasSubstr("3 runs pending"));
+  const std::string script = read_text(out + "/sweep.sbatch");
+  EXPECT_THAT(script, HasSubstr("#SBATCH --array=0,1,3%2\n"));
+  EXPECT_THAT(script, HasSubstr("#SBATCH --mem=2G\n"));
+  EXPECT_THAT(script, HasSubstr("--only \"$SLURM_ARRAY_TASK_ID\""));
+  EXPECT_EQ(gaitopt("sweep " + file + " -o " + out + " --only 4").code, 2);  // runs are 0..3
+}
+
+}  // namespace
