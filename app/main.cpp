@@ -20,6 +20,7 @@
 #include "core/io/motion_file.hpp"
 #include "core/io/osim_import.hpp"
 #include "core/io/surrogate_file.hpp"
+#include "core/report/compare_reports.hpp"
 #include "core/run/check_derivatives.hpp"
 #include "core/run/eval_paths.hpp"
 #include "core/run/solve_spec.hpp"
@@ -205,6 +206,16 @@ int run_validate(const std::string& spec_file, const std::vector<std::string>& s
   return 0;
 }
 
+int run_compare(const std::string& a, const std::string& b, const std::vector<std::string>& tolerances,
+                double timing, const std::string& format) {
+  gaitopt::CompareOptions options;
+  for (const std::string& t : tolerances) gaitopt::set_compare_tolerance(options, t);
+  if (timing > 0) options.timing = timing;
+  const gaitopt::Comparison c = gaitopt::compare_reports(a, b, options);
+  std::fputs((format == "json" ? c.json() : c.markdown()).c_str(), stdout);
+  return c.regressed() ? kNotConverged : kSolved;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -224,7 +235,8 @@ int main(int argc, char** argv) {
                          "--set initial_guess.number=4\n"
                          "  gaitopt solve specs/predictive2d/walk.yaml\n"
                          "  gaitopt solve specs/tracking3d/track_ig2.yaml --set codegen.compiler=libtcc\n"
-                         "  gaitopt validate specs/pendulum/pendulum10.yaml\n\n") +
+                         "  gaitopt validate specs/pendulum/pendulum10.yaml\n"
+                         "  gaitopt compare reports/pendulum2 reports/pendulum2_new\n\n") +
              kExitCodes);
   app.require_subcommand(1);
 
@@ -304,6 +316,51 @@ int main(int argc, char** argv) {
   eval_paths->add_option("--surrogate", surrogate_in, "Surrogate file from fit-surrogates")->check(CLI::ExistingFile);
   eval_paths->add_option("-o,--output", path_out, "CSV to write")->required();
 
+  std::string compare_a, compare_b, compare_format = "md";
+  std::vector<std::string> tolerances;
+  double timing_factor = 0;
+  CLI::App* compare = app.add_subcommand(
+      "compare",
+      "Compare two runs or two sweeps by their metrics.json: print the metrics that differ (A, "
+      "B, relative change, tolerance, verdict) and one line per run; exit 1 when any regressed. "
+      "A and B are each a report folder, a metrics.json file or a sweep folder (runs/<run id>/, "
+      "matched by id; a run missing from B regresses, a new one is noted) (docs/compare.md)");
+  compare->add_option("A", compare_a, "The reference: report folder, metrics.json or sweep folder")->required();
+  compare->add_option("B", compare_b, "The run(s) to check against A, of the same kind")->required();
+  compare->add_option("--tolerance", tolerances,
+                      "KEY=VALUE, KEY one of objective (relative change, either direction; "
+                      "default 1e-4), iterations (relative increase; default 0.1), r2 (ABSOLUTE "
+                      "drop of an R² under results; default 0.01) (repeatable)")
+      ->allow_extra_args(false);
+  compare->add_option("--timing", timing_factor,
+                      "Also compare timings: regression when B's timing_s.total > FACTOR × A's "
+                      "(default: timings are not compared)")
+      ->type_name("FACTOR")
+      ->check(CLI::PositiveNumber);
+  compare->add_option("--format", compare_format, "md: Markdown table; json: a JSON document")
+      ->check(CLI::IsMember({"md", "json"}))
+      ->capture_default_str();
+  compare->footer(
+      "Regressions:\n"
+      "  solver.success true -> false, or solver.status changed from a success status\n"
+      "  problem.variables, equality_constraints, inequality_constraints, jacobian_nonzeros: any change\n"
+      "  solver.objective: relative change beyond the objective tolerance, either direction\n"
+      "  solver.iterations: relative increase beyond the iterations tolerance (fewer never regress)\n"
+      "  an R² under results (keys r2, r2_mean, the r2 maps; not r2_sd): a drop beyond the r2\n"
+      "    tolerance, which is absolute\n"
+      "  timing_s.total, with --timing only: B > FACTOR x A\n"
+      "Other results numbers and context (backend, linear solver, spec_hash) are shown when they\n"
+      "differ and never regress.\n\n"
+      "Examples:\n"
+      "  gaitopt compare reports/pendulum2 reports/pendulum2_new\n"
+      "  gaitopt compare sweeps/before sweeps/after --tolerance objective=1e-6 --timing 1.5\n\n"
+      "Exit codes:\n"
+      "  0  every metric within tolerance\n"
+      "  1  a metric regressed, or a run of A is missing from B\n"
+      "  2  bad input: a missing path, invalid JSON, a folder that is neither a report nor a sweep,\n"
+      "     an unknown tolerance key\n"
+      "  3  internal error in gaitopt (please report it)\n");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -317,6 +374,7 @@ int main(int argc, char** argv) {
     if (check->parsed()) return run_check_derivatives(spec_file, sets, points, seed);
     if (import->parsed()) return run_import_osim(osim_file, model_out);
     if (eval_paths->parsed()) return run_eval_paths(osim_file, coordinates_file, surrogate_in, path_out);
+    if (compare->parsed()) return run_compare(compare_a, compare_b, tolerances, timing_factor, compare_format);
     if (fit->parsed()) return run_fit_surrogates(osim_file, surrogate_out, fit_samples, ranges_file, margin_deg);
   } catch (const gaitopt::Error& e) {
     std::fprintf(stderr, "gaitopt: error: %s\n", e.what());

@@ -53,6 +53,7 @@ add_library(gaitopt_core STATIC
   io/surrogate_file.cpp
   io/yaml_reader.cpp
   report/curves.cpp
+  report/compare_reports.cpp
   report/run_report.cpp
   report/trajectory_files.cpp
   run/check_derivatives.cpp
