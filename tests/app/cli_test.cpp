@@ -513,6 +513,79 @@ TEST(Cli, UnknownIpoptOptionIsCaught) {
   EXPECT_THAT(bad.output, HasSubstr("valid: none, user-scaling, gradient-based"));
 }
 
+TEST(Cli, CompareTwoSolvesOfTheSameSpecAndOneWithABindingTorqueBound) {
+  const std::string a = tmp("compare_a"), b = tmp("compare_b"), bound = tmp("compare_bound");
+  ASSERT_EQ(gaitopt("solve " + spec(2) + " -q -o " + a).code, 0);
+  ASSERT_EQ(gaitopt("solve " + spec(2) + " -q -o " + b).code, 0);
+  const CliRun same = gaitopt("compare " + a + " " + b);
+  EXPECT_EQ(same.code, 0) << same.output;
+  EXPECT_THAT(same.output, HasSubstr("Within tolerance"));
+
+  // The unbounded optimum needs 79 N*m at joint 1: a bound of 60 binds and raises the objective
+  // by 3 % (14 iterations either way, so the objective alone regresses).
+  const CliRun solved = gaitopt("solve " + spec(2) + " -q -o " + bound + " --set ocp.bounds.torque=60");
+  ASSERT_EQ(solved.code, 0) << solved.output;
+  const double j_a = metrics(a)["solver"]["objective"], j_bound = metrics(bound)["solver"]["objective"];
+  ASSERT_GT(std::abs(j_bound - j_a), 1e-3 * std::abs(j_a)) << "the bound does not change the optimum";
+
+  const CliRun changed = gaitopt("compare " + a + " " + bound);
+  EXPECT_EQ(changed.code, 1) << changed.output;
+  EXPECT_THAT(changed.output, HasSubstr("| solver.objective |"));
+  EXPECT_THAT(changed.output, HasSubstr("REGRESSED (solver.objective"));
+  EXPECT_THAT(changed.output, HasSubstr("| spec_hash |"));  // context: the specs differ
+  const CliRun as_json = gaitopt("compare " + a + "/metrics.json " + bound + " --format json");
+  EXPECT_EQ(as_json.code, 1);
+  const nlohmann::json j = nlohmann::json::parse(as_json.output);
+  EXPECT_EQ(j["regressed"], true);
+  EXPECT_EQ(j["metrics"][0]["key"], "solver.objective");
+  // Tolerances wide enough for the bound's optimum and its iterations pass it.
+  const CliRun loose = gaitopt("compare " + a + " " + bound + " --tolerance objective=10 --tolerance iterations=100");
+  EXPECT_EQ(loose.code, 0) << loose.output;
+
+  // The same reports as sweeps: the bound's run is missing from B.
+  for (const auto& [sweep, runs] : std::map<std::string, std::map<std::string, std::string>>{
+           {"sweep_a", {{"free", a}, {"bound", bound}}}, {"sweep_b", {{"free", b}}}}) {
+    for (const auto& [id, from] : runs) {
+      fs::create_directories(fs::path(tmp(sweep)) / "runs" / id);
+      fs::copy(fs::path(from) / "metrics.json", fs::path(tmp(sweep)) / "runs" / id / "metrics.json",
+               fs::copy_options::overwrite_existing);
+    }
+  }
+  const CliRun sweeps = gaitopt("compare " + tmp("sweep_a") + " " + tmp("sweep_b"));
+  EXPECT_EQ(sweeps.code, 1) << sweeps.output;
+  EXPECT_THAT(sweeps.output, HasSubstr("- `bound`: REGRESSED: missing from B"));
+  EXPECT_THAT(sweeps.output, HasSubstr("- `free`: ok, no metric differs"));
+}
+
+TEST(Cli, CompareBadInputExitsTwo) {
+  const std::string a = tmp("compare_input");
+  ASSERT_EQ(gaitopt("solve " + spec(2) + " -q -o " + a).code, 0);
+  const CliRun missing = gaitopt("compare " + a + " " + tmp("no_such_report"));
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_THAT(missing.output, HasSubstr(tmp("no_such_report") + ": no such file or folder"));
+  fs::create_directories(tmp("not_a_report"));
+  const CliRun neither = gaitopt("compare " + tmp("not_a_report") + " " + a);
+  EXPECT_EQ(neither.code, 2);
+  EXPECT_THAT(neither.output, HasSubstr(tmp("not_a_report") + ": neither a report folder"));
+  std::ofstream(tmp("broken.json")) << "{ not json";
+  const CliRun broken = gaitopt("compare " + a + " " + tmp("broken.json"));
+  EXPECT_EQ(broken.code, 2);
+  EXPECT_THAT(broken.output, HasSubstr(tmp("broken.json") + ": not valid JSON"));
+  const CliRun key = gaitopt("compare " + a + " " + a + " --tolerance objectve=1");
+  EXPECT_EQ(key.code, 2);
+  EXPECT_THAT(key.output, HasSubstr("valid keys: objective, iterations, r2"));
+  const CliRun value = gaitopt("compare " + a + " " + a + " --tolerance r2=tiny");
+  EXPECT_EQ(value.code, 2);
+  EXPECT_THAT(value.output, HasSubstr("'tiny' is not a number"));
+  EXPECT_EQ(gaitopt("compare " + a + " " + a + " --format xml").code, 2);
+  EXPECT_EQ(gaitopt("compare " + a + " " + a + " --timing -1").code, 2);
+
+  const CliRun help = gaitopt("compare --help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_THAT(help.output, HasSubstr("ABSOLUTE"));
+  EXPECT_THAT(help.output, HasSubstr("1  a metric regressed"));
+}
+
 TEST(Cli, MissingHslLibrarySaysHowToProvideIt) {
   // Point the loader at an empty folder; the check must not find libhsl.so there.
   void* existing = dlopen("libhsl.so", RTLD_NOW);
