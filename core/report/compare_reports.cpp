@@ -150,7 +150,8 @@ std::string summary(const std::optional<Metrics>& m) {
   const Json* obj = find(m->json, "solver.objective");
   return fmt::format("{}, {} iterations, objective {}",
                      status && status->is_string() ? status->get<std::string>() : "no status",
-                     text(it).empty() ? "?" : text(it), text(obj).empty() ? "?" : text(obj));
+                     text(it).empty() ? "?" : text(it),
+                     obj && obj->is_number() ? fmt::format("{:.10g}", obj->get<double>()) : "?");
 }
 
 class RunComparer {
@@ -306,10 +307,13 @@ class RunComparer {
   RunComparison& run_;
 };
 
-// A value for the Markdown table: strings without their JSON quotes, "—" for absent.
+// A value for the Markdown table: strings without their JSON quotes, "—" for absent, 10
+// significant digits (the JSON document keeps every digit).
 std::string cell(const std::string& json_text) {
   if (json_text.empty()) return "—";
-  if (json_text.front() == '"') return Json::parse(json_text).get<std::string>();
+  const Json v = Json::parse(json_text);
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number_float()) return fmt::format("{:.10g}", v.get<double>());
   return json_text;
 }
 
