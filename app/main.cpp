@@ -321,16 +321,24 @@ int main(int argc, char** argv) {
   double timing_factor = 0;
   CLI::App* compare = app.add_subcommand(
       "compare",
-      "Compare two runs or two sweeps by their metrics.json: print the metrics that differ (A, "
-      "B, relative change, tolerance, verdict) and one line per run; exit 1 when any regressed. "
-      "A and B are each a report folder, a metrics.json file or a sweep folder (runs/<run id>/, "
-      "matched by id; a run missing from B regresses, a new one is noted) (docs/compare.md)");
-  compare->add_option("A", compare_a, "The reference: report folder, metrics.json or sweep folder")->required();
-  compare->add_option("B", compare_b, "The run(s) to check against A, of the same kind")->required();
+      "Compare two reports or two sweeps by their metrics.json: print the metrics that differ "
+      "(A, B, relative change, tolerance, verdict) and one line per run; exit 1 when any "
+      "regressed (docs/compare.md)");
+  compare->add_option("A", compare_a,
+                      "The reference: a report folder, a metrics.json file or a sweep folder "
+                      "(runs/<run id>/ report folders)")
+      ->type_name("PATH")
+      ->required();
+  compare->add_option("B", compare_b,
+                      "The run(s) to check, of A's kind; sweeps are matched by run id: a run "
+                      "missing from B regresses, a run only in B is noted")
+      ->type_name("PATH")
+      ->required();
   compare->add_option("--tolerance", tolerances,
-                      "KEY=VALUE, KEY one of objective (relative change, either direction; "
+                      "KEY one of objective (relative change, either direction; "
                       "default 1e-4), iterations (relative increase; default 0.1), r2 (ABSOLUTE "
                       "drop of an R² under results; default 0.01) (repeatable)")
+      ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   compare->add_option("--timing", timing_factor,
                       "Also compare timings: regression when B's timing_s.total > FACTOR × A's "
@@ -358,7 +366,7 @@ int main(int argc, char** argv) {
       "  0  every metric within tolerance\n"
       "  1  a metric regressed, or a run of A is missing from B\n"
       "  2  bad input: a missing path, invalid JSON, a folder that is neither a report nor a sweep,\n"
-      "     an unknown tolerance key\n"
+      "     a report compared with a sweep, an unknown tolerance key\n"
       "  3  internal error in gaitopt (please report it)\n");
 
   try {

@@ -218,7 +218,7 @@ class RunComparer {
   void compare_objective(const Metrics& a, const Metrics& b) {
     const std::string key = "solver.objective";
     const auto x = number(a, key), y = number(b, key);
-    const std::string tol = fmt::format("abs. change ≤ {:g}", o_.objective);
+    const std::string tol = fmt::format("within ±{:g}", o_.objective);
     if (x && y) {
       if (*x == *y) return;
       const double rel = relative_change(*x, *y);

@@ -205,7 +205,7 @@ TEST(CompareReports, SweepsMatchRunsByIdAndAMissingRunRegresses) {
   ASSERT_EQ(c.metrics.size(), 1u);
   EXPECT_EQ(c.metrics[0].run, "r3");
   const std::string md = c.markdown();
-  EXPECT_THAT(md, HasSubstr("| r3 | solver.objective | 1 | 2 | +1 | abs. change ≤ 0.0001 | REGRESSED |"));
+  EXPECT_THAT(md, HasSubstr("| r3 | solver.objective | 1 | 2 | +1 | within ±0.0001 | REGRESSED |"));
   EXPECT_THAT(md, HasSubstr("- `r2`: REGRESSED: missing from B"));
   EXPECT_THAT(md, HasSubstr("- `r4`: new in B (noted, not a regression)"));
 
