@@ -65,7 +65,7 @@ Metrics read_metrics(const fs::path& file) {
   return {std::move(j), file.string()};
 }
 
-Side load_side(const std::string& path) {
+Side load_side_unguarded(const std::string& path) {
   const fs::path p(path);
   std::error_code ec;
   const fs::file_status st = fs::status(p, ec);
@@ -98,6 +98,15 @@ Side load_side(const std::string& path) {
     }
   }
   return side;
+}
+
+// A folder that cannot be listed (permissions) is bad input, not a gaitopt bug.
+Side load_side(const std::string& path) {
+  try {
+    return load_side_unguarded(path);
+  } catch (const fs::filesystem_error& e) {
+    throw Error(fmt::format("{}: cannot read: {}", path, e.code().message()));
+  }
 }
 
 // The value at a dotted key path, or nullptr.
