@@ -128,3 +128,24 @@ TEST(SweepCli, SlurmScriptHasOneTaskPerPendingRunAndEachTaskSolvesOne) {
 }
 
 }  // namespace
+
+namespace {
+
+// The committed regression baseline holds for this build, and a real change of the problem
+// (a torque bound that binds: the optimum rises 3 %) is caught by `gaitopt compare`.
+TEST(RegressionBaseline, HoldsAndCatchesAChangedProblem) {
+  const std::string baseline =
+      gaitopt::testing::source_dir() + "/tests/baselines/regression/runs/pendulum2__initial_guess.number=2__r1";
+  ASSERT_TRUE(fs::exists(baseline + "/metrics.json")) << baseline;
+  const std::string spec = gaitopt::testing::source_dir() + "/specs/pendulum/pendulum2.yaml";
+  const std::string same = tmp("regression_same"), changed = tmp("regression_changed");
+  ASSERT_EQ(gaitopt("solve " + spec + " -q -o " + same + " --set initial_guess.number=2").code, 0);
+  const CliRun held = gaitopt("compare " + baseline + " " + same);
+  EXPECT_EQ(held.code, 0) << held.output;
+  ASSERT_EQ(gaitopt("solve " + spec + " -q -o " + changed + " --set initial_guess.number=2 --set ocp.bounds.torque=60").code, 0);
+  const CliRun caught = gaitopt("compare " + baseline + " " + changed);
+  EXPECT_EQ(caught.code, 1) << caught.output;
+  EXPECT_THAT(caught.output, HasSubstr("solver.objective"));
+}
+
+}  // namespace
