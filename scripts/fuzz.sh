@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzz every reader of user input with libFuzzer (Debian's clang, ASan + UBSan).
 # Usage: scripts/fuzz.sh [SECONDS_PER_TARGET=600] [TARGET ...]
-#   targets: spec model_yaml osim tables surrogates (default: all)
+#   targets: spec model_yaml osim tables surrogates sweep (default: all)
 # Builds build/fuzz, seeds each corpus (build/fuzz/corpus/<target>) with the regression inputs
 # of tests/fuzz/regressions/<target>/ and the shipped files the reader takes (for osim also the
 # OpenSim models of ../shared/data/models, read in place), runs each target, and prints
@@ -16,7 +16,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(spec model_yaml osim tables surrogates)
+[ ${#targets[@]} -gt 0 ] || targets=(spec model_yaml osim tables surrogates sweep)
 
 bash scripts/setup.sh clang libclang-rt-14-dev >/dev/null
 CC=clang CXX=clang++ cmake -S . -B build/fuzz -DGAITOPT_FUZZ=ON \
@@ -31,6 +31,7 @@ shipped() {
              ../shared/data/models/2D_gait.osim 2>/dev/null || true ;;
     tables) ls data/*/*.mot data/*/*.sto data/*/*.csv ;;
     surrogates) ls data/surrogates/*.yaml ;;
+    sweep) ls specs/sweeps/*.yaml ;;
   esac
 }
 

@@ -136,7 +136,8 @@ SweepSpec load_sweep_spec(const std::string& file) {
   }
   for (MapReader e : top.list_of_maps("extra")) {
     std::vector<Setting> combo = settings_of(e);
-    for (const auto& [key, value] : combo) {
+    for (const Setting& setting : combo) {
+      const std::string& key = setting.first;
       if (std::none_of(s.grid.begin(), s.grid.end(), [&](const SweepAxis& a) { return a.key == key; })) {
         e.fail(key, "extra combinations set grid keys only (add the key to grid: with its values)");
       }

@@ -1,0 +1,3 @@
+specs: [../pendulum/pendulum2.yaml]
+grid:
+  initial_guess.number: [1, 1]
