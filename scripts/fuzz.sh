@@ -46,16 +46,20 @@ for t in "${targets[@]}"; do
   for f in $(shipped "$t"); do cp -n "$f" "$corpus/shipped_$(basename "$f")"; done
   # The 2D model's 190 kB file is a seed; mutated inputs stay below 64 kB.
   set +e
-  build/fuzz/tests/fuzz/fuzz_"$t" "$corpus" -max_total_time="$seconds" -timeout=3 \
+  # The sweep target loads every run's spec (derivatives.yaml: 279 specs, 0.19 s in the release
+  # build, over 3 s instrumented): its limit is 10 s.
+  limit=3
+  [ "$t" = sweep ] && limit=10
+  build/fuzz/tests/fuzz/fuzz_"$t" "$corpus" -max_total_time="$seconds" -timeout="$limit" \
     -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len=65536 -print_final_stats=1 \
     -artifact_prefix="$findings/" >"$log" 2>&1
   status=$?
   set -e
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
-  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
-  ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
-  corp=$(grep -o 'corp: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
+  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2 || true)
+  ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | cut -d' ' -f2 || true)
+  corp=$(grep -o 'corp: [0-9]*' "$log" | tail -1 | cut -d' ' -f2 || true)
   n=$(find "$findings" -type f | wc -l)
   if [ "$status" -ne 0 ] || [ "$n" -gt 0 ]; then found=1; fi
   printf '| %s | %s | %s | %s | %s | %s | %s | %s%s |\n' "$t" "$seconds" "${execs:-?}" "${rate:-?}" \

@@ -15,6 +15,7 @@ packages=(
   libtcc-dev tcc                       # codegen.compiler: libtcc (in-memory compilation)
   libgtest-dev libgmock-dev libbenchmark-dev   # tests and benchmarks
   gnuplot-nox                          # report plots (PNG via cairo, SVG)
+  slurm-wlm                            # gaitopt sweep --slurm; the tests start a local cluster
   "$@"
 )
 

@@ -153,9 +153,33 @@ SweepSpec load_sweep_spec(const std::string& file) {
   }
   top.finish();
 
+  // Bounded before anything is expanded: a few lines of grid can name billions of runs.
+  double count = static_cast<double>(s.specs.size()) * s.repeat;
+  for (const SweepAxis& a : s.grid) {
+    std::size_t most = a.values.size();
+    for (const auto& [name, axes] : s.per_spec) {
+      for (const SweepAxis& own : axes) {
+        if (own.key == a.key) most = std::max(most, own.values.size());
+      }
+    }
+    count *= static_cast<double>(most);
+  }
+  count += static_cast<double>(s.extra.size() * s.specs.size()) * s.repeat;
+  constexpr double kMaxRuns = 100000;
+  if (count > kMaxRuns) {
+    throw Error(fmt::format("{}: the sweep has {:.0f} runs, more than gaitopt takes ({:.0f}); split it",
+                            file, count, kMaxRuns));
+  }
   // Every run must be a valid solve: load each spec with its overrides now, before anything
-  // is solved, and say which run and which sweep key a failure comes from.
-  for (const SweepRun& run : expand_runs(s)) {
+  // is solved, and say which run and which sweep key a failure comes from. Beyond 500 runs
+  // (0.3 s of loading) only the first run with each value of each key is loaded; a
+  // combination that is invalid only jointly then fails as its own run, with the reason.
+  const std::vector<SweepRun> runs = expand_runs(s);
+  std::set<std::string> checked;
+  for (const SweepRun& run : runs) {
+    bool new_value = runs.size() <= 500 || checked.insert(run.spec).second;
+    for (const auto& [key, value] : run.settings) new_value = checked.insert(run.spec + " " + key + "=" + value).second || new_value;
+    if (!new_value) continue;
     try {
       (void)load_spec(run.spec, run.overrides);
     } catch (const Error& e) {

@@ -68,6 +68,11 @@ TEST(SweepSpec, ErrorsNameTheSweepFileTheRunAndTheKey) {
   EXPECT_THAT([&] { load_sweep_spec(reference); },
               ::testing::ThrowsMessage<Error>(::testing::AllOf(HasSubstr("compare.reference"),
                                                                HasSubstr("valid choices: fd, codegen"))));
+  // 4^9 = 262 144 runs from nine short lines: refused before anything is expanded.
+  std::string huge = "specs: [" + pendulum(2) + "]\ngrid:\n";
+  for (int k = 0; k < 9; ++k) huge += "  solver.ipopt.option_" + std::to_string(k) + ": [1, 2, 3, 4]\n";
+  EXPECT_THAT([&] { load_sweep_spec(write_sweep("huge.yaml", huge)); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("the sweep has 262144 runs, more than gaitopt takes (100000)")));
   const std::string missing = write_sweep("missing.yaml", "specs: [no_such_spec.yaml]\n");
   EXPECT_THAT([&] { load_sweep_spec(missing); },
               ::testing::ThrowsMessage<Error>(HasSubstr("no_such_spec.yaml' does not exist")));
