@@ -241,6 +241,7 @@ int main(int argc, char** argv) {
                          "  gaitopt solve specs/predictive2d/walk.yaml\n"
                          "  gaitopt solve specs/tracking3d/track_ig2.yaml --set codegen.compiler=libtcc\n"
                          "  gaitopt validate specs/pendulum/pendulum10.yaml\n"
+                         "  gaitopt sweep specs/sweeps/quick.yaml -j 2\n"
                          "  gaitopt compare reports/pendulum2 reports/pendulum2_new\n\n") +
              kExitCodes);
   app.require_subcommand(1);
