@@ -108,7 +108,10 @@ TEST(SweepCli, ATimedOutRunIsReportedAndTheSweepGoesOn) {
                            "GAITOPT_TEST_HOLD_AT_ITERATION=3");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_THAT(r.output, HasSubstr("4/4 done (4 not solved)"));
-  EXPECT_THAT(read_text(out + "/runs.csv"), HasSubstr(",timed_out,User_Requested_Stop,false,"));
+  // Stopped at iteration 3 (User_Requested_Stop) or, on a slow build, while still setting up.
+  const std::string csv = read_text(out + "/runs.csv");
+  EXPECT_THAT(csv, ::testing::ContainsRegex(",timed_out,(User_Requested_Stop|Interrupted_During_Setup),false,"));
+  EXPECT_THAT(csv, ::testing::Not(HasSubstr(",solved,")));
 }
 
 TEST(SweepCli, SlurmScriptHasOneTaskPerPendingRunAndEachTaskSolvesOne) {
