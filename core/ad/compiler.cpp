@@ -32,12 +32,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 // An exclusive flock on a cache entry's lock file, held until destruction; waiting for it
 // gives way to a stop request.
 class CacheLock {
@@ -156,7 +150,7 @@ std::string default_cache_dir() {
 
 bool compiler_available(const std::string& compiler) {
   if (compiler == kLibtcc) return libtcc_available();
-  const std::string cmd = shell_quote(compiler) + " --version >/dev/null 2>&1";
+  const std::string cmd = shell_quoted(compiler) + " --version >/dev/null 2>&1";
   return std::system(cmd.c_str()) == 0;
 }
 
@@ -232,12 +226,12 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
     text << in.rdbuf();
     return fmt::format("{}\n{}", cmd, text.str().substr(0, 2000));
   };
-  const std::string cc = shell_quote(options.compiler) + " " + options.flags + " -fPIC";
+  const std::string cc = shell_quoted(options.compiler) + " " + options.flags + " -fPIC";
   const double t0 = wall_seconds();
   std::string failure;
   if (code.units.size() == 1) {
-    failure = run(fmt::format("{} -shared -o {} {} -lm", cc, shell_quote(tmp_so.string()),
-                              shell_quote(sources[0].string())),
+    failure = run(fmt::format("{} -shared -o {} {} -lm", cc, shell_quoted(tmp_so.string()),
+                              shell_quoted(sources[0].string())),
                   dir / fmt::format("compile.{}.log", tag));
   } else {
     // One compiler process per unit, `jobs` at a time, then one link.
@@ -249,8 +243,8 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
     for (int j = 0; j < std::min<int>(jobs, static_cast<int>(code.units.size())); ++j) {
       workers.emplace_back([&] {
         for (std::size_t i = next++; i < code.units.size() && !stop_requested(); i = next++) {
-          failures[i] = run(fmt::format("{} -c -o {} {}", cc, shell_quote(objects[i].string()),
-                                        shell_quote(sources[i].string())),
+          failures[i] = run(fmt::format("{} -c -o {} {}", cc, shell_quoted(objects[i].string()),
+                                        shell_quoted(sources[i].string())),
                             dir / fmt::format("compile_{}.{}.log", i, tag));
         }
       });
@@ -260,8 +254,8 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
       if (failure.empty()) failure = f;
     }
     if (failure.empty() && !stop_requested()) {
-      std::string link = fmt::format("{} -shared -o {}", cc, shell_quote(tmp_so.string()));
-      for (const fs::path& o : objects) link += " " + shell_quote(o.string());
+      std::string link = fmt::format("{} -shared -o {}", cc, shell_quoted(tmp_so.string()));
+      for (const fs::path& o : objects) link += " " + shell_quoted(o.string());
       failure = run(link + " -lm", dir / fmt::format("link.{}.log", tag));
     }
     for (const fs::path& o : objects) fs::remove(o, ec);

@@ -33,11 +33,22 @@ void end_group(pid_t pid) {
 
 }  // namespace
 
-CommandResult run_command(const std::string& command, const std::string& log_file, bool stoppable) {
+std::string shell_quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+pid_t spawn_in_own_group(const std::vector<std::string>& args, const std::string& log_file,
+                         bool truncate) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   const char* log = log_file.empty() ? "/dev/null" : log_file.c_str();
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log, O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log,
+                                   O_WRONLY | O_CREAT | (truncate ? O_TRUNC : O_APPEND), 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
@@ -52,13 +63,21 @@ CommandResult run_command(const std::string& command, const std::string& log_fil
   posix_spawnattr_setsigmask(&attr, &none);
   posix_spawnattr_setpgroup(&attr, 0);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
-  const char* argv[] = {"sh", "-c", command.c_str(), nullptr};
   pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, "/bin/sh", &actions, &attr, const_cast<char**>(argv), environ);
+  const int err = posix_spawn(&pid, argv[0], &actions, &attr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
+  if (err != 0) {
+    errno = err;
+    return -1;
+  }
+  return pid;
+}
+
+CommandResult run_command(const std::string& command, const std::string& log_file, bool stoppable) {
+  const pid_t pid = spawn_in_own_group({"/bin/sh", "-c", command}, log_file, false);
   CommandResult result;
-  if (spawned != 0) return result;
+  if (pid < 0) return result;
   int status = 0;
   for (;;) {
     const pid_t done = waitpid(pid, &status, WNOHANG);

@@ -8,8 +8,20 @@
 // the cc1/as it started) with SIGTERM, then SIGKILL.
 
 #include <string>
+#include <vector>
+
+#include <sys/types.h>
 
 namespace gaitopt {
+
+/// `s` as one single-quoted word of /bin/sh.
+std::string shell_quoted(const std::string& s);
+
+/// Starts `argv` (argv[0] is the executable's path) in a process group of its own, with the
+/// default action for SIGINT/SIGTERM/SIGPIPE and no blocked signals, stdout and stderr to
+/// `log_file` (appended, or truncated first with `truncate`). Returns its pid, or -1 with errno.
+pid_t spawn_in_own_group(const std::vector<std::string>& argv, const std::string& log_file,
+                         bool truncate);
 
 struct CommandResult {
   int exit_code = -1;    ///< the shell's exit status; -1 when it could not start or was ended

@@ -14,12 +14,6 @@ namespace gaitopt {
 namespace fs = std::filesystem;
 namespace {
 
-std::string shell_quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 // Runs a command and returns its output's first line; throws with the output on failure.
 std::string first_output_line(const std::string& command, const std::string& log) {
   const CommandResult r = run_command(command, log, true);

@@ -10,8 +10,6 @@
 #include <fstream>
 #include <thread>
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,10 +19,9 @@
 #include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
 #include "core/common/stop_request.hpp"
+#include "core/common/subprocess.hpp"
 #include "core/common/text_hash.hpp"
 #include "core/problems/registry.hpp"
-
-extern char** environ;
 
 namespace gaitopt {
 namespace fs = std::filesystem;
@@ -94,31 +91,8 @@ pid_t spawn_run(const SweepRun& run, const SweepOptions& o) {
     args.push_back("--set");
     args.push_back(s);
   }
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  sigset_t defaults, none;
-  sigemptyset(&defaults);
-  sigaddset(&defaults, SIGINT);
-  sigaddset(&defaults, SIGTERM);
-  sigemptyset(&none);
-  posix_spawnattr_setsigdefault(&attr, &defaults);
-  posix_spawnattr_setsigmask(&attr, &none);
-  posix_spawnattr_setpgroup(&attr, 0);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
-  pid_t pid = 0;
-  const int err = posix_spawn(&pid, o.gaitopt_binary.c_str(), &actions, &attr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
-  if (err != 0) {
-    throw Error(fmt::format("cannot start {}: {}", o.gaitopt_binary, std::strerror(err)));
-  }
+  const pid_t pid = spawn_in_own_group(args, log, true);
+  if (pid < 0) throw Error(fmt::format("cannot start {}: {}", o.gaitopt_binary, std::strerror(errno)));
   return pid;
 }
 
