@@ -26,9 +26,12 @@
 #include "core/run/eval_paths.hpp"
 #include "core/run/solve_spec.hpp"
 #include "core/run/memory_estimate.hpp"
+#include "core/solve/blas_choice.hpp"
 #include "core/common/stop_request.hpp"
 
 namespace {
+
+char** g_argv = nullptr;  // for restarting on another BLAS (solver.blas)
 
 constexpr int kSolved = 0;
 constexpr int kNotConverged = 1;
@@ -77,6 +80,8 @@ extern "C" void on_interrupt(int signal_number) {
 int run_solve(const std::string& spec_file, const std::string& out_dir,
               const std::vector<std::string>& sets, bool quiet, bool overwrite) {
   const gaitopt::Spec spec = gaitopt::load_spec(spec_file, sets);
+  gaitopt::reexec_for_blas(spec.solver.blas, g_argv,
+                           fmt::format("{}: solver.blas", spec.file));
   const std::string dir = out_dir.empty() ? spec.output_dir : out_dir;
   if (!quiet) {
     std::fprintf(stderr, "gaitopt: solving %s (%s, %d intervals, derivatives %s, %s, %s)\n",
@@ -224,6 +229,7 @@ int run_compare(const std::string& a, const std::string& b, const std::vector<st
 }  // namespace
 
 int main(int argc, char** argv) {
+  g_argv = argv;
   CLI::App app{
       "gaitopt — trajectory optimization of human movement by direct collocation and IPOPT.\n"
       "A YAML spec describes the problem, its transcription, derivatives and solver "

@@ -38,11 +38,13 @@ add_library(gaitopt_core STATIC
   problems/tracking3d/tracking3d_spec.cpp
   problems/tracking3d/tracking_files.cpp
   solve/adolc_backend.cpp
+  solve/blas_choice.cpp
   solve/derivative_backend.cpp
   solve/fd_backend.cpp
   solve/graph_backends.cpp
   solve/traced_kernel.cpp
   solve/ipopt_solver.cpp
+  solve/mumps_hook.cpp
   solve/nlp_evaluator.cpp
   solve/solver_options.cpp
   dynamics/multibody_model.cpp
@@ -67,9 +69,14 @@ add_library(gaitopt_core STATIC
 )
 target_include_directories(gaitopt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(gaitopt_core PRIVATE GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# METIS orders the KKT matrix for MUMPS (solver.ordering: metis; core/solve/mumps_hook).
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
+target_include_directories(gaitopt_core PRIVATE ${METIS_INCLUDE_DIR})
 target_link_libraries(gaitopt_core
   PUBLIC fmt::fmt yaml-cpp Eigen3::Eigen
-  PRIVATE PkgConfig::IPOPT nlohmann_json::nlohmann_json pugixml::pugixml ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::IPOPT nlohmann_json::nlohmann_json pugixml::pugixml ${METIS_LIBRARY}
+          ${CMAKE_DL_LIBS})
 
 # ADOL-C is optional: without it gaitopt builds and says `adolc` is unavailable. Link plain
 # -ladolc (its pkg-config file adds -lboost_system, which needs another package).

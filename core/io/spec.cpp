@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "core/solve/adolc_backend.hpp"
+#include "core/solve/blas_choice.hpp"
+#include "core/solve/mumps_hook.hpp"
 #include "core/solve/derivative_backend.hpp"
 
 #ifndef GAITOPT_SOURCE_DIR
@@ -79,6 +81,14 @@ void read_solver(MapReader& top, Spec& spec) {
   // of MUMPS's time, and putting the low-rank columns into the matrix instead is faster overall
   // (docs/design.md). The paper's specs pin IPOPT's default.
   o.lbfgs_system = s.choice("lbfgs_system", "extended", lbfgs_system_names());
+  o.ordering = s.choice("ordering", "automatic", kkt_ordering_names());
+  if (o.ordering != "automatic" && o.linear_solver != "mumps") {
+    s.fail("ordering", "'" + o.ordering + "' is an ordering for MUMPS; linear_solver: " +
+                           o.linear_solver + " orders the matrix itself (use automatic)");
+  }
+  // The reference BLAS follows the same round-off path on every x86-64 machine (a spec gives
+  // the same iterates anywhere); OpenBLAS is faster and CPU-specific (docs/design.md).
+  o.blas = s.choice("blas", "reference", blas_choice_names());
   o.print_level = s.integer("print_level", 5, 0, 12);
   o.threads = s.integer("threads", 1, 1, 64);
   // Options with their own spec key, or that gaitopt manages, cannot be passed through.
@@ -100,9 +110,9 @@ void read_solver(MapReader& top, Spec& spec) {
     }
     o.extra.push_back({name, text, where});
   }
-  if (o.hessian == "exact" && spec.derivatives == "fd") {
+  if (hessian_needs_second_derivatives(o.hessian) && spec.derivatives == "fd") {
     s.fail("hessian",
-           "'exact' needs second derivatives, which derivatives: fd does not provide "
+           "'" + o.hessian + "' needs second derivatives, which derivatives: fd does not provide "
            "(finite differences give first derivatives only); use hessian: limited-memory");
   }
   s.finish();
@@ -188,6 +198,8 @@ std::string effective_spec_yaml(const Spec& s) {
   e << YAML::Key << "tol" << YAML::Value << o.tol;
   e << YAML::Key << "max_iter" << YAML::Value << o.max_iter;
   e << YAML::Key << "mu_strategy" << YAML::Value << o.mu_strategy;
+  e << YAML::Key << "ordering" << YAML::Value << o.ordering;
+  e << YAML::Key << "blas" << YAML::Value << o.blas;
   e << YAML::Key << "lbfgs_system" << YAML::Value << o.lbfgs_system;
   e << YAML::Key << "print_level" << YAML::Value << o.print_level;
   e << YAML::Key << "threads" << YAML::Value << o.threads;

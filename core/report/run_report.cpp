@@ -30,6 +30,12 @@ void write_metrics_json(const std::string& path, const RunRecord& r) {
                  {"inf_pr", s.inf_pr},         {"inf_du", s.inf_du},
                  {"linear_solver", r.linear_solver}, {"hessian", r.hessian}};
   if (r.hessian == "limited-memory") j["solver"]["lbfgs_system"] = r.lbfgs_system;
+  j["solver"]["ordering"] = r.ordering;
+  j["solver"]["blas"] = {{"requested", r.blas_requested},
+                         {"family", r.blas.family},
+                         {"name", r.blas.name},
+                         {"library", r.blas.path},
+                         {"threads", r.blas.threads}};
   if (!r.ipopt_options.empty()) {
     nlohmann::ordered_json options = nlohmann::ordered_json::object();
     for (const auto& [name, value] : r.ipopt_options) options[name] = value;
@@ -45,6 +51,24 @@ void write_metrics_json(const std::string& path, const RunRecord& r) {
                    {"hess_l", t.hess_l},
                    {"setup", r.setup_seconds},
                    {"wall", s.wall_total}};
+  if (s.mumps.hooked) {
+    const MumpsActivity& m = s.mumps;
+    j["linear_system"] = {
+        {"ordering", m.ordering_used},
+        {"analyses", m.analyses},
+        {"factorizations", m.factorizations},
+        {"factorizations_per_iteration",
+         s.iterations > 0 ? static_cast<double>(m.factorizations) / s.iterations : 0.0},
+        {"solves", m.solves},
+        {"analysis_cpu_s", m.analysis_cpu},
+        {"ordering_cpu_s", m.ordering_cpu},
+        {"factorization_cpu_s", m.factorization_cpu},
+        {"solve_cpu_s", m.solve_cpu},
+        {"factor_entries", m.factor_entries},
+        {"max_front", m.max_front},
+        {"delayed_pivots", m.delayed_pivots},
+        {"factor_flops", m.factor_flops}};
+  }
   j["calls"] = {{"nlp_f", t.n_f},
                 {"nlp_g", t.n_g},
                 {"grad_f", t.n_grad_f},
@@ -81,6 +105,10 @@ void write_summary_md(const std::string& path, const RunRecord& r) {
                      r.hessian == "limited-memory"
                          ? fmt::format("limited-memory (L-BFGS, {} KKT system)", r.lbfgs_system)
                          : r.hessian);
+  out << fmt::format("| KKT ordering | {} |\n", r.ordering);
+  out << fmt::format("| BLAS | {}, {} thread{} (`{}`; solver.blas: {}) |\n", r.blas.name,
+                     r.blas.threads, r.blas.threads == 1 ? "" : "s", r.blas.path,
+                     r.blas_requested);
   if (!r.ipopt_options.empty()) {
     std::vector<std::string> set;
     for (const auto& [name, value] : r.ipopt_options) set.push_back(fmt::format("`{}: {}`", name, value));
@@ -105,6 +133,12 @@ void write_summary_md(const std::string& path, const RunRecord& r) {
                        calls < 0 ? "" : std::to_string(calls), 100 * sec / total);
   };
   row("IPOPT and linear solver (all but callbacks)", s.cpu_total - t.sum(), -1);
+  if (s.mumps.hooked) {
+    const MumpsActivity& m = s.mumps;
+    row("  of which MUMPS analysis (ordering)", m.analysis_cpu, m.analyses);
+    row("  of which MUMPS factorizations", m.factorization_cpu, m.factorizations);
+    row("  of which MUMPS solves", m.solve_cpu, m.solves);
+  }
   row("nlp_f (objective)", t.nlp_f, t.n_f);
   row("nlp_g (constraints)", t.nlp_g, t.n_g);
   row("grad_f (objective gradient)", t.grad_f, t.n_grad_f);
@@ -114,6 +148,15 @@ void write_summary_md(const std::string& path, const RunRecord& r) {
   out << fmt::format("\nDerivative set-up (structure, tracing, code generation, compilation; before the solve): {:.4f} s wall. "
                      "Wall time of the solve: {:.3f} s.\n\n",
                      r.setup_seconds, s.wall_total);
+  if (s.mumps.hooked && s.iterations > 0) {
+    const MumpsActivity& m = s.mumps;
+    out << fmt::format(
+        "KKT factorizations: {:.2f} per iteration ({} in {} iterations; more than one when "
+        "IPOPT corrects the inertia, tries second-order corrections or restores feasibility). "
+        "Ordering: {}; the last factorization had {} factor entries, {:.3g} flops, largest front {}, {} delayed pivots.\n\n",
+        static_cast<double>(m.factorizations) / s.iterations, m.factorizations, s.iterations,
+        m.ordering_used, m.factor_entries, m.factor_flops, m.max_front, m.delayed_pivots);
+  }
 
   if (!r.files.empty()) {
     out << "## Files\n\n";

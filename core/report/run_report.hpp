@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/solve/blas_choice.hpp"
 #include "core/solve/ipopt_solver.hpp"
 
 namespace gaitopt {
@@ -21,7 +22,10 @@ struct RunRecord {
   int jacobian_nonzeros = 0;
   std::string backend;
   std::string linear_solver, hessian;
-  std::string lbfgs_system;  ///< with hessian limited-memory: extended | sherman-morrison
+  std::string lbfgs_system;
+  std::string ordering;        ///< solver.ordering
+  std::string blas_requested;  ///< solver.blas
+  BlasLibrary blas;            ///< the BLAS that ran  ///< with hessian limited-memory: extended | sherman-morrison
   std::vector<std::pair<std::string, std::string>> ipopt_options;  ///< passed through from solver.ipopt
   double setup_seconds = 0;
   SolveResult result;

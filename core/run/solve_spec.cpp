@@ -12,6 +12,7 @@
 #include "core/run/memory_estimate.hpp"
 
 #include "core/solve/derivative_backend.hpp"
+#include "core/solve/blas_choice.hpp"
 #include "core/solve/nlp_evaluator.hpp"
 
 namespace gaitopt {
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 
 BackendOptions backend_options(const Spec& spec) {
   BackendOptions o;
-  o.exact_hessian = spec.solver.hessian == "exact";
+  o.exact_hessian = hessian_needs_second_derivatives(spec.solver.hessian);
   o.compiler = spec.compiler;
   o.flags = spec.compiler_flags;
   o.cache_dir = spec.cache_dir;
@@ -30,6 +31,7 @@ void check_solvable(const Spec& spec) {
   require_linear_solver_available(spec.solver.linear_solver,
                                   fmt::format("{}: solver.linear_solver", spec.file));
   check_ipopt_options(spec.solver);
+  blas_folders(spec.solver.blas, fmt::format("{}: solver.blas", spec.file));  // installed?
   refuse_if_too_large(spec);
 }
 
@@ -112,6 +114,9 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   record.linear_solver = spec.solver.linear_solver;
   record.hessian = spec.solver.hessian;
   record.lbfgs_system = spec.solver.lbfgs_system;
+  record.ordering = spec.solver.ordering;
+  record.blas_requested = spec.solver.blas;
+  record.blas = loaded_blas();
   for (const IpoptOption& o : spec.solver.extra) record.ipopt_options.emplace_back(o.name, o.text);
 
   std::error_code ec;
@@ -152,6 +157,12 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   }
   const Nlp& nlp = session->nlp();
   for (const auto& note : backend->notes()) record.notes.push_back(note);
+  if (!blas_choice_met(spec.solver.blas, record.blas)) {
+    record.notes.push_back(fmt::format(
+        "solver.blas: {} was asked for, and {} ran ({}): only the gaitopt command restarts "
+        "itself on another BLAS",
+        spec.solver.blas, record.blas.name, record.blas.path));
+  }
   if (evaluator->threads() < spec.solver.threads) {
     record.notes.push_back(fmt::format("solver.threads: {} requested, {} used ({} kernels cannot "
                                        "be evaluated concurrently)",

@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -60,10 +61,14 @@ std::string status_name(Ipopt::ApplicationReturnStatus s) {
 // The TNLP adapter: forwards to NlpEvaluator; no exception ever crosses into IPOPT.
 class GaitoptTnlp : public Ipopt::TNLP {
  public:
-  GaitoptTnlp(NlpEvaluator& ev, bool exact_hessian, const ProgressCallback& progress,
-              SolveResult& result)
-      : ev_(ev), nlp_(ev.nlp()), exact_hessian_(exact_hessian), progress_(progress),
-        result_(result) {}
+  /// `exact_hessian`: IPOPT gets second derivatives; `constraint_curvature` false drops the
+  /// constraints' terms from them (the objective's Hessian alone, hessian: objective).
+  GaitoptTnlp(NlpEvaluator& ev, bool exact_hessian, bool constraint_curvature,
+              const ProgressCallback& progress, SolveResult& result)
+      : ev_(ev), nlp_(ev.nlp()), exact_hessian_(exact_hessian),
+        constraint_curvature_(constraint_curvature), progress_(progress), result_(result) {
+    if (!constraint_curvature_) no_multipliers_.assign(nlp_.n_constraints(), 0.0);
+  }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -133,7 +138,7 @@ class GaitoptTnlp : public Ipopt::TNLP {
       return true;
     }
     return guarded("Hessian of the Lagrangian", [&] {
-      ev_.hess_l(x, obj_factor, lambda, values);
+      ev_.hess_l(x, obj_factor, constraint_curvature_ ? lambda : no_multipliers_.data(), values);
       check_finite("Hessian of the Lagrangian", x, values, ev_.hessian_sparsity().nnz());
     });
   }
@@ -210,6 +215,8 @@ class GaitoptTnlp : public Ipopt::TNLP {
   NlpEvaluator& ev_;
   const Nlp& nlp_;
   bool exact_hessian_;
+  bool constraint_curvature_;
+  std::vector<double> no_multipliers_;  ///< zeros for the constraints (hessian: objective)
   const ProgressCallback& progress_;
   SolveResult& result_;
   int hold_at_iteration_ = hold_at_iteration();
@@ -274,7 +281,8 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> configured_application(const SolverOpti
   opts->SetIntegerValue("max_iter", o.max_iter);
   opts->SetStringValue("mu_strategy", o.mu_strategy);
   opts->SetStringValue("linear_solver", o.linear_solver);
-  opts->SetStringValue("hessian_approximation", o.hessian);
+  opts->SetStringValue("hessian_approximation",
+                       o.hessian == "limited-memory" ? "limited-memory" : "exact");
   if (o.hessian == "limited-memory") {
     opts->SetStringValue("limited_memory_aug_solver", o.lbfgs_system);
   }
@@ -329,14 +337,16 @@ SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
   if (app->Initialize(no_options_file) != Ipopt::Solve_Succeeded) {
     throw InternalError("IPOPT failed to initialize with validated options");
   }
-  const bool exact = options.hessian == "exact";
+  const bool exact = hessian_needs_second_derivatives(options.hessian);
   if (exact && !ev.has_hessian()) {
-    throw Error(fmt::format("hessian: exact needs second derivatives, which derivatives: {} "
+    throw Error(fmt::format("hessian: {} needs second derivatives, which derivatives: {} "
                             "does not provide; use hessian: limited-memory",
-                            ev.backend_name()));
+                            options.hessian, ev.backend_name()));
   }
-  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new GaitoptTnlp(ev, exact, progress, result);
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp =
+      new GaitoptTnlp(ev, exact, options.hessian == "exact", progress, result);
   ev.reset_times();
+  begin_mumps_accounting(kkt_ordering_from_name(options.ordering));
   const double cpu0 = process_cpu_seconds(), wall0 = wall_seconds();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
   result.cpu_total = process_cpu_seconds() - cpu0;
@@ -345,6 +355,7 @@ SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
   result.success =
       status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   result.times = ev.times();
+  result.mumps = mumps_activity();
   if (Ipopt::IsValid(app->Statistics())) {
     result.iterations = app->Statistics()->IterationCount();
   }

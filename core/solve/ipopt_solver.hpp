@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/solve/mumps_hook.hpp"
 #include "core/solve/nlp_evaluator.hpp"
 #include "core/solve/solver_options.hpp"
 
@@ -26,6 +27,7 @@ struct SolveResult {
   std::vector<double> x;  ///< final (scaled) variables, the last iterate if not converged
   bool x_is_start = false;  ///< IPOPT returned no point (e.g. CPU time exceeded): x = the start
   CallbackTimes times;
+  MumpsActivity mumps;  ///< MUMPS's analyses, factorizations and solves (linear_solver: mumps)
   double cpu_total = 0;   ///< CPU seconds in IPOPT's optimize call, callbacks included
   double wall_total = 0;
   std::string callback_error;  ///< why a callback failed, when one did

@@ -13,8 +13,12 @@ const std::vector<std::string>& linear_solver_names() {
 }
 
 const std::vector<std::string>& hessian_mode_names() {
-  static const std::vector<std::string> names{"limited-memory", "exact"};
+  static const std::vector<std::string> names{"limited-memory", "exact", "objective"};
   return names;
+}
+
+bool hessian_needs_second_derivatives(const std::string& hessian) {
+  return hessian == "exact" || hessian == "objective";
 }
 
 const std::vector<std::string>& mu_strategy_names() {

@@ -16,7 +16,7 @@ struct IpoptOption {
 
 struct SolverOptions {
   std::string linear_solver = "mumps";
-  std::string hessian = "limited-memory";  ///< limited-memory | exact
+  std::string hessian = "limited-memory";  ///< limited-memory | exact | objective
   double tol = 1e-6;
   int max_iter = 3000;                     ///< IPOPT's default, as the paper's pendulum runs
   std::string mu_strategy = "adaptive";
@@ -24,6 +24,11 @@ struct SolverOptions {
   /// "extended" appends its low-rank columns to the KKT matrix, "sherman-morrison" (IPOPT's
   /// default, the seed paper's) corrects a factorization without them by extra back-solves.
   std::string lbfgs_system = "extended";
+  /// Fill-reducing ordering of the KKT matrix for MUMPS (core/solve/mumps_hook.hpp):
+  /// "automatic" (MUMPS's choice, SCOTCH) or "metis".
+  std::string ordering = "automatic";
+  /// BLAS/LAPACK for MUMPS (core/solve/blas_choice.hpp): reference | openblas | system.
+  std::string blas = "reference";
   int print_level = 5;                     ///< detail of ipopt.log (0–12)
   int threads = 1;                         ///< threads evaluating the kernel instances
   std::vector<IpoptOption> extra;
@@ -32,6 +37,8 @@ struct SolverOptions {
 /// Linear solvers IPOPT 3.11 can use, in the order shown to users.
 const std::vector<std::string>& linear_solver_names();
 const std::vector<std::string>& hessian_mode_names();
+/// Whether a Hessian mode hands IPOPT second derivatives (exact or objective-only).
+bool hessian_needs_second_derivatives(const std::string& hessian);
 const std::vector<std::string>& mu_strategy_names();
 const std::vector<std::string>& lbfgs_system_names();
 

@@ -114,6 +114,21 @@ TEST(SpecErrors, ExactHessianNeedsSecondDerivatives) {
   EXPECT_THAT(error_of(f), HasSubstr("solver.hessian: 'exact' needs second derivatives"));
 }
 
+TEST(SpecErrors, ObjectiveHessianNeedsSecondDerivatives) {
+  const std::string f = write_spec("objhess", "problem: pendulum\nmodel:\n  dofs: 2\nderivatives: fd\nsolver:\n  hessian: objective\n");
+  EXPECT_THAT(error_of(f), HasSubstr("solver.hessian: 'objective' needs second derivatives"));
+}
+
+TEST(SpecErrors, OrderingAndBlasChoices) {
+  const std::string f = write_spec("ordering", kMinimal);
+  EXPECT_THAT(error_of(f, {"solver.ordering=metiss"}),
+              HasSubstr("got 'metiss'; valid choices: automatic, metis"));
+  EXPECT_THAT(error_of(f, {"solver.ordering=metis", "solver.linear_solver=ma57"}),
+              HasSubstr("solver.ordering: 'metis' is an ordering for MUMPS; linear_solver: ma57"));
+  EXPECT_THAT(error_of(f, {"solver.blas=open"}),
+              HasSubstr("valid choices: reference, openblas, system"));
+}
+
 TEST(SpecErrors, SetErrorsPointAtTheCommandLine) {
   const std::string f = write_spec("seterr", kMinimal);
   EXPECT_THAT(error_of(f, {"solver.tol=abc"}),

@@ -1,0 +1,42 @@
+#pragma once
+// Which BLAS/LAPACK runs MUMPS's dense kernels, and choosing one (solver.blas).
+//
+// Debian selects libblas.so.3 and liblapack.so.3 system-wide through update-alternatives.
+// gaitopt can run on a chosen one instead: the `gaitopt solve` command restarts itself once
+// with the library's folder first on LD_LIBRARY_PATH (reexec_for_blas) before anything is
+// built. The reference BLAS takes the same round-off path on every x86-64 machine; OpenBLAS
+// picks its kernels by CPU, is faster on the walking KKT factorization and may take another
+// path to (or to another) optimum. docs/design.md has the measurements.
+
+#include <string>
+#include <vector>
+
+namespace gaitopt {
+
+/// The BLAS this process has loaded.
+struct BlasLibrary {
+  std::string family;   ///< "reference", "openblas", "blis", "unknown"
+  std::string name;     ///< for people, e.g. "OpenBLAS 0.3.21 (serial)"
+  std::string path;     ///< the resolved library file
+  int threads = 1;      ///< threads it may use (OpenBLAS: openblas_get_num_threads)
+};
+
+/// "reference" | "openblas" | "system" (whatever the loader gives: no restart).
+const std::vector<std::string>& blas_choice_names();
+
+BlasLibrary loaded_blas();
+
+/// True when `choice` is satisfied by the loaded library.
+bool blas_choice_met(const std::string& choice, const BlasLibrary& loaded);
+
+/// Folders to put first on LD_LIBRARY_PATH for `choice` (BLAS and LAPACK), or throws
+/// gaitopt::Error naming `where` and the Debian package to install when they are absent.
+std::vector<std::string> blas_folders(const std::string& choice, const std::string& where);
+
+/// For the gaitopt command: when the loaded BLAS does not meet `choice`, restarts the process
+/// (argv as given) with the chosen library first on LD_LIBRARY_PATH. Returns when no restart
+/// is needed, or after a restart that did not help (the report then names the library that
+/// ran). Throws gaitopt::Error when the chosen library is not installed.
+void reexec_for_blas(const std::string& choice, char** argv, const std::string& where);
+
+}  // namespace gaitopt

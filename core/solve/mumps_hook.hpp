@@ -1,0 +1,44 @@
+#pragma once
+// gaitopt's own `dmumps_c`, between IPOPT and Debian's MUMPS: it counts and times MUMPS's
+// analyses, factorizations and solves for the report's CPU table, and can hand MUMPS a
+// METIS nested-dissection ordering of the KKT matrix (Debian's MUMPS is built without
+// METIS; gaitopt links Debian's libmetis and passes the permutation as a user ordering).
+//
+// IPOPT calls `dmumps_c` through the dynamic linker; the definition in gaitopt's executable
+// comes first in the lookup, and forwards to the library's with dlsym(RTLD_NEXT).
+
+#include <string>
+#include <vector>
+
+namespace gaitopt {
+
+/// Fill-reducing ordering of the KKT matrix.
+///   automatic: MUMPS's own choice (SCOTCH in Debian's build; IPOPT's mumps_pivot_order)
+///   metis:     METIS_NodeND on the matrix's pattern, computed once per analysis
+enum class KktOrdering { kAutomatic, kMetis };
+
+const std::vector<std::string>& kkt_ordering_names();  ///< "automatic", "metis"
+KktOrdering kkt_ordering_from_name(const std::string& name);
+
+/// What MUMPS did during one solve.
+struct MumpsActivity {
+  int analyses = 0;        ///< symbolic factorizations (one per matrix structure)
+  int factorizations = 0;  ///< numerical factorizations, retries for memory included
+  int solves = 0;          ///< MUMPS solve calls (one right-hand side each in IPOPT 3.11)
+  double analysis_cpu = 0, factorization_cpu = 0, solve_cpu = 0;  ///< CPU seconds
+  double ordering_cpu = 0;      ///< computing the METIS ordering (part of analysis_cpu)
+  long long factor_entries = 0; ///< entries of the last factorization's factors (INFOG(29))
+  int max_front = 0;            ///< largest frontal matrix of the last factorization (INFOG(11))
+  int delayed_pivots = 0;       ///< pivots delayed in the last factorization (INFOG(13))
+  double factor_flops = 0;      ///< floating-point operations of the last factorization (RINFOG(3))
+  bool hooked = false;          ///< the hook saw the calls (false: MUMPS was not used)
+  std::string ordering_used;    ///< "metis" or MUMPS's choice after analysis (INFOG(7))
+};
+
+/// Starts a solve's accounting with the given ordering.
+void begin_mumps_accounting(KktOrdering ordering);
+
+/// The activity since begin_mumps_accounting.
+MumpsActivity mumps_activity();
+
+}  // namespace gaitopt
