@@ -2,9 +2,9 @@
 # Where the time of a 2D walking solve goes, lever by lever (guess 2, codegen, mumps, L-BFGS,
 # N = 50), each setting repeated R times; medians of CPU time, iterations and CPU per
 # iteration side by side in reports/predictive2d_levers/table.md. Levers: the heap reuse for
-# MUMPS's workspace (GAITOPT_REUSE_FREED_MEMORY=0 turns it off), BLAS (reference vs OpenBLAS,
-# when libopenblas0-serial is installed), MUMPS orderings (Debian's MUMPS has SCOTCH, AMD, AMF,
-# PORD, QAMD; no METIS), the codegen compiler and flags, IPOPT's L-BFGS history, and
+# MUMPS's workspace (GAITOPT_REUSE_FREED_MEMORY=0 turns it off), BLAS (solver.blas: reference
+# vs openblas), MUMPS orderings (Debian's MUMPS has SCOTCH, AMD, AMF, PORD, QAMD; gaitopt adds
+# METIS), the codegen compiler and flags, IPOPT's L-BFGS history, and
 # the kernel evaluations on two threads (compare wall times: CPU sums over threads).
 #
 # Usage: scripts/predictive2d_levers.sh [REPEATS]      TABLE_ONLY=1 re-tabulates;
@@ -16,33 +16,33 @@ repeats=${1:-3}
 out=reports/predictive2d_levers
 mkdir -p "$out"
 openblas=/usr/lib/x86_64-linux-gnu/openblas-serial
-reference=/usr/lib/x86_64-linux-gnu/blas
 # name|environment|--set arguments
 levers=(
-  "baseline (heap reuse, reference BLAS, SCOTCH ordering on 1 thread, cc -O1)|LD_LIBRARY_PATH=$reference|"
-  "glibc default allocation|GAITOPT_REUSE_FREED_MEMORY=0 LD_LIBRARY_PATH=$reference|"
-  "OpenBLAS (serial)|LD_LIBRARY_PATH=$openblas|"
-  "SCOTCH ordering on 2 threads (not reproducible)|SCOTCH_PTHREAD_NUMBER=2 LD_LIBRARY_PATH=$reference|"
-  "MUMPS ordering AMF|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_pivot_order=2"
-  "MUMPS ordering AMD|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_pivot_order=0"
-  "MUMPS ordering PORD|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_pivot_order=4"
-  "codegen cc -O2|LD_LIBRARY_PATH=$reference|--set codegen.flags=-O2"
-  "codegen cc -O3 -march=native|LD_LIBRARY_PATH=$reference|--set 'codegen.flags=-O3 -march=native'"
-  "codegen libtcc|LD_LIBRARY_PATH=$reference|--set codegen.compiler=libtcc"
-  "kernels on two threads|LD_LIBRARY_PATH=$reference|--set solver.threads=2"
-  "MUMPS without scaling (mumps_scaling 0)|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_scaling=0"
-  "MUMPS without permuting scaling|LD_LIBRARY_PATH=$reference|--set solver.ipopt.mumps_permuting_scaling=0"
-  "L-BFGS history 3 (IPOPT default 6)|LD_LIBRARY_PATH=$reference|--set solver.ipopt.limited_memory_max_history=3"
-  "L-BFGS history 12|LD_LIBRARY_PATH=$reference|--set solver.ipopt.limited_memory_max_history=12"
-  "extended KKT system (lbfgs_system: extended, gaitopt's default)|LD_LIBRARY_PATH=$reference|--set solver.lbfgs_system=extended"
-  "extended KKT system, history 3|LD_LIBRARY_PATH=$reference|--set solver.lbfgs_system=extended --set solver.ipopt.limited_memory_max_history=3"
-  "extended KKT system, history 12|LD_LIBRARY_PATH=$reference|--set solver.lbfgs_system=extended --set solver.ipopt.limited_memory_max_history=12"
+  "baseline (heap reuse, reference BLAS, SCOTCH ordering on 1 thread, cc -O1)||"
+  "glibc default allocation|GAITOPT_REUSE_FREED_MEMORY=0|"
+  "OpenBLAS (serial)||--set solver.blas=openblas"
+  "SCOTCH ordering on 2 threads (not reproducible)|SCOTCH_PTHREAD_NUMBER=2|"
+  "MUMPS ordering AMF||--set solver.ipopt.mumps_pivot_order=2"
+  "MUMPS ordering AMD||--set solver.ipopt.mumps_pivot_order=0"
+  "MUMPS ordering PORD||--set solver.ipopt.mumps_pivot_order=4"
+  "METIS ordering (solver.ordering: metis)||--set solver.ordering=metis"
+  "codegen cc -O2||--set codegen.flags=-O2"
+  "codegen cc -O3 -march=native||--set 'codegen.flags=-O3 -march=native'"
+  "codegen libtcc||--set codegen.compiler=libtcc"
+  "kernels on two threads||--set solver.threads=2"
+  "MUMPS without scaling (mumps_scaling 0)||--set solver.ipopt.mumps_scaling=0"
+  "MUMPS without permuting scaling||--set solver.ipopt.mumps_permuting_scaling=0"
+  "L-BFGS history 3 (IPOPT default 6)||--set solver.ipopt.limited_memory_max_history=3"
+  "L-BFGS history 12||--set solver.ipopt.limited_memory_max_history=12"
+  "extended KKT system (lbfgs_system: extended, gaitopt's default)||--set solver.lbfgs_system=extended"
+  "extended KKT system, history 3||--set solver.lbfgs_system=extended --set solver.ipopt.limited_memory_max_history=3"
+  "extended KKT system, history 12||--set solver.lbfgs_system=extended --set solver.ipopt.limited_memory_max_history=12"
 )
 if [ "${TABLE_ONLY:-0}" != 1 ]; then
   for r in $(seq 1 "$repeats"); do
     for i in ${LEVERS:-${!levers[@]}}; do
       IFS='|' read -r name env sets <<< "${levers[$i]}"
-      if [[ $env == *openblas-serial* && ! -d $openblas ]]; then continue; fi
+      if [[ $sets == *blas=openblas* && ! -d $openblas ]]; then continue; fi
       dir="$out/lever${i}_r$r"
       eval "args=($sets)"  # the --set arguments, quotes honoured
       # shellcheck disable=SC2086

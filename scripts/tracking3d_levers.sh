@@ -22,7 +22,8 @@ bin="$out/gaitopt"
 cp build/release/app/gaitopt "$bin"
 L=/usr/lib/x86_64-linux-gnu
 ob="LD_LIBRARY_PATH=$L/openblas-serial"
-# name|environment|--set arguments
+# name|environment|--set arguments. The environment picks the BLAS here (solver.blas: system
+# below), because the pthreads OpenBLAS has no solver.blas choice of its own.
 levers=(
   "baseline: reference BLAS, extended L-BFGS system, SCOTCH|LD_LIBRARY_PATH=$L/blas|"
   "OpenBLAS serial|$ob|"
@@ -46,7 +47,7 @@ if [ "${TABLE_ONLY:-0}" != 1 ]; then
       eval "args=($sets)"
       # shellcheck disable=SC2086
       env $env "$bin" solve specs/tracking3d/track.yaml -q -o "$dir" \
-        --set "solver.max_iter=$iter" "${args[@]}" > "$dir.log" 2>&1 || true
+        --set "solver.max_iter=$iter" --set solver.blas=system "${args[@]}" > "$dir.log" 2>&1 || true
       echo "$name: $(tail -1 "$dir.log")" >&2
     done
   done

@@ -12,8 +12,8 @@
 #         "1:codegen:limited-memory 2:codegen:limited-memory 3:codegen:limited-memory
 #          2:fd:limited-memory 2:adolc:limited-memory")
 #   SPEC=specs/tracking3d/track.yaml (default: the paper's track_ig{1,2,3}.yaml; with SPEC the
-#        guess is set with --set), OUT=reports/tracking3d_runs, BLAS=openblas (run gaitopt with
-#        LD_LIBRARY_PATH at Debian's serial OpenBLAS, package libopenblas0-serial), EXTRA="--set …"
+#        guess is set with --set), OUT=reports/tracking3d_runs, BLAS=openblas (--set
+#        solver.blas=openblas: Debian's serial OpenBLAS, package libopenblas0-serial), EXTRA="--set …"
 #   TABLE_ONLY=1 re-tabulates; a run whose metrics.json exists is not repeated (RERUN=1 does).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,12 +22,7 @@ runs=${2:-"1:codegen:limited-memory 2:codegen:limited-memory 3:codegen:limited-m
 [ -x build/release/app/gaitopt ] || { scripts/setup.sh && scripts/build.sh release; }
 out=${OUT:-reports/tracking3d_runs}
 mkdir -p "$out"
-env_blas=()
-if [ "${BLAS:-reference}" = openblas ]; then
-  lib=/usr/lib/x86_64-linux-gnu/openblas-serial
-  [ -d "$lib" ] || { echo "BLAS=openblas needs Debian's libopenblas0-serial" >&2; exit 2; }
-  env_blas=(env "LD_LIBRARY_PATH=$lib")
-fi
+blas_set=(--set "solver.blas=${BLAS:-reference}")
 # A copy of the binary, so that a rebuild during hours of runs does not touch them.
 bin="$out/gaitopt"
 cp build/release/app/gaitopt "$bin"
@@ -44,7 +39,7 @@ if [ "${TABLE_ONLY:-0}" != 1 ]; then
         spec=(solve "specs/tracking3d/track_ig$g.yaml")
       fi
       # shellcheck disable=SC2086
-      "${env_blas[@]}" "$bin" "${spec[@]}" -q -o "$dir" --set "derivatives=$d" \
+      "$bin" "${spec[@]}" -q -o "$dir" "${blas_set[@]}" --set "derivatives=$d" \
         --set "solver.hessian=$h" ${EXTRA:-} > "$dir.log" 2>&1 || true
       echo "$(tail -1 "$dir.log")" >&2
     done

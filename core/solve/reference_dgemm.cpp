@@ -1,0 +1,163 @@
+// gaitopt's dgemm_: the reference BLAS's C := alpha·A·B + beta·C, bit for bit, faster.
+//
+// MUMPS spends most of its factorization time in dgemm('N', 'N') (Schur-complement updates of
+// the KKT fronts: 7 600 calls per factorization on the walk). The reference BLAS computes each
+// C(i, j) as beta·C(i, j) (or 0, or unchanged for beta = 1) followed by
+// C(i, j) + (alpha·B(l, j))·A(i, l) for l = 1..K in order, reading and writing the column of C
+// once per l. Here blocks of up to 8 × 4 entries of C stays in AVX registers while l runs, and every element
+// sees exactly the same floating-point operations in the same order (a multiply, then an add:
+// no fused multiply-add, so no different rounding), so the results are identical to the last
+// bit and a spec solved with the reference BLAS takes the same iterates as before, only
+// sooner. Everything else (the transposed cases, alpha = 0, K = 0, bad arguments, a CPU
+// without AVX2, and any BLAS other than the reference one) goes to the library's dgemm_.
+// GAITOPT_REFERENCE_DGEMM=library turns the fast path off (for comparisons).
+
+#include <dlfcn.h>
+#include <immintrin.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <utility>
+
+#include "core/solve/blas_choice.hpp"
+
+namespace {
+
+using DgemmFunction = void (*)(const char*, const char*, const int*, const int*, const int*,
+                               const double*, const double*, const int*, const double*,
+                               const int*, const double*, double*, const int*, std::size_t,
+                               std::size_t);
+
+DgemmFunction library_dgemm() {
+  static const DgemmFunction f = [] {
+    void* sym = dlsym(RTLD_NEXT, "dgemm_");
+    if (sym == nullptr) {
+      std::fprintf(stderr, "gaitopt: the BLAS's dgemm_ not found behind gaitopt's (%s)\n",
+                   dlerror());
+      std::abort();  // MUMPS links the BLAS, so it is loaded; this cannot happen
+    }
+    return reinterpret_cast<DgemmFunction>(sym);
+  }();
+  return f;
+}
+
+// The fast path only replaces the reference BLAS: OpenBLAS and others round differently and
+// are faster themselves.
+bool fast_path_enabled() {
+  static const bool enabled = [] {
+    const char* env = std::getenv("GAITOPT_REFERENCE_DGEMM");
+    if (env != nullptr && std::strcmp(env, "library") == 0) return false;
+    __builtin_cpu_init();
+    if (!__builtin_cpu_supports("avx2")) return false;
+    return gaitopt::loaded_blas().family == "reference";
+  }();
+  return enabled;
+}
+
+bool is(const char* c, char upper) { return *c == upper || *c == upper + ('a' - 'A'); }
+
+// C(:, j) for the columns of one block, before the updates: as the reference BLAS leaves it.
+void scale_columns(int m, int j0, int j1, double beta, double* c, int ldc) {
+  if (beta == 1.0) return;
+  for (int j = j0; j < j1; ++j) {
+    double* cj = c + static_cast<std::ptrdiff_t>(j) * ldc;
+    if (beta == 0.0) {
+      for (int i = 0; i < m; ++i) cj[i] = 0.0;
+    } else {
+      for (int i = 0; i < m; ++i) cj[i] = beta * cj[i];
+    }
+  }
+}
+
+// C(i0:i0+4·NV, j0:j0+NJ) += Σ_l (alpha·B(l, j))·A(i, l), l ascending: NV vectors of 4 rows
+// by NJ columns held in registers while l runs.
+template <int NV, int NJ>
+__attribute__((target("avx2"))) void block(int k, double alpha, const double* a, int lda,
+                                           const double* b, int ldb, double* c, int ldc) {
+  __m256d acc[NJ][NV];
+  for (int j = 0; j < NJ; ++j) {
+    for (int v = 0; v < NV; ++v) {
+      acc[j][v] = _mm256_loadu_pd(c + static_cast<std::ptrdiff_t>(j) * ldc + 4 * v);
+    }
+  }
+  for (int l = 0; l < k; ++l) {
+    const double* al = a + static_cast<std::ptrdiff_t>(l) * lda;
+    __m256d av[NV];
+    for (int v = 0; v < NV; ++v) av[v] = _mm256_loadu_pd(al + 4 * v);
+    for (int j = 0; j < NJ; ++j) {
+      const __m256d temp = _mm256_set1_pd(alpha * b[l + static_cast<std::ptrdiff_t>(j) * ldb]);
+      for (int v = 0; v < NV; ++v) acc[j][v] = _mm256_add_pd(acc[j][v], _mm256_mul_pd(temp, av[v]));
+    }
+  }
+  for (int j = 0; j < NJ; ++j) {
+    for (int v = 0; v < NV; ++v) {
+      _mm256_storeu_pd(c + static_cast<std::ptrdiff_t>(j) * ldc + 4 * v, acc[j][v]);
+    }
+  }
+}
+
+// The last rows (fewer than 4), one element at a time, in the same order.
+void rows_scalar(int i0, int m, int j0, int j1, int k, double alpha, const double* a, int lda,
+                 const double* b, int ldb, double* c, int ldc) {
+  for (int j = j0; j < j1; ++j) {
+    double* cj = c + static_cast<std::ptrdiff_t>(j) * ldc;
+    const double* bj = b + static_cast<std::ptrdiff_t>(j) * ldb;
+    for (int l = 0; l < k; ++l) {
+      const double temp = alpha * bj[l];
+      const double* al = a + static_cast<std::ptrdiff_t>(l) * lda;
+      for (int i = i0; i < m; ++i) cj[i] = cj[i] + temp * al[i];
+    }
+  }
+}
+
+// Rows [i0, i0 + 4·NV) of the columns [0, n): four columns at a time, then the rest.
+template <int NV>
+void row_band(int i0, int n, int k, double alpha, const double* a, int lda, const double* b,
+              int ldb, double* c, int ldc) {
+  const double* ai = a + i0;
+  int j = 0;
+  const auto at = [&](int col) {
+    return std::pair{b + static_cast<std::ptrdiff_t>(col) * ldb,
+                     c + i0 + static_cast<std::ptrdiff_t>(col) * ldc};
+  };
+  for (; j + 4 <= n; j += 4) {
+    const auto [bj, cj] = at(j);
+    block<NV, 4>(k, alpha, ai, lda, bj, ldb, cj, ldc);
+  }
+  const auto [bj, cj] = at(j);
+  switch (n - j) {
+    case 3: block<NV, 3>(k, alpha, ai, lda, bj, ldb, cj, ldc); break;
+    case 2: block<NV, 2>(k, alpha, ai, lda, bj, ldb, cj, ldc); break;
+    case 1: block<NV, 1>(k, alpha, ai, lda, bj, ldb, cj, ldc); break;
+    default: break;
+  }
+}
+
+void dgemm_nn(int m, int n, int k, double alpha, const double* a, int lda, const double* b,
+              int ldb, double beta, double* c, int ldc) {
+  scale_columns(m, 0, n, beta, c, ldc);
+  int i = 0;
+  for (; i + 8 <= m; i += 8) row_band<2>(i, n, k, alpha, a, lda, b, ldb, c, ldc);
+  if (i + 4 <= m) {
+    row_band<1>(i, n, k, alpha, a, lda, b, ldb, c, ldc);
+    i += 4;
+  }
+  if (i < m) rows_scalar(i, m, 0, n, k, alpha, a, lda, b, ldb, c, ldc);
+}
+
+}  // namespace
+
+extern "C" void dgemm_(const char* transa, const char* transb, const int* m, const int* n,
+                       const int* k, const double* alpha, const double* a, const int* lda,
+                       const double* b, const int* ldb, const double* beta, double* c,
+                       const int* ldc, std::size_t transa_len, std::size_t transb_len) {
+  const bool plain = is(transa, 'N') && is(transb, 'N') && *m > 0 && *n > 0 && *k > 0 &&
+                     *alpha != 0.0 && *lda >= *m && *ldb >= *k && *ldc >= *m;
+  if (!plain || !fast_path_enabled()) {
+    library_dgemm()(transa, transb, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc, transa_len,
+                    transb_len);
+    return;
+  }
+  dgemm_nn(*m, *n, *k, *alpha, a, *lda, b, *ldb, *beta, c, *ldc);
+}
