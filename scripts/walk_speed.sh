@@ -21,9 +21,11 @@ sha=$(git rev-parse --short=12 "$base")
 out=reports/walk_speed
 mkdir -p "$out"
 
-[ -x build/release/app/gaitopt ] || { scripts/setup.sh && scripts/build.sh release; }
 tree=build/base-$sha/src
-if [ ! -x "build/base-$sha/build/app/gaitopt" ]; then
+if [ "${TABLE_ONLY:-0}" != 1 ]; then
+  [ -x build/release/app/gaitopt ] || { scripts/setup.sh && scripts/build.sh release; }
+fi
+if [ "${TABLE_ONLY:-0}" != 1 ] && [ ! -x "build/base-$sha/build/app/gaitopt" ]; then
   rm -rf "build/base-$sha" && mkdir -p "$tree"
   git archive "$sha" | tar -x -C "$tree"
   cmake -S "$tree" -B "build/base-$sha/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
