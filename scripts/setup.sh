@@ -43,7 +43,7 @@ echo "setup: installing ${missing[*]}"
 blas_alternatives=(libblas.so.3-x86_64-linux-gnu liblapack.so.3-x86_64-linux-gnu)
 declare -A blas_before=()
 for a in "${blas_alternatives[@]}"; do
-  blas_before[$a]=$(update-alternatives --query "$a" 2>/dev/null | sed -n 's/^Value: //p')
+  blas_before[$a]=$(update-alternatives --query "$a" 2>/dev/null | sed -n 's/^Value: //p' || true)
 done
 "${sudo_cmd[@]}" apt-get update -qq
 DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
@@ -52,7 +52,7 @@ for i in "${!blas_alternatives[@]}"; do
   a=${blas_alternatives[$i]}
   before=${blas_before[$a]}
   [ -z "$before" ] && [ -e "${reference[$i]}" ] && before=${reference[$i]}
-  now=$(update-alternatives --query "$a" 2>/dev/null | sed -n 's/^Value: //p')
+  now=$(update-alternatives --query "$a" 2>/dev/null | sed -n 's/^Value: //p' || true)
   if [ -n "$before" ] && [ "$before" != "$now" ]; then
     "${sudo_cmd[@]}" update-alternatives --set "$a" "$before" >/dev/null
   fi
