@@ -8,8 +8,10 @@
 // sees exactly the same floating-point operations in the same order (a multiply, then an add:
 // no fused multiply-add, so no different rounding), so the results are identical to the last
 // bit and a spec solved with the reference BLAS takes the same iterates as before, only
-// sooner. Everything else (the transposed cases, alpha = 0, K = 0, bad arguments, a CPU
-// without AVX2, and any BLAS other than the reference one) goes to the library's dgemm_.
+// sooner. dgemm('T', 'N') (7 000 small calls per factorization) is summed in several chains
+// at once, each in the reference order. Everything else (B transposed, alpha = 0, K = 0, bad
+// arguments, a CPU without AVX2, and any BLAS other than the reference one) goes to the
+// library's dgemm_.
 // GAITOPT_REFERENCE_DGEMM=library turns the fast path off (for comparisons).
 
 #include <dlfcn.h>
@@ -146,18 +148,81 @@ void dgemm_nn(int m, int n, int k, double alpha, const double* a, int lda, const
   if (i < m) rows_scalar(i, m, 0, n, k, alpha, a, lda, b, ldb, c, ldc);
 }
 
+// C := alpha·Aᵀ·B + beta·C. The reference BLAS forms each entry as a dot product from +0 in
+// l order, then alpha·temp (beta = 0) or alpha·temp + beta·C(i, j). Here 4 × 2 entries are
+// summed at once, each its own chain in the same order, which hides the add latency that
+// bounds the one-chain loop.
+void dgemm_tn(int m, int n, int k, double alpha, const double* a, int lda, const double* b,
+              int ldb, double beta, double* c, int ldc) {
+  const auto finish = [&](double temp, double& cij) {
+    cij = beta == 0.0 ? alpha * temp : alpha * temp + beta * cij;
+  };
+  const auto col = [](auto* base, int ld, int index) {
+    return base + static_cast<std::ptrdiff_t>(index) * ld;
+  };
+  int j = 0;
+  for (; j + 2 <= n; j += 2) {
+    const double *b0 = col(b, ldb, j), *b1 = col(b, ldb, j + 1);
+    double *c0 = col(c, ldc, j), *c1 = col(c, ldc, j + 1);
+    int i = 0;
+    for (; i + 4 <= m; i += 4) {
+      const double *a0 = col(a, lda, i), *a1 = col(a, lda, i + 1), *a2 = col(a, lda, i + 2),
+                   *a3 = col(a, lda, i + 3);
+      double s00 = 0, s10 = 0, s20 = 0, s30 = 0, s01 = 0, s11 = 0, s21 = 0, s31 = 0;
+      for (int l = 0; l < k; ++l) {
+        s00 = s00 + a0[l] * b0[l];
+        s10 = s10 + a1[l] * b0[l];
+        s20 = s20 + a2[l] * b0[l];
+        s30 = s30 + a3[l] * b0[l];
+        s01 = s01 + a0[l] * b1[l];
+        s11 = s11 + a1[l] * b1[l];
+        s21 = s21 + a2[l] * b1[l];
+        s31 = s31 + a3[l] * b1[l];
+      }
+      finish(s00, c0[i]), finish(s10, c0[i + 1]), finish(s20, c0[i + 2]), finish(s30, c0[i + 3]);
+      finish(s01, c1[i]), finish(s11, c1[i + 1]), finish(s21, c1[i + 2]), finish(s31, c1[i + 3]);
+    }
+    for (; i < m; ++i) {
+      const double* ai = col(a, lda, i);
+      double s0 = 0, s1 = 0;
+      for (int l = 0; l < k; ++l) {
+        s0 = s0 + ai[l] * b0[l];
+        s1 = s1 + ai[l] * b1[l];
+      }
+      finish(s0, c0[i]), finish(s1, c1[i]);
+    }
+  }
+  for (; j < n; ++j) {
+    const double* bj = col(b, ldb, j);
+    double* cj = col(c, ldc, j);
+    for (int i = 0; i < m; ++i) {
+      const double* ai = col(a, lda, i);
+      double s0 = 0;
+      for (int l = 0; l < k; ++l) s0 = s0 + ai[l] * bj[l];
+      finish(s0, cj[i]);
+    }
+  }
+}
+
 }  // namespace
 
 extern "C" void dgemm_(const char* transa, const char* transb, const int* m, const int* n,
                        const int* k, const double* alpha, const double* a, const int* lda,
                        const double* b, const int* ldb, const double* beta, double* c,
                        const int* ldc, std::size_t transa_len, std::size_t transb_len) {
-  const bool plain = is(transa, 'N') && is(transb, 'N') && *m > 0 && *n > 0 && *k > 0 &&
-                     *alpha != 0.0 && *lda >= *m && *ldb >= *k && *ldc >= *m;
-  if (!plain || !fast_path_enabled()) {
-    library_dgemm()(transa, transb, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc, transa_len,
-                    transb_len);
-    return;
+  const bool nota = is(transa, 'N'), transposed_a = is(transa, 'T') || is(transa, 'C');
+  const bool common = is(transb, 'N') && *m > 0 && *n > 0 && *k > 0 && *alpha != 0.0 &&
+                      *ldb >= *k && *ldc >= *m;
+  if (common && fast_path_enabled()) {
+    if (nota && *lda >= *m) {
+      dgemm_nn(*m, *n, *k, *alpha, a, *lda, b, *ldb, *beta, c, *ldc);
+      return;
+    }
+    if (transposed_a && *lda >= *k) {
+      dgemm_tn(*m, *n, *k, *alpha, a, *lda, b, *ldb, *beta, c, *ldc);
+      return;
+    }
   }
-  dgemm_nn(*m, *n, *k, *alpha, a, *lda, b, *ldb, *beta, c, *ldc);
+  library_dgemm()(transa, transb, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc, transa_len,
+                  transb_len);
 }

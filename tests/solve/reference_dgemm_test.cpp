@@ -64,7 +64,7 @@ TEST(ReferenceDgemm, EveryResultHasTheReferenceBlasBits) {
   for (int trial = 0; trial < 3000; ++trial) {
     const int m = static_cast<int>(rng() % 41), n = static_cast<int>(rng() % 13);
     const int k = static_cast<int>(rng() % 23);
-    const char* ta = trial % 7 == 0 ? trans[rng() % 4] : "N";
+    const char* ta = trial % 3 == 0 ? trans[rng() % 4] : "N";
     const char* tb = trial % 11 == 0 ? trans[rng() % 4] : "N";
     const bool nota = *ta == 'N' || *ta == 'n', notb = *tb == 'N' || *tb == 'n';
     const int lda = (nota ? m : k) + static_cast<int>(rng() % 3) + (nota ? (m == 0) : (k == 0));
@@ -96,7 +96,8 @@ TEST(ReferenceDgemm, EveryResultHasTheReferenceBlasBits) {
 TEST(ReferenceDgemm, LargeUpdatesOfAFrontHaveTheReferenceBits) {
   GAITOPT_REQUIRE(loaded_blas().family == "reference",
                   "the reference BLAS as the loaded libblas.so.3");
-  // Schur-complement shapes of the walking fronts (C -= L·W with up to 250 rows).
+  // Schur-complement shapes of the walking fronts (C -= L·W with up to 250 rows), and the
+  // transposed products of its panels.
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
   for (const auto [m, n, k] : {std::array{248, 200, 48}, std::array{97, 31, 17}, std::array{8, 4, 1}}) {
@@ -111,6 +112,15 @@ TEST(ReferenceDgemm, LargeUpdatesOfAFrontHaveTheReferenceBits) {
                     expected.data(), &m, 1, 1);
     dgemm_("N", "N", &m, &n, &k, &alpha, a.data(), &m, b.data(), &k, &beta, c.data(), &m, 1, 1);
     EXPECT_EQ(std::memcmp(c.data(), expected.data(), c.size() * sizeof(double)), 0) << m;
+    // Aᵀ·B with A stored k × m.
+    std::vector<double> at(static_cast<std::size_t>(k) * m);
+    for (double& x : at) x = u(rng);
+    const double half = 0.5;
+    std::vector<double> expected_t = c;
+    library_dgemm()("T", "N", &m, &n, &k, &alpha, at.data(), &k, b.data(), &k, &half,
+                    expected_t.data(), &m, 1, 1);
+    dgemm_("T", "N", &m, &n, &k, &alpha, at.data(), &k, b.data(), &k, &half, c.data(), &m, 1, 1);
+    EXPECT_EQ(std::memcmp(c.data(), expected_t.data(), c.size() * sizeof(double)), 0) << m;
   }
 }
 
