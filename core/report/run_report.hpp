@@ -22,10 +22,10 @@ struct RunRecord {
   int jacobian_nonzeros = 0;
   std::string backend;
   std::string linear_solver, hessian;
-  std::string lbfgs_system;
+  std::string lbfgs_system;  ///< with hessian limited-memory: extended | sherman-morrison
   std::string ordering;        ///< solver.ordering
   std::string blas_requested;  ///< solver.blas
-  BlasLibrary blas;            ///< the BLAS that ran  ///< with hessian limited-memory: extended | sherman-morrison
+  BlasLibrary blas;            ///< the BLAS that ran
   std::vector<std::pair<std::string, std::string>> ipopt_options;  ///< passed through from solver.ipopt
   double setup_seconds = 0;
   SolveResult result;

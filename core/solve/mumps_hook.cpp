@@ -1,15 +1,13 @@
 #include "core/solve/mumps_hook.hpp"
 
-#include <dlfcn.h>
 #include <dmumps_c.h>
 #include <metis.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/common/cpu_timer.hpp"
 #include "core/common/error.hpp"
+#include "core/solve/next_definition.hpp"
 
 namespace gaitopt {
 namespace {
@@ -38,15 +36,7 @@ HookState& state() {
 using DmumpsFunction = void (*)(DMUMPS_STRUC_C*);
 
 DmumpsFunction real_dmumps() {
-  static const DmumpsFunction f = [] {
-    void* sym = dlsym(RTLD_NEXT, "dmumps_c");
-    if (sym == nullptr) {
-      std::fprintf(stderr, "gaitopt: MUMPS's dmumps_c not found behind gaitopt's (%s)\n",
-                   dlerror());
-      std::abort();  // IPOPT called MUMPS, so the library is loaded; this cannot happen
-    }
-    return reinterpret_cast<DmumpsFunction>(sym);
-  }();
+  static const auto f = next_definition<DmumpsFunction>("dmumps_c");
   return f;
 }
 

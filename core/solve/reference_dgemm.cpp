@@ -4,25 +4,24 @@
 // the KKT fronts: 7 600 calls per factorization on the walk). The reference BLAS computes each
 // C(i, j) as beta·C(i, j) (or 0, or unchanged for beta = 1) followed by
 // C(i, j) + (alpha·B(l, j))·A(i, l) for l = 1..K in order, reading and writing the column of C
-// once per l. Here blocks of up to 8 × 4 entries of C stays in AVX registers while l runs, and every element
-// sees exactly the same floating-point operations in the same order (a multiply, then an add:
-// no fused multiply-add, so no different rounding), so the results are identical to the last
-// bit and a spec solved with the reference BLAS takes the same iterates as before, only
-// sooner. dgemm('T', 'N') (7 000 small calls per factorization) is summed in several chains
+// once per l. Here blocks of up to 8 × 4 entries of C stay in AVX registers while l runs, and
+// every element sees exactly the same floating-point operations in the same order (a multiply,
+// then an add: no fused multiply-add, so no different rounding), so the results are identical
+// to the last bit and a spec solved with the reference BLAS takes the same iterates as
+// before, only sooner. dgemm('T', 'N') (7 000 small calls per factorization) is summed in several chains
 // at once, each in the reference order. Everything else (B transposed, alpha = 0, K = 0, bad
 // arguments, a CPU without AVX2, and any BLAS other than the reference one) goes to the
 // library's dgemm_.
 // GAITOPT_REFERENCE_DGEMM=library turns the fast path off (for comparisons).
 
-#include <dlfcn.h>
 #include <immintrin.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <utility>
 
 #include "core/solve/blas_choice.hpp"
+#include "core/solve/next_definition.hpp"
 
 namespace {
 
@@ -32,15 +31,7 @@ using DgemmFunction = void (*)(const char*, const char*, const int*, const int*,
                                std::size_t);
 
 DgemmFunction library_dgemm() {
-  static const DgemmFunction f = [] {
-    void* sym = dlsym(RTLD_NEXT, "dgemm_");
-    if (sym == nullptr) {
-      std::fprintf(stderr, "gaitopt: the BLAS's dgemm_ not found behind gaitopt's (%s)\n",
-                   dlerror());
-      std::abort();  // MUMPS links the BLAS, so it is loaded; this cannot happen
-    }
-    return reinterpret_cast<DgemmFunction>(sym);
-  }();
+  static const auto f = gaitopt::next_definition<DgemmFunction>("dgemm_");
   return f;
 }
 

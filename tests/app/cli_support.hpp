@@ -3,8 +3,12 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
 
 namespace gaitopt::testing {
 
@@ -35,6 +39,12 @@ inline CliRun gaitopt(const std::string& args, const std::string& env = "") {
   while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+/// The metrics.json of the report in `dir` (an empty value when there is none).
+inline nlohmann::json metrics(const std::string& dir) {
+  std::ifstream in(std::filesystem::path(dir) / "metrics.json");
+  return in ? nlohmann::json::parse(in) : nlohmann::json{};
 }
 
 }  // namespace gaitopt::testing

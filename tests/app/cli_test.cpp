@@ -139,11 +139,7 @@ CliRun solve_and_signal(const std::string& args, const std::string& env, const s
   return run_shell(script);
 }
 
-nlohmann::json metrics(const std::string& dir) {
-  std::ifstream in(fs::path(dir) / "metrics.json");
-  if (!in) return {};
-  return nlohmann::json::parse(in);
-}
+using testing::metrics;
 
 TEST(Cli, InterruptStopsTheSolveAfterTheIterationAndWritesTheReport) {
   for (const std::string signal : {"INT", "TERM"}) {

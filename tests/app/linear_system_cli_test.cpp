@@ -31,10 +31,7 @@ std::string pendulum(int n) {
 std::string tmp(const std::string& name) {
   return (fs::temp_directory_path() / "gaitopt_linear_system_test" / name).string();
 }
-nlohmann::json metrics(const std::string& dir) {
-  std::ifstream in(fs::path(dir) / "metrics.json");
-  return in ? nlohmann::json::parse(in) : nlohmann::json{};
-}
+using testing::metrics;
 
 const std::string kOpenblasFolder = "/usr/lib/x86_64-linux-gnu/openblas-serial";
 

@@ -34,10 +34,7 @@ std::string small_sweep(const std::string& name, const std::string& extra = "") 
   return path;
 }
 
-nlohmann::json metrics(const std::string& dir) {
-  std::ifstream in(fs::path(dir) / "metrics.json");
-  return in ? nlohmann::json::parse(in) : nlohmann::json{};
-}
+using gaitopt::testing::metrics;
 
 CliRun shell(const std::string& script) { return gaitopt::testing::run_shell_script(script, tmp("script.sh")); }
 
