@@ -11,16 +11,13 @@
 // before, only sooner. dgemm('T', 'N') (7 000 small calls per factorization) is summed in several chains
 // at once, each in the reference order. Everything else (B transposed, alpha = 0, K = 0, bad
 // arguments, a CPU without AVX2, and any BLAS other than the reference one) goes to the
-// library's dgemm_.
-// GAITOPT_REFERENCE_DGEMM=library turns the fast path off (for comparisons).
+// library's dgemm_ (core/solve/reference_blas.hpp).
 
 #include <immintrin.h>
 
-#include <cstdlib>
-#include <cstring>
 #include <utility>
 
-#include "core/solve/blas_choice.hpp"
+#include "core/solve/reference_blas.hpp"
 #include "core/solve/next_definition.hpp"
 
 namespace {
@@ -35,20 +32,8 @@ DgemmFunction library_dgemm() {
   return f;
 }
 
-// The fast path only replaces the reference BLAS: OpenBLAS and others round differently and
-// are faster themselves.
-bool fast_path_enabled() {
-  static const bool enabled = [] {
-    const char* env = std::getenv("GAITOPT_REFERENCE_DGEMM");
-    if (env != nullptr && std::strcmp(env, "library") == 0) return false;
-    __builtin_cpu_init();
-    if (!__builtin_cpu_supports("avx2")) return false;
-    return gaitopt::loaded_blas().family == "reference";
-  }();
-  return enabled;
-}
-
-bool is(const char* c, char upper) { return *c == upper || *c == upper + ('a' - 'A'); }
+using gaitopt::reference_blas::fast_path_enabled;
+using gaitopt::reference_blas::flag_is;
 
 // C(:, j) for the columns of one block, before the updates: as the reference BLAS leaves it.
 void scale_columns(int m, int j0, int j1, double beta, double* c, int ldc) {
@@ -90,17 +75,35 @@ __attribute__((target("avx2"))) void block(int k, double alpha, const double* a,
   }
 }
 
-// The last rows (fewer than 4), one element at a time, in the same order.
-void rows_scalar(int i0, int m, int j0, int j1, int k, double alpha, const double* a, int lda,
-                 const double* b, int ldb, double* c, int ldc) {
+// The last R < 4 rows, each entry of a column summed in a register while l runs (the
+// reference order; kept in memory, every step would wait for the previous step's store).
+template <int R>
+void rows_tail(int i0, int j0, int j1, int k, double alpha, const double* a, int lda,
+               const double* b, int ldb, double* c, int ldc) {
   for (int j = j0; j < j1; ++j) {
-    double* cj = c + static_cast<std::ptrdiff_t>(j) * ldc;
+    double* cj = c + i0 + static_cast<std::ptrdiff_t>(j) * ldc;
     const double* bj = b + static_cast<std::ptrdiff_t>(j) * ldb;
+    double acc[R];
+#pragma GCC unroll 4
+    for (int r = 0; r < R; ++r) acc[r] = cj[r];
     for (int l = 0; l < k; ++l) {
       const double temp = alpha * bj[l];
-      const double* al = a + static_cast<std::ptrdiff_t>(l) * lda;
-      for (int i = i0; i < m; ++i) cj[i] = cj[i] + temp * al[i];
+      const double* al = a + i0 + static_cast<std::ptrdiff_t>(l) * lda;
+#pragma GCC unroll 4
+      for (int r = 0; r < R; ++r) acc[r] = acc[r] + temp * al[r];
     }
+#pragma GCC unroll 4
+    for (int r = 0; r < R; ++r) cj[r] = acc[r];
+  }
+}
+
+void rows_scalar(int i0, int m, int j0, int j1, int k, double alpha, const double* a, int lda,
+                 const double* b, int ldb, double* c, int ldc) {
+  switch (m - i0) {
+    case 3: rows_tail<3>(i0, j0, j1, k, alpha, a, lda, b, ldb, c, ldc); break;
+    case 2: rows_tail<2>(i0, j0, j1, k, alpha, a, lda, b, ldb, c, ldc); break;
+    case 1: rows_tail<1>(i0, j0, j1, k, alpha, a, lda, b, ldb, c, ldc); break;
+    default: break;
   }
 }
 
@@ -131,6 +134,11 @@ void dgemm_nn(int m, int n, int k, double alpha, const double* a, int lda, const
               int ldb, double beta, double* c, int ldc) {
   scale_columns(m, 0, n, beta, c, ldc);
   int i = 0;
+  // With one or two columns (the solves' updates, n = 1) a loaded column of A serves few
+  // products: sixteen rows at a time keep four chains of adds in flight per column, not two.
+  if (n <= 2) {
+    for (; i + 16 <= m; i += 16) row_band<4>(i, n, k, alpha, a, lda, b, ldb, c, ldc);
+  }
   for (; i + 8 <= m; i += 8) row_band<2>(i, n, k, alpha, a, lda, b, ldb, c, ldc);
   if (i + 4 <= m) {
     row_band<1>(i, n, k, alpha, a, lda, b, ldb, c, ldc);
@@ -183,10 +191,24 @@ void dgemm_tn(int m, int n, int k, double alpha, const double* a, int lda, const
       finish(s0, c0[i]), finish(s1, c1[i]);
     }
   }
-  for (; j < n; ++j) {
+  for (; j < n; ++j) {  // the last column (the solves' n = 1): eight rows' chains at once
     const double* bj = col(b, ldb, j);
     double* cj = col(c, ldc, j);
-    for (int i = 0; i < m; ++i) {
+    int i = 0;
+    for (; i + 8 <= m; i += 8) {
+      const double* ar[8];
+      double s[8];
+#pragma GCC unroll 8
+      for (int r = 0; r < 8; ++r) ar[r] = col(a, lda, i + r), s[r] = 0;
+      for (int l = 0; l < k; ++l) {
+        const double bl = bj[l];
+#pragma GCC unroll 8
+        for (int r = 0; r < 8; ++r) s[r] = s[r] + ar[r][l] * bl;
+      }
+#pragma GCC unroll 8
+      for (int r = 0; r < 8; ++r) finish(s[r], cj[i + r]);
+    }
+    for (; i < m; ++i) {
       const double* ai = col(a, lda, i);
       double s0 = 0;
       for (int l = 0; l < k; ++l) s0 = s0 + ai[l] * bj[l];
@@ -201,8 +223,8 @@ extern "C" void dgemm_(const char* transa, const char* transb, const int* m, con
                        const int* k, const double* alpha, const double* a, const int* lda,
                        const double* b, const int* ldb, const double* beta, double* c,
                        const int* ldc, std::size_t transa_len, std::size_t transb_len) {
-  const bool nota = is(transa, 'N'), transposed_a = is(transa, 'T') || is(transa, 'C');
-  const bool common = is(transb, 'N') && *m > 0 && *n > 0 && *k > 0 && *alpha != 0.0 &&
+  const bool nota = flag_is(transa, 'N'), transposed_a = flag_is(transa, 'T') || flag_is(transa, 'C');
+  const bool common = flag_is(transb, 'N') && *m > 0 && *n > 0 && *k > 0 && *alpha != 0.0 &&
                       *ldb >= *k && *ldc >= *m;
   if (common && fast_path_enabled()) {
     if (nota && *lda >= *m) {
