@@ -45,9 +45,7 @@ add_library(gaitopt_core STATIC
   solve/traced_kernel.cpp
   solve/ipopt_solver.cpp
   solve/mumps_hook.cpp
-  solve/reference_blas.cpp
   solve/reference_dgemm.cpp
-  solve/reference_dtrsm.cpp
   solve/nlp_evaluator.cpp
   solve/solver_options.cpp
   dynamics/multibody_model.cpp
@@ -72,16 +70,14 @@ add_library(gaitopt_core STATIC
 )
 target_include_directories(gaitopt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(gaitopt_core PRIVATE GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# gaitopt's own dmumps_c (core/solve/mumps_hook), dgemm_ and dtrsm_ (core/solve/reference_blas.hpp)
-# come before the libraries' for IPOPT and MUMPS: every executable linking the core pulls them
-# in and exports them to the dynamic linker. The BLAS routines must round exactly as the
-# reference BLAS: a multiply and an add, never contracted into one fused multiply-add.
+# gaitopt's own dmumps_c (core/solve/mumps_hook) and dgemm_ (core/solve/reference_dgemm) come
+# before the libraries' for IPOPT and MUMPS: every executable linking the core pulls them in and
+# exports them to the dynamic linker. The dgemm must round exactly as the reference BLAS:
+# a multiply and an add, never contracted into one fused multiply-add.
 target_link_options(gaitopt_core INTERFACE
   "LINKER:--undefined=dgemm_" "LINKER:--export-dynamic-symbol=dgemm_"
-  "LINKER:--undefined=dtrsm_" "LINKER:--export-dynamic-symbol=dtrsm_"
   "LINKER:--undefined=dmumps_c" "LINKER:--export-dynamic-symbol=dmumps_c")
-set_source_files_properties(solve/reference_dgemm.cpp solve/reference_dtrsm.cpp
-                            PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set_source_files_properties(solve/reference_dgemm.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 
 # METIS orders the KKT matrix for MUMPS (solver.ordering: metis; core/solve/mumps_hook).
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)

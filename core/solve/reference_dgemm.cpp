@@ -11,13 +11,16 @@
 // before, only sooner. dgemm('T', 'N') (7 000 small calls per factorization) is summed in several chains
 // at once, each in the reference order. Everything else (B transposed, alpha = 0, K = 0, bad
 // arguments, a CPU without AVX2, and any BLAS other than the reference one) goes to the
-// library's dgemm_ (core/solve/reference_blas.hpp).
+// library's dgemm_.
+// GAITOPT_REFERENCE_DGEMM=library turns the fast path off (for comparisons).
 
 #include <immintrin.h>
 
+#include <cstdlib>
+#include <cstring>
 #include <utility>
 
-#include "core/solve/reference_blas.hpp"
+#include "core/solve/blas_choice.hpp"
 #include "core/solve/next_definition.hpp"
 
 namespace {
@@ -32,8 +35,20 @@ DgemmFunction library_dgemm() {
   return f;
 }
 
-using gaitopt::reference_blas::fast_path_enabled;
-using gaitopt::reference_blas::flag_is;
+// The fast path only replaces the reference BLAS: OpenBLAS and others round differently and
+// are faster themselves.
+bool fast_path_enabled() {
+  static const bool enabled = [] {
+    const char* env = std::getenv("GAITOPT_REFERENCE_DGEMM");
+    if (env != nullptr && std::strcmp(env, "library") == 0) return false;
+    __builtin_cpu_init();
+    if (!__builtin_cpu_supports("avx2")) return false;
+    return gaitopt::loaded_blas().family == "reference";
+  }();
+  return enabled;
+}
+
+bool is(const char* c, char upper) { return *c == upper || *c == upper + ('a' - 'A'); }
 
 // C(:, j) for the columns of one block, before the updates: as the reference BLAS leaves it.
 void scale_columns(int m, int j0, int j1, double beta, double* c, int ldc) {
@@ -223,8 +238,8 @@ extern "C" void dgemm_(const char* transa, const char* transb, const int* m, con
                        const int* k, const double* alpha, const double* a, const int* lda,
                        const double* b, const int* ldb, const double* beta, double* c,
                        const int* ldc, std::size_t transa_len, std::size_t transb_len) {
-  const bool nota = flag_is(transa, 'N'), transposed_a = flag_is(transa, 'T') || flag_is(transa, 'C');
-  const bool common = flag_is(transb, 'N') && *m > 0 && *n > 0 && *k > 0 && *alpha != 0.0 &&
+  const bool nota = is(transa, 'N'), transposed_a = is(transa, 'T') || is(transa, 'C');
+  const bool common = is(transb, 'N') && *m > 0 && *n > 0 && *k > 0 && *alpha != 0.0 &&
                       *ldb >= *k && *ldc >= *m;
   if (common && fast_path_enabled()) {
     if (nota && *lda >= *m) {

@@ -1,5 +1,5 @@
-// gaitopt's dgemm_ and dtrsm_ against the reference BLAS's own, bit for bit: every shape MUMPS
-// uses and the special values (zeros of either sign, infinities, NaN, beta 0 and 1).
+// gaitopt's dgemm_ against the reference BLAS's own, bit for bit: every shape MUMPS uses and
+// the special values (zeros of either sign, infinities, NaN, beta 0 and 1).
 
 #include <gtest/gtest.h>
 
@@ -19,15 +19,11 @@
 extern "C" void dgemm_(const char*, const char*, const int*, const int*, const int*,
                        const double*, const double*, const int*, const double*, const int*,
                        const double*, double*, const int*, std::size_t, std::size_t);
-extern "C" void dtrsm_(const char*, const char*, const char*, const char*, const int*,
-                       const int*, const double*, const double*, const int*, double*,
-                       const int*, std::size_t, std::size_t, std::size_t, std::size_t);
 
 namespace gaitopt {
 namespace {
 
 using Dgemm = decltype(&dgemm_);
-using Dtrsm = decltype(&dtrsm_);
 
 // The test uses no IPOPT, so nothing loads the BLAS as the gaitopt command does: load the
 // system's libblas.so.3 into the global scope, where gaitopt's dgemm_ finds its fallback.
@@ -35,10 +31,6 @@ void* const kBlas = dlopen("libblas.so.3", RTLD_NOW | RTLD_GLOBAL);
 
 Dgemm library_dgemm() {
   return kBlas ? reinterpret_cast<Dgemm>(dlsym(kBlas, "dgemm_")) : nullptr;
-}
-
-Dtrsm library_dtrsm() {
-  return kBlas ? reinterpret_cast<Dtrsm>(dlsym(kBlas, "dtrsm_")) : nullptr;
 }
 
 bool same_bits(double x, double y) {
@@ -55,9 +47,6 @@ TEST(ReferenceDgemm, IsGaitoptsAndReplacesTheLibrarysFunction) {
   ASSERT_NE(dladdr(reinterpret_cast<void*>(&dgemm_), &info), 0);
   EXPECT_EQ(std::string(info.dli_fname).find("libblas"), std::string::npos) << info.dli_fname;
   ASSERT_NE(library_dgemm(), nullptr);
-  ASSERT_NE(dladdr(reinterpret_cast<void*>(&dtrsm_), &info), 0);
-  EXPECT_EQ(std::string(info.dli_fname).find("libblas"), std::string::npos) << info.dli_fname;
-  ASSERT_NE(library_dtrsm(), nullptr);
 }
 
 TEST(ReferenceDgemm, EveryResultHasTheReferenceBlasBits) {
@@ -133,51 +122,6 @@ TEST(ReferenceDgemm, LargeUpdatesOfAFrontHaveTheReferenceBits) {
     dgemm_("T", "N", &m, &n, &k, &alpha, at.data(), &k, b.data(), &k, &half, c.data(), &m, 1, 1);
     EXPECT_EQ(std::memcmp(c.data(), expected_t.data(), c.size() * sizeof(double)), 0) << m;
   }
-}
-
-TEST(ReferenceDtrsm, EverySolveHasTheReferenceBlasBits) {
-  GAITOPT_REQUIRE(loaded_blas().family == "reference",
-                  "the reference BLAS as the loaded libblas.so.3");
-  // MUMPS's substitutions (L, U, N or T, U, n = 1, m up to a front's pivots) and the other
-  // cases, which go to the library; B holds zeros (the column solve skips them), infinities
-  // and NaN, A's diagonal may hold a zero.
-  std::mt19937 rng(13);
-  std::uniform_real_distribution<double> u(-2, 2);
-  const double inf = std::numeric_limits<double>::infinity();
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const double specials[] = {0.0, -0.0, inf, -inf, nan, 1e-310, 1e300};
-  const double alphas[] = {1.0, 1.0, -1.0, 0.37, 0.0};
-  const char* sides[] = {"L", "l", "L", "R"};
-  const char* uplos[] = {"U", "u", "U", "L"};
-  const char* transes[] = {"N", "n", "T", "t", "C"};
-  const char* diags[] = {"U", "u", "N", "n"};
-  int covered = 0;
-  for (int trial = 0; trial < 4000; ++trial) {
-    const char *side = sides[rng() % 4], *uplo = uplos[rng() % 4];
-    const char *trans = transes[rng() % 5], *diag = diags[rng() % 4];
-    const int m = static_cast<int>(rng() % 70), n = trial % 4 == 0 ? static_cast<int>(rng() % 5) : 1;
-    const int order = (*side == 'L' || *side == 'l') ? m : n;
-    const int lda = order + static_cast<int>(rng() % 3) + (order == 0);
-    const int ldb = m + static_cast<int>(rng() % 3) + (m == 0);
-    std::vector<double> a(static_cast<std::size_t>(lda) * order + 1);
-    std::vector<double> b(static_cast<std::size_t>(ldb) * n + 1);
-    for (double& x : a) x = rng() % 97 == 0 ? specials[rng() % 7] : u(rng);
-    for (double& x : b) x = rng() % 13 == 0 ? specials[rng() % 7] : u(rng);
-    const double alpha = alphas[rng() % 5];
-    std::vector<double> expected = b;
-    library_dtrsm()(side, uplo, trans, diag, &m, &n, &alpha, a.data(), &lda, expected.data(),
-                    &ldb, 1, 1, 1, 1);
-    dtrsm_(side, uplo, trans, diag, &m, &n, &alpha, a.data(), &lda, b.data(), &ldb, 1, 1, 1, 1);
-    for (std::size_t i = 0; i < b.size(); ++i) {
-      ASSERT_TRUE(same_bits(b[i], expected[i]))
-          << "trial " << trial << " " << side << uplo << trans << diag << " m=" << m
-          << " n=" << n << " alpha=" << alpha << " entry " << i << ": " << b[i] << " against "
-          << expected[i];
-    }
-    covered += (*side == 'L' || *side == 'l') && (*uplo == 'U' || *uplo == 'u') && m > 0 &&
-               n > 0 && alpha != 0.0;
-  }
-  EXPECT_GT(covered, 1000);  // the fast path's cases were among them
 }
 
 }  // namespace
