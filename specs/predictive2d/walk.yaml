@@ -25,5 +25,14 @@ solver:
     # the primal one (IPOPT's default): with it all three initial guesses reach the same
     # optimum (docs/design.md, "local optima"); with the default guess 3 ends in another gait.
     alpha_for_y: bound-mult
+    # The barrier parameter's quality function also weighs how far the iterate is from the
+    # central path (log), and each step gets the affine-scaling (Mehrotra-type) corrector.
+    # Together they take the three guesses to the same optimum in 350 / 191 / 197 iterations
+    # instead of 513 / 191 / 367 (on OpenBLAS's round-off path 260 / 174 / 202), about 0.55 of
+    # the CPU time before gaitopt's dgemm and these two (docs/design.md, "The walking solve").
+    # At 25 intervals they end in other gaits; the coarse test and regression runs keep
+    # IPOPT's defaults for both (none).
+    quality_function_centrality: log
+    corrector_type: affine
 initial_guess:
   number: 2              # 1 quasi-random, 2 measured walking, 3 measured running

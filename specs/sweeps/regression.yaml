@@ -6,5 +6,7 @@ specs: [../pendulum/pendulum2.yaml, ../pendulum/pendulum3.yaml, ../pendulum/pend
 grid:
   initial_guess.number: [2]
 per_spec:
-  walk: {transcription.intervals: 25}
+  # walk.yaml's centrality and corrector suit its 50 intervals; at 25 they end in other gaits
+  walk: {transcription.intervals: 25, solver.ipopt.quality_function_centrality: none,
+         solver.ipopt.corrector_type: none}
   track: {transcription.intervals: 10, codegen.compiler: libtcc}   # compiles in a second

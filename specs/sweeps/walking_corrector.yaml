@@ -1,7 +1,8 @@
-# The one IPOPT lever that reached the common walking optimum from all three guesses with
-# fewer iterations (docs/design.md, "The walking solve"): the affine (Mehrotra-type)
-# corrector against IPOPT's default of none, per initial guess. walk.yaml keeps the default,
-# because at 25 intervals the corrector sends guess 2 to another gait.
+# The affine-scaling (Mehrotra-type) corrector against IPOPT's default of none, per initial
+# guess, with walk.yaml's other settings (the quality function's log centrality among them).
+# walk.yaml sets the corrector: with the log centrality both together take the three guesses
+# to the common optimum in about two thirds of the iterations (docs/design.md, "The walking
+# solve"); `--set solver.ipopt.quality_function_centrality=none` compares the corrector alone.
 specs: [../predictive2d/walk.yaml]
 grid:
   solver.ipopt.corrector_type: [none, affine]

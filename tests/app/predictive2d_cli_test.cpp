@@ -27,13 +27,19 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
+// IPOPT's defaults for the two options walk.yaml sets for its 50 intervals (see there).
+const std::string kCoarseIpopt =
+    " --set solver.ipopt.quality_function_centrality=none --set solver.ipopt.corrector_type=none";
+
 TEST(Predictive2dCli, CoarseWalkSolvesWalksAndWritesTheGaitReport) {
   const std::string out = (fs::temp_directory_path() / "gaitopt_predictive2d_cli" / "walk25").string();
   fs::remove_all(out);
-  // 25 intervals (the paper's mesh is 50).
+  // 25 intervals (the paper's mesh is 50), with IPOPT's default barrier update and no
+  // corrector: walk.yaml's centrality and corrector, chosen on the paper's mesh, end in another
+  // gait at 25 intervals (0.19).
   const testing::CliRun r = testing::gaitopt(
       "solve " + testing::source_dir() + "/specs/predictive2d/walk.yaml -o " + out +
-      " -q --set transcription.intervals=25");
+      " -q --set transcription.intervals=25" + kCoarseIpopt);
   ASSERT_EQ(r.code, 0) << r.output;
   const auto m = nlohmann::json::parse(read_file(fs::path(out) / "metrics.json"));
   EXPECT_EQ(m["solver"]["status"], "Solve_Succeeded");

@@ -157,8 +157,9 @@ TEST(SpecErrors, LbfgsSystemIsAChoiceWithItsOwnKey) {
 }
 
 TEST(Spec, ThePaperSpecsKeepIpoptsSolverPathAndTheDefaultRunDoesNot) {
-  // The paper ran IPOPT's defaults; gaitopt's walking run changes the L-BFGS linear system and
-  // the multiplier step (docs/design.md). A spec that loses one of these lines fails here.
+  // The paper ran IPOPT's defaults; gaitopt's walking run changes the L-BFGS linear system, the
+  // multiplier step, the barrier update's centrality and the corrector (docs/design.md). A spec
+  // that loses one of these lines fails here.
   const std::string dir = testing::source_dir() + "/specs/";
   const Spec walk = load_spec(dir + "predictive2d/walk.yaml");
   EXPECT_EQ(walk.solver.lbfgs_system, "extended");
@@ -166,6 +167,13 @@ TEST(Spec, ThePaperSpecsKeepIpoptsSolverPathAndTheDefaultRunDoesNot) {
                                  [](const IpoptOption& o) { return o.name == "alpha_for_y"; });
   ASSERT_NE(step, walk.solver.extra.end()) << "walk.yaml has no solver.ipopt.alpha_for_y";
   EXPECT_EQ(step->text, "bound-mult");
+  for (const auto& [name, text] : {std::pair{"quality_function_centrality", "log"},
+                                   std::pair{"corrector_type", "affine"}}) {
+    const auto option = std::find_if(walk.solver.extra.begin(), walk.solver.extra.end(),
+                                     [&](const IpoptOption& o) { return o.name == name; });
+    ASSERT_NE(option, walk.solver.extra.end()) << "walk.yaml has no solver.ipopt." << name;
+    EXPECT_EQ(option->text, text);
+  }
   for (int g = 1; g <= 3; ++g) {
     const Spec paper = load_spec(dir + "predictive2d/walk_ig" + std::to_string(g) + ".yaml");
     EXPECT_EQ(paper.solver.lbfgs_system, "sherman-morrison");
