@@ -28,7 +28,7 @@ solver:
     # The barrier parameter's quality function also weighs how far the iterate is from the
     # central path (log), and each step gets the affine-scaling (Mehrotra-type) corrector.
     # Together they take the three guesses to the same optimum in 350 / 191 / 197 iterations
-    # instead of 513 / 191 / 367 (on OpenBLAS's round-off path 260 / 174 / 202), about 0.55 of
+    # instead of 513 / 191 / 367 (on OpenBLAS's round-off path 260 / 174 / 202), 0.55–0.62 of
     # the CPU time before gaitopt's dgemm and these two (docs/design.md, "The walking solve").
     # At 25 intervals they end in other gaits; the coarse test and regression runs keep
     # IPOPT's defaults for both (none).
