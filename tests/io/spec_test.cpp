@@ -163,11 +163,8 @@ TEST(Spec, ThePaperSpecsKeepIpoptsSolverPathAndTheDefaultRunDoesNot) {
   const std::string dir = testing::source_dir() + "/specs/";
   const Spec walk = load_spec(dir + "predictive2d/walk.yaml");
   EXPECT_EQ(walk.solver.lbfgs_system, "extended");
-  const auto step = std::find_if(walk.solver.extra.begin(), walk.solver.extra.end(),
-                                 [](const IpoptOption& o) { return o.name == "alpha_for_y"; });
-  ASSERT_NE(step, walk.solver.extra.end()) << "walk.yaml has no solver.ipopt.alpha_for_y";
-  EXPECT_EQ(step->text, "bound-mult");
-  for (const auto& [name, text] : {std::pair{"quality_function_centrality", "log"},
+  for (const auto& [name, text] : {std::pair{"alpha_for_y", "bound-mult"},
+                                   std::pair{"quality_function_centrality", "log"},
                                    std::pair{"corrector_type", "affine"}}) {
     const auto option = std::find_if(walk.solver.extra.begin(), walk.solver.extra.end(),
                                      [&](const IpoptOption& o) { return o.name == name; });
