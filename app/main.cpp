@@ -51,6 +51,11 @@ class ProgressPrinter {
   explicit ProgressPrinter(bool quiet) : quiet_(quiet) {}
   void operator()(const gaitopt::IterationInfo& it) {
     if (quiet_) return;
+    if (it.finish && !in_finish_) {
+      std::fprintf(stderr, "  ----- from here IPOPT has the exact Hessian (solver.finish) -----\n");
+      in_finish_ = true;
+      printed_ = false;  // the finish's first iteration is always shown
+    }
     const double now = gaitopt::wall_seconds();
     if (printed_ && now - last_ < 0.5) return;
     if (!printed_) std::fprintf(stderr, "  %5s  %-14s  %-9s  %-9s\n", "iter", "objective",
@@ -64,6 +69,7 @@ class ProgressPrinter {
  private:
   bool quiet_;
   bool printed_ = false;
+  bool in_finish_ = false;
   double last_ = 0;
 };
 

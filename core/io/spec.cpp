@@ -66,6 +66,27 @@ void apply_override(YAML::Node& root, const std::string& assignment, SpecSource&
   source.overridden.insert(path);
 }
 
+// solver.finish: the exact-Hessian finish of an L-BFGS solve (FinishOptions).
+void read_finish(MapReader& solver, Spec& spec) {
+  MapReader f = solver.map("finish");
+  FinishOptions& o = spec.solver.finish;
+  o.hessian = f.choice("hessian", "none", finish_hessian_names());
+  o.mu = f.number("mu", 1e-7, 0, 1e10);
+  o.error = f.number("error", 1e-2, 0, 1e10);
+  o.tol = f.number("tol", spec.solver.tol / 100, 1e-16, 1e3);
+  if (o.enabled() && spec.solver.hessian != "limited-memory") {
+    f.fail("hessian", fmt::format("a finish with the exact Hessian follows an L-BFGS solve; "
+                                  "solver.hessian is already '{}' (use hessian: none here, or "
+                                  "solver.hessian: limited-memory)",
+                                  spec.solver.hessian));
+  }
+  if (o.enabled() && spec.derivatives == "fd") {
+    f.fail("hessian", "'exact' needs second derivatives, which derivatives: fd does not provide "
+                      "(finite differences give first derivatives only); use hessian: none");
+  }
+  f.finish();
+}
+
 void read_solver(MapReader& top, Spec& spec) {
   MapReader s = top.map("solver");
   SolverOptions& o = spec.solver;
@@ -115,6 +136,7 @@ void read_solver(MapReader& top, Spec& spec) {
            "'" + o.hessian + "' needs second derivatives, which derivatives: fd does not provide "
            "(finite differences give first derivatives only); use hessian: limited-memory");
   }
+  read_finish(s, spec);
   s.finish();
 }
 
@@ -203,6 +225,13 @@ std::string effective_spec_yaml(const Spec& s) {
   e << YAML::Key << "lbfgs_system" << YAML::Value << o.lbfgs_system;
   e << YAML::Key << "print_level" << YAML::Value << o.print_level;
   e << YAML::Key << "threads" << YAML::Value << o.threads;
+  if (o.finish.enabled()) {  // absent when off: earlier reports keep their spec hashes
+    e << YAML::Key << "finish" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    e << YAML::Key << "hessian" << YAML::Value << o.finish.hessian << YAML::Key << "mu"
+      << YAML::Value << o.finish.mu << YAML::Key << "error" << YAML::Value << o.finish.error
+      << YAML::Key << "tol" << YAML::Value << o.finish.tol;
+    e << YAML::EndMap;
+  }
   if (!o.extra.empty()) {
     e << YAML::Key << "ipopt" << YAML::Value << YAML::BeginMap;
     for (const auto& x : o.extra) e << YAML::Key << x.name << YAML::Value << x.text;

@@ -36,6 +36,23 @@ void write_metrics_json(const std::string& path, const RunRecord& r) {
                          {"name", r.blas.name},
                          {"library", r.blas.path},
                          {"threads", r.blas.threads}};
+  if (s.finish.requested) {
+    const FinishRecord& f = s.finish;
+    nlohmann::ordered_json fj = {{"hessian", "exact"}, {"ran", f.ran}};
+    if (f.ran) {
+      fj["switch_iteration"] = f.switch_iteration;
+      fj["switch_mu"] = f.switch_mu;
+      fj["switch_error"] = f.switch_error;
+      fj["switch_objective"] = f.switch_objective;
+      fj["iterations"] = f.iterations;
+      fj["status"] = f.status;
+      fj["cpu_s"] = f.cpu;
+      fj["resumed_lbfgs"] = f.resumed_lbfgs;
+      if (f.resumed_lbfgs) fj["resumed_iterations"] = f.resumed_iterations;
+      if (!f.error.empty()) fj["error"] = f.error;
+    }
+    j["solver"]["finish"] = fj;
+  }
   if (!r.ipopt_options.empty()) {
     nlohmann::ordered_json options = nlohmann::ordered_json::object();
     for (const auto& [name, value] : r.ipopt_options) options[name] = value;
@@ -85,6 +102,25 @@ void write_metrics_json(const std::string& path, const RunRecord& r) {
   write_file_atomically(path, j.dump(2) + "\n");
 }
 
+namespace {
+
+std::string finish_summary(const FinishRecord& f) {
+  if (!f.ran) return "exact Hessian asked for; the L-BFGS solve ended before its switch point";
+  std::string text = fmt::format(
+      "exact Hessian from iteration {} (barrier parameter {:.3g}, scaled error {:.3g}, "
+      "objective {:.8g}): {} iterations, {}, {:.2f} s CPU",
+      f.switch_iteration, f.switch_mu, f.switch_error, f.switch_objective, f.iterations,
+      f.status, f.cpu);
+  if (!f.error.empty()) text += fmt::format(" ({})", f.error);
+  if (f.resumed_lbfgs) {
+    text += fmt::format("; L-BFGS then went on from the switch point for {} iterations",
+                        f.resumed_iterations);
+  }
+  return text;
+}
+
+}  // namespace
+
 void write_summary_md(const std::string& path, const RunRecord& r) {
   const SolveResult& s = r.result;
   const CallbackTimes& t = s.times;
@@ -105,6 +141,7 @@ void write_summary_md(const std::string& path, const RunRecord& r) {
                      r.hessian == "limited-memory"
                          ? fmt::format("limited-memory (L-BFGS, {} KKT system)", r.lbfgs_system)
                          : r.hessian);
+  if (s.finish.requested) out << fmt::format("| finish (solver.finish) | {} |\n", finish_summary(s.finish));
   out << fmt::format("| KKT ordering | {} |\n", r.ordering);
   out << fmt::format("| BLAS | {}, {} thread{} (`{}`; solver.blas: {}) |\n", r.blas.name,
                      r.blas.threads, r.blas.threads == 1 ? "" : "s", r.blas.path,

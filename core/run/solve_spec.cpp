@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 
 BackendOptions backend_options(const Spec& spec) {
   BackendOptions o;
-  o.exact_hessian = hessian_needs_second_derivatives(spec.solver.hessian);
+  o.exact_hessian =
+      hessian_needs_second_derivatives(spec.solver.hessian) || spec.solver.finish.enabled();
   o.compiler = spec.compiler;
   o.flags = spec.compiler_flags;
   o.cache_dir = spec.cache_dir;
@@ -184,6 +185,12 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   record.result = solve_with_ipopt(*evaluator, spec.solver,
                                    (fs::path(output_dir) / "ipopt.log").string(), progress);
   record.files.push_back("ipopt.log — IPOPT's own output");
+  if (record.result.finish.ran) {
+    record.files.push_back("ipopt_finish.log — IPOPT's output for the exact-Hessian finish");
+  }
+  if (record.result.finish.resumed_lbfgs) {
+    record.files.push_back("ipopt_resumed.log — IPOPT's output for L-BFGS after the failed finish");
+  }
   if (!record.result.non_finite_x.empty()) {
     const auto found = evaluator->find_non_finite(record.result.non_finite_x.data());
     record.result.non_finite =

@@ -7,11 +7,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include <IpIpoptApplication.hpp>
+#include <IpIpoptCalculatedQuantities.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
@@ -58,6 +60,11 @@ std::string status_name(Ipopt::ApplicationReturnStatus s) {
   return "Unknown_Status";
 }
 
+// IPOPT's primal–dual iterate: variables, bound multipliers, constraint multipliers.
+struct PrimalDualPoint {
+  std::vector<double> x, z_lower, z_upper, lambda;
+};
+
 // The TNLP adapter: forwards to NlpEvaluator; no exception ever crosses into IPOPT.
 class GaitoptTnlp : public Ipopt::TNLP {
  public:
@@ -89,9 +96,37 @@ class GaitoptTnlp : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*,
-                          Index, bool init_lambda, Number*) override {
-    if (init_z || init_lambda) return false;  // no multiplier warm start
+  /// Start from `p` (with IPOPT's warm_start_init_point) instead of the problem's guess.
+  void warm_start_from(const PrimalDualPoint& p) { warm_start_ = p; }
+  /// Stop the solve (User_Requested_Stop) at the first regular iteration whose barrier
+  /// parameter is at most `mu` and whose scaled optimality error is at most `error`.
+  void stop_when(double mu, double error) {
+    stop_mu_ = mu;
+    stop_error_ = error;
+  }
+  /// Number the iterations after `earlier` ones (a later stage of one solve).
+  void continue_after(int earlier, bool finish) {
+    earlier_iterations_ = earlier;
+    finish_stage_ = finish;
+  }
+  bool stopped_at_switch() const { return stopped_at_switch_; }
+  double last_mu() const { return last_mu_; }
+  double last_error() const { return last_error_; }
+  /// The point IPOPT handed finalize_solution (empty if it did not call it).
+  const PrimalDualPoint& final_point() const { return final_point_; }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_lower,
+                          Number* z_upper, Index m, bool init_lambda, Number* lambda) override {
+    if (warm_start_) {
+      if (init_x) std::copy_n(warm_start_->x.data(), n, x);
+      if (init_z) {
+        std::copy_n(warm_start_->z_lower.data(), n, z_lower);
+        std::copy_n(warm_start_->z_upper.data(), n, z_upper);
+      }
+      if (init_lambda) std::copy_n(warm_start_->lambda.data(), m, lambda);
+      return true;
+    }
+    if (init_z || init_lambda) return false;  // the problem's guess has no multipliers
     if (init_x) std::copy_n(nlp_.x_start().data(), n, x);
     return true;
   }
@@ -137,6 +172,7 @@ class GaitoptTnlp : public Ipopt::TNLP {
       std::copy(s.col.begin(), s.col.end(), cols);
       return true;
     }
+    if (fail_finish_hessian_ && finish_stage_) return false;  // test hook, below
     return guarded("Hessian of the Lagrangian", [&] {
       ev_.hess_l(x, obj_factor, constraint_curvature_ ? lambda : no_multipliers_.data(), values);
       check_finite("Hessian of the Lagrangian", x, values, ev_.hessian_sparsity().nnz());
@@ -144,29 +180,45 @@ class GaitoptTnlp : public Ipopt::TNLP {
   }
 
   bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj_value,
-                             Number inf_pr, Number inf_du, Number, Number, Number, Number,
+                             Number inf_pr, Number inf_du, Number mu, Number, Number, Number,
                              Number, Index, const Ipopt::IpoptData*,
-                             Ipopt::IpoptCalculatedQuantities*) override {
+                             Ipopt::IpoptCalculatedQuantities* quantities) override {
+    iter += earlier_iterations_;
     result_.iterations = iter;
+    last_mu_ = mu;
     if (mode == Ipopt::RegularMode) result_.objective = obj_value;  // until finalize_solution
     result_.inf_pr = inf_pr;
     result_.inf_du = inf_du;
     if (progress_) {
       try {
-        progress_({iter, obj_value, inf_pr, inf_du, mode == Ipopt::RestorationPhaseMode});
+        progress_({iter, obj_value, inf_pr, inf_du, mode == Ipopt::RestorationPhaseMode,
+                   finish_stage_});
       } catch (...) {
         return false;  // stop cleanly rather than unwind through IPOPT
       }
     }
     if (iter == hold_at_iteration_) hold_until_stop_requested(iter);
-    return !stop_requested();
+    if (stop_requested()) return false;
+    if (stop_mu_ && mode == Ipopt::RegularMode && mu <= *stop_mu_ && quantities != nullptr) {
+      last_error_ = quantities->curr_nlp_error();
+      if (last_error_ <= stop_error_) {
+        stopped_at_switch_ = true;
+        return false;
+      }
+    }
+    return true;
   }
 
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
-                         const Number*, Index, const Number*, const Number*, Number obj_value,
-                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_lower,
+                         const Number* z_upper, Index m, const Number*, const Number* lambda,
+                         Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
     result_.x.assign(x, x + n);
     result_.objective = obj_value;
+    final_point_.x.assign(x, x + n);
+    final_point_.z_lower.assign(z_lower, z_lower + n);
+    final_point_.z_upper.assign(z_upper, z_upper + n);
+    final_point_.lambda.assign(lambda, lambda + m);
   }
 
  private:
@@ -212,6 +264,13 @@ class GaitoptTnlp : public Ipopt::TNLP {
     while (!stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 
+  // Test hook: GAITOPT_TEST_FAIL_FINISH=1 makes every Hessian evaluation of an exact-Hessian
+  // finish fail, so that a test can watch the solve go on with L-BFGS.
+  static bool fail_finish_hessian() {
+    const char* v = std::getenv("GAITOPT_TEST_FAIL_FINISH");
+    return v && std::string(v) == "1";
+  }
+
   NlpEvaluator& ev_;
   const Nlp& nlp_;
   bool exact_hessian_;
@@ -220,6 +279,15 @@ class GaitoptTnlp : public Ipopt::TNLP {
   const ProgressCallback& progress_;
   SolveResult& result_;
   int hold_at_iteration_ = hold_at_iteration();
+  bool fail_finish_hessian_ = fail_finish_hessian();
+  std::optional<PrimalDualPoint> warm_start_;
+  std::optional<double> stop_mu_;
+  double stop_error_ = 0;
+  int earlier_iterations_ = 0;
+  bool finish_stage_ = false;
+  bool stopped_at_switch_ = false;
+  double last_mu_ = 0, last_error_ = 0;
+  PrimalDualPoint final_point_;
 };
 
 // Sets one pass-through option with the type IPOPT registered for it.
@@ -326,29 +394,131 @@ void make_orderings_reproducible() { setenv("SCOTCH_PTHREAD_NUMBER", "1", /*over
 
 }  // namespace
 
+namespace {
+
+// Options for a restart from a primal–dual point: IPOPT takes the point's multipliers and
+// barrier parameter and moves it off its bounds by almost nothing (pushing by 1e-6 cost the
+// walk's guess 1 32 finish iterations instead of 21: the restart then wanders first).
+void set_warm_start(Ipopt::IpoptApplication& app, double mu) {
+  auto o = app.Options();
+  o->SetStringValue("warm_start_init_point", "yes");
+  o->SetNumericValue("mu_init", mu);
+  for (const char* push : {"warm_start_bound_push", "warm_start_bound_frac",
+                           "warm_start_slack_bound_push", "warm_start_slack_bound_frac",
+                           "warm_start_mult_bound_push"}) {
+    o->SetNumericValue(push, 1e-9);
+  }
+}
+
+struct StageOutcome {
+  Ipopt::ApplicationReturnStatus status;
+  int iterations = 0;
+  double cpu = 0;
+};
+
+StageOutcome run_stage(Ipopt::IpoptApplication& app, GaitoptTnlp* tnlp_raw) {
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = tnlp_raw;
+  std::istringstream no_options_file;  // never read a stray ipopt.opt from the working folder
+  if (app.Initialize(no_options_file) != Ipopt::Solve_Succeeded) {
+    throw InternalError("IPOPT failed to initialize with validated options");
+  }
+  StageOutcome out;
+  const double cpu0 = process_cpu_seconds();
+  out.status = app.OptimizeTNLP(tnlp);
+  out.cpu = process_cpu_seconds() - cpu0;
+  if (Ipopt::IsValid(app.Statistics())) out.iterations = app.Statistics()->IterationCount();
+  return out;
+}
+
+// A failed finish gives way to L-BFGS again; running out of iterations or time, or a stop
+// request, ends the solve as it would have ended anyway.
+bool finish_failed(Ipopt::ApplicationReturnStatus s) {
+  return s != Ipopt::Solve_Succeeded && s != Ipopt::Solved_To_Acceptable_Level &&
+         s != Ipopt::User_Requested_Stop && s != Ipopt::Maximum_Iterations_Exceeded &&
+         s != Ipopt::Maximum_CpuTime_Exceeded;
+}
+
+}  // namespace
+
+std::string stage_log_path(const std::string& log_file, const std::string& stage) {
+  const bool dot_log = log_file.size() > 4 && log_file.compare(log_file.size() - 4, 4, ".log") == 0;
+  return (dot_log ? log_file.substr(0, log_file.size() - 4) : log_file) + "_" + stage + ".log";
+}
+
 SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
                              const std::string& log_file, const ProgressCallback& progress) {
   keep_freed_memory_for_reuse();
   make_orderings_reproducible();
   SolveResult result;
-  auto app = configured_application(options);
-  if (!log_file.empty()) app->Options()->SetStringValue("output_file", log_file);
-  std::istringstream no_options_file;  // never read a stray ipopt.opt from the working folder
-  if (app->Initialize(no_options_file) != Ipopt::Solve_Succeeded) {
-    throw InternalError("IPOPT failed to initialize with validated options");
-  }
   const bool exact = hessian_needs_second_derivatives(options.hessian);
-  if (exact && !ev.has_hessian()) {
+  const FinishOptions& finish = options.finish;
+  if ((exact || finish.enabled()) && !ev.has_hessian()) {
     throw Error(fmt::format("hessian: {} needs second derivatives, which derivatives: {} "
                             "does not provide; use hessian: limited-memory",
-                            options.hessian, ev.backend_name()));
+                            exact ? options.hessian : "exact (solver.finish)", ev.backend_name()));
   }
-  Ipopt::SmartPtr<Ipopt::TNLP> tnlp =
-      new GaitoptTnlp(ev, exact, options.hessian == "exact", progress, result);
+  auto app = configured_application(options);
+  if (!log_file.empty()) app->Options()->SetStringValue("output_file", log_file);
+  auto* tnlp = new GaitoptTnlp(ev, exact, options.hessian == "exact", progress, result);
+  if (finish.enabled()) tnlp->stop_when(finish.mu, finish.error);
   ev.reset_times();
   begin_mumps_accounting(kkt_ordering_from_name(options.ordering));
   const double cpu0 = process_cpu_seconds(), wall0 = wall_seconds();
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
+  const Ipopt::SmartPtr<Ipopt::TNLP> keep_first = tnlp;  // its switch point outlives the stage
+  StageOutcome stage = run_stage(*app, tnlp);
+  Ipopt::ApplicationReturnStatus status = stage.status;
+  result.iterations = stage.iterations;
+
+  FinishRecord& f = result.finish;
+  f.requested = finish.enabled();
+  if (finish.enabled() && tnlp->stopped_at_switch() && !tnlp->final_point().x.empty()) {
+    f.ran = true;
+    f.switch_iteration = stage.iterations;
+    f.switch_mu = tnlp->last_mu();
+    f.switch_error = tnlp->last_error();
+    f.switch_objective = result.objective;
+    const PrimalDualPoint switch_point = tnlp->final_point();
+    SolverOptions exact_options = options;
+    exact_options.hessian = "exact";
+    exact_options.tol = finish.tol;
+    exact_options.max_iter = std::max(0, options.max_iter - stage.iterations);
+    auto finish_app = configured_application(exact_options);
+    if (!log_file.empty()) {
+      finish_app->Options()->SetStringValue("output_file", stage_log_path(log_file, "finish"));
+    }
+    set_warm_start(*finish_app, f.switch_mu);
+    auto* finisher = new GaitoptTnlp(ev, true, true, progress, result);
+    finisher->warm_start_from(switch_point);
+    finisher->continue_after(stage.iterations, /*finish=*/true);
+    const StageOutcome fin = run_stage(*finish_app, finisher);
+    f.iterations = fin.iterations;
+    f.status = status_name(fin.status);
+    f.cpu = fin.cpu;
+    status = fin.status;
+    result.iterations = stage.iterations + fin.iterations;
+    if (finish_failed(fin.status) && !stop_requested()) {
+      // L-BFGS goes on from where it stopped (its memory of curvature pairs is lost).
+      SolverOptions resumed_options = options;
+      resumed_options.max_iter = std::max(0, options.max_iter - result.iterations);
+      auto resumed_app = configured_application(resumed_options);
+      if (!log_file.empty()) {
+        resumed_app->Options()->SetStringValue("output_file", stage_log_path(log_file, "resumed"));
+      }
+      set_warm_start(*resumed_app, f.switch_mu);
+      auto* resumed = new GaitoptTnlp(ev, exact, false, progress, result);
+      resumed->warm_start_from(switch_point);
+      resumed->continue_after(result.iterations, /*finish=*/false);
+      f.error = result.callback_error;  // the failed finish's, reported with it
+      result.callback_error.clear();
+      result.non_finite_callback.clear();
+      result.non_finite_x.clear();
+      const StageOutcome again = run_stage(*resumed_app, resumed);
+      f.resumed_lbfgs = true;
+      f.resumed_iterations = again.iterations;
+      status = again.status;
+      result.iterations = stage.iterations + fin.iterations + again.iterations;
+    }
+  }
   result.cpu_total = process_cpu_seconds() - cpu0;
   result.wall_total = wall_seconds() - wall0;
   result.status = status_name(status);
@@ -356,9 +526,6 @@ SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
       status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   result.times = ev.times();
   result.mumps = mumps_activity();
-  if (Ipopt::IsValid(app->Statistics())) {
-    result.iterations = app->Statistics()->IterationCount();
-  }
   if (result.x.empty()) {  // IPOPT 3.11 skips finalize_solution for some statuses
     result.x = ev.nlp().x_start();
     result.x_is_start = true;

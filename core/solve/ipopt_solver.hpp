@@ -15,8 +15,24 @@ struct IterationInfo {
   int iteration = 0;
   double objective = 0, inf_pr = 0, inf_du = 0;
   bool restoration = false;
+  bool finish = false;  ///< an iteration of the exact-Hessian finish (solver.finish)
 };
 using ProgressCallback = std::function<void(const IterationInfo&)>;
+
+/// What the exact-Hessian finish (solver.finish) did, when a spec asked for one.
+struct FinishRecord {
+  bool requested = false;
+  bool ran = false;           ///< the L-BFGS stage reached the switch point
+  int switch_iteration = 0;   ///< L-BFGS iterations before the switch
+  double switch_mu = 0, switch_error = 0, switch_objective = 0;
+  int iterations = 0;         ///< the exact-Hessian stage's iterations
+  std::string status;         ///< its IPOPT status
+  std::string error;          ///< why a callback of it failed, when one did
+  double cpu = 0;             ///< its CPU seconds
+  /// It failed, and L-BFGS went on from the switch point for `resumed_iterations`.
+  bool resumed_lbfgs = false;
+  int resumed_iterations = 0;
+};
 
 struct SolveResult {
   std::string status;   ///< IPOPT's return status, e.g. "Solve_Succeeded"
@@ -28,6 +44,7 @@ struct SolveResult {
   bool x_is_start = false;  ///< IPOPT returned no point (e.g. CPU time exceeded): x = the start
   CallbackTimes times;
   MumpsActivity mumps;  ///< MUMPS's analyses, factorizations and solves (linear_solver: mumps)
+  FinishRecord finish;
   double cpu_total = 0;   ///< CPU seconds in IPOPT's optimize call, callbacks included
   double wall_total = 0;
   std::string callback_error;  ///< why a callback failed, when one did
@@ -42,7 +59,12 @@ struct SolveResult {
 /// throws gaitopt::Error naming the spec location. Used by `gaitopt validate` and by solve.
 void check_ipopt_options(const SolverOptions& options);
 
-/// Runs IPOPT from nlp.x_start(). IPOPT's own output goes to `log_file`.
+/// Runs IPOPT from nlp.x_start(). IPOPT's own output goes to `log_file`; an exact-Hessian
+/// finish (options.finish) writes its own to stage_log_path(log_file, "finish"), and L-BFGS
+/// resumed after a failed finish to stage_log_path(log_file, "resumed").
+/// The log of a later stage of one solve ("finish", "resumed"): ipopt.log → ipopt_finish.log.
+std::string stage_log_path(const std::string& log_file, const std::string& stage);
+
 SolveResult solve_with_ipopt(NlpEvaluator& evaluator, const SolverOptions& options,
                              const std::string& log_file, const ProgressCallback& progress);
 

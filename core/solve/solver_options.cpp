@@ -26,6 +26,11 @@ const std::vector<std::string>& mu_strategy_names() {
   return names;
 }
 
+const std::vector<std::string>& finish_hessian_names() {
+  static const std::vector<std::string> names{"none", "exact"};
+  return names;
+}
+
 const std::vector<std::string>& lbfgs_system_names() {
   static const std::vector<std::string> names{"extended", "sherman-morrison"};
   return names;

@@ -14,6 +14,21 @@ struct IpoptOption {
   std::string location;  ///< where it was written, for error messages
 };
 
+/// The Newton finish of an L-BFGS solve (`solver.finish`, docs/design.md "The walking solve"):
+/// once IPOPT's barrier parameter is at most `mu` and its scaled optimality error at most
+/// `error`, the L-BFGS solve stops and IPOPT restarts from that primal–dual point with the
+/// exact Hessian, whose few Newton steps replace L-BFGS's long tail.
+struct FinishOptions {
+  std::string hessian = "none";  ///< none | exact
+  double mu = 1e-7;              ///< switch when the barrier parameter is at most this ...
+  double error = 1e-2;           ///< ... and IPOPT's scaled optimality error at most this
+  /// The exact-Hessian stage's IPOPT tol: it meets IPOPT's scaled test much earlier in the
+  /// objective's digits than L-BFGS does (whose noisy dual infeasibility holds it until μ is
+  /// at its floor), so it is tighter than solver.tol by default (spec: tol / 100).
+  double tol = 1e-8;
+  bool enabled() const { return hessian != "none"; }
+};
+
 struct SolverOptions {
   std::string linear_solver = "mumps";
   std::string hessian = "limited-memory";  ///< limited-memory | exact | objective
@@ -32,6 +47,7 @@ struct SolverOptions {
   int print_level = 5;                     ///< detail of ipopt.log (0–12)
   int threads = 1;                         ///< threads evaluating the kernel instances
   std::vector<IpoptOption> extra;
+  FinishOptions finish;
 };
 
 /// Linear solvers IPOPT 3.11 can use, in the order shown to users.
@@ -41,6 +57,7 @@ const std::vector<std::string>& hessian_mode_names();
 bool hessian_needs_second_derivatives(const std::string& hessian);
 const std::vector<std::string>& mu_strategy_names();
 const std::vector<std::string>& lbfgs_system_names();
+const std::vector<std::string>& finish_hessian_names();
 
 /// Shared library an IPOPT linear solver is loaded from at run time ("" if built in).
 std::string linear_solver_library(const std::string& linear_solver);

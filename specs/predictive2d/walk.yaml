@@ -20,6 +20,13 @@ solver:
   hessian: limited-memory
   lbfgs_system: extended   # L-BFGS columns in the KKT matrix (IPOPT's sherman-morrison: 2·history extra solves per factorization)
   tol: 1e-6
+  # From the first iteration with barrier parameter ≤ 1e-7 and scaled error ≤ 1e-2 (about 0.3 %
+  # above the optimum), IPOPT goes on from that primal–dual point with the exact Hessian: 21 /
+  # 32 / 26 Newton-like iterations replace L-BFGS's last 65 / 64 / 67 (docs/design.md, "The
+  # walking solve"); the exact stage's tol is 1e-8 (solver.tol / 100), which takes it to the
+  # same objective digits as the L-BFGS runs.
+  finish:
+    hessian: exact
   ipopt:
     # The equality-constraint multipliers take the bound multipliers' (dual) step instead of
     # the primal one (IPOPT's default): with it all three initial guesses reach the same

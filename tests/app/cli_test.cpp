@@ -28,6 +28,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 using testing::CliRun;
 using testing::gaitopt;
@@ -140,6 +141,77 @@ CliRun solve_and_signal(const std::string& args, const std::string& env, const s
 }
 
 using testing::metrics;
+
+// solver.finish: L-BFGS until the switch point, then IPOPT restarted from that primal–dual
+// point with the exact Hessian (its defaults: the barrier parameter at most 1e-7, the scaled
+// error at most 1e-2).
+const std::string kFinish = " --set solver.finish.hessian=exact";
+
+// The objective of iteration 0 in an IPOPT log: the point the solve started from.
+double first_objective_in_log(const std::string& log) {
+  std::istringstream in(log);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string iter, objective;
+    if (words >> iter >> objective && iter == "0" && objective.find('e') != std::string::npos) {
+      return std::stod(objective);
+    }
+  }
+  return std::nan("");
+}
+
+TEST(Cli, ExactHessianFinishReachesThePapersOptimum) {
+  const std::string out = tmp("finish");
+  const CliRun r = gaitopt("solve " + spec(4) + " -o " + out + kFinish);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("from here IPOPT has the exact Hessian (solver.finish)"));
+  const nlohmann::json m = metrics(out);
+  EXPECT_NEAR(m["solver"]["objective"].get<double>(), 0.053808532, 1e-5 * 0.053808532);  // Table 1
+  const auto& f = m["solver"]["finish"];
+  ASSERT_TRUE(f["ran"].get<bool>()) << f.dump();
+  EXPECT_EQ(f["status"], "Solve_Succeeded");
+  EXPECT_FALSE(f["resumed_lbfgs"].get<bool>());
+  EXPECT_LE(f["switch_mu"].get<double>(), 1e-7);
+  EXPECT_LE(f["switch_error"].get<double>(), 1e-2);
+  EXPECT_GT(f["switch_iteration"].get<int>(), 0);
+  EXPECT_GT(f["iterations"].get<int>(), 0);
+  EXPECT_EQ(m["solver"]["iterations"].get<int>(),
+            f["switch_iteration"].get<int>() + f["iterations"].get<int>());
+  EXPECT_GT(m["calls"]["hess_l"].get<int>(), 0);
+  // The first stage had no second derivatives, the finish had them.
+  EXPECT_THAT(read_text((fs::path(out) / "ipopt.log").string()),
+              HasSubstr("Number of nonzeros in Lagrangian Hessian.............:        0\n"));
+  const std::string finish_log = read_text((fs::path(out) / "ipopt_finish.log").string());
+  EXPECT_THAT(finish_log, Not(HasSubstr("Number of nonzeros in Lagrangian Hessian.............:        0\n")));
+  EXPECT_THAT(finish_log, HasSubstr("EXIT: Optimal Solution Found."));
+  // It started from where L-BFGS stopped, not from the initial guess.
+  EXPECT_NEAR(first_objective_in_log(finish_log), f["switch_objective"].get<double>(),
+              1e-6 * f["switch_objective"].get<double>());
+  EXPECT_THAT(read_text((fs::path(out) / "summary.md").string()),
+              HasSubstr("| finish (solver.finish) | exact Hessian from iteration"));
+}
+
+TEST(Cli, AFailedFinishGoesOnWithLbfgsFromTheSwitchPoint) {
+  const std::string out = tmp("finish_failed");
+  const CliRun r = gaitopt("solve " + spec(4) + " -o " + out + " -q" + kFinish,
+                           "GAITOPT_TEST_FAIL_FINISH=1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json m = metrics(out);
+  EXPECT_NEAR(m["solver"]["objective"].get<double>(), 0.053808532, 1e-5 * 0.053808532);
+  const auto& f = m["solver"]["finish"];
+  ASSERT_TRUE(f["ran"].get<bool>()) << f.dump();
+  EXPECT_NE(f["status"], "Solve_Succeeded");
+  ASSERT_TRUE(f["resumed_lbfgs"].get<bool>());
+  EXPECT_GT(f["resumed_iterations"].get<int>(), 0);
+  EXPECT_EQ(m["solver"]["iterations"].get<int>(), f["switch_iteration"].get<int>() +
+                                                      f["iterations"].get<int>() +
+                                                      f["resumed_iterations"].get<int>());
+  EXPECT_FALSE(m.contains("error"));  // the finish's failure is the finish's, reported there
+  EXPECT_TRUE(fs::exists(fs::path(out) / "ipopt_resumed.log"));
+  EXPECT_THAT(read_text((fs::path(out) / "summary.md").string()),
+              HasSubstr("L-BFGS then went on from the switch point"));
+}
+
 
 TEST(Cli, InterruptStopsTheSolveAfterTheIterationAndWritesTheReport) {
   for (const std::string signal : {"INT", "TERM"}) {

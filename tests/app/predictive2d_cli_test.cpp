@@ -51,6 +51,10 @@ TEST(Predictive2dCli, CoarseWalkSolvesWalksAndWritesTheGaitReport) {
   // one weight moved it by 0.6 % (acceleration) and a 0.75 % faster speed by 1.5 %: the 2e-4
   // tolerance catches a changed model, weight or constraint, not round-off.
   EXPECT_NEAR(m["solver"]["objective"].get<double>(), 0.0635143, 2e-4 * 0.0635143);
+  // walk.yaml finishes with the exact Hessian (solver.finish): L-BFGS alone took 295
+  // iterations to the same optimum, with the finish 212 + 24.
+  EXPECT_TRUE(m["solver"]["finish"]["ran"].get<bool>());
+  EXPECT_EQ(m["solver"]["finish"]["status"], "Solve_Succeeded");
   const auto& g = m["results"];
   // It walks: a heel strike, human-like timing and loads.
   EXPECT_TRUE(g["heel_strike_found"].get<bool>());

@@ -17,6 +17,7 @@ namespace fs = std::filesystem;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
+using ::testing::Not;
 
 std::string write_spec(const std::string& name, const std::string& text) {
   const fs::path dir = fs::temp_directory_path() / "gaitopt_spec_test";
@@ -119,6 +120,39 @@ TEST(SpecErrors, ObjectiveHessianNeedsSecondDerivatives) {
   EXPECT_THAT(error_of(f), HasSubstr("solver.hessian: 'objective' needs second derivatives"));
 }
 
+TEST(Spec, FinishIsOffUnlessAskedForAndItsTolFollowsSolverTol) {
+  const std::string f = write_spec("finish_keys", kMinimal);
+  const Spec off = load_spec(f);
+  EXPECT_FALSE(off.solver.finish.enabled());
+  // Off, it is not in the effective spec: earlier reports keep their spec hashes.
+  EXPECT_THAT(effective_spec_yaml(off), Not(HasSubstr("finish:")));
+  const Spec on = load_spec(f, {"solver.finish.hessian=exact", "solver.tol=1e-5"});
+  EXPECT_TRUE(on.solver.finish.enabled());
+  EXPECT_DOUBLE_EQ(on.solver.finish.mu, 1e-7);
+  EXPECT_DOUBLE_EQ(on.solver.finish.error, 1e-2);
+  EXPECT_DOUBLE_EQ(on.solver.finish.tol, 1e-7);  // solver.tol / 100
+  EXPECT_THAT(effective_spec_yaml(on),
+              HasSubstr("finish: {hessian: exact, mu: 1e-07, error: 0.01, tol: 1e-07}"));
+  const Spec set = load_spec(f, {"solver.finish.hessian=exact", "solver.finish.tol=1e-9",
+                                 "solver.finish.mu=1e-5", "solver.finish.error=0.1"});
+  EXPECT_DOUBLE_EQ(set.solver.finish.tol, 1e-9);
+  EXPECT_DOUBLE_EQ(set.solver.finish.mu, 1e-5);
+  EXPECT_DOUBLE_EQ(set.solver.finish.error, 0.1);
+}
+
+TEST(SpecErrors, FinishChoicesAndWhatItNeeds) {
+  const std::string f = write_spec("finish_errors", kMinimal);
+  EXPECT_THAT(error_of(f, {"solver.finish.hessian=exakt"}),
+              HasSubstr("valid choices: none, exact (did you mean 'exact'?)"));
+  EXPECT_THAT(error_of(f, {"solver.finish.hessian=exact", "solver.hessian=exact"}),
+              HasSubstr("solver.finish.hessian: a finish with the exact Hessian follows an "
+                        "L-BFGS solve; solver.hessian is already 'exact'"));
+  EXPECT_THAT(error_of(f, {"solver.finish.hessian=exact", "derivatives=fd"}),
+              HasSubstr("solver.finish.hessian: 'exact' needs second derivatives"));
+  EXPECT_THAT(error_of(f, {"solver.finish.mu=-1"}), HasSubstr("solver.finish.mu"));
+  EXPECT_THAT(error_of(f, {"solver.finish.when=1"}), HasSubstr("solver.finish.when"));
+}
+
 TEST(SpecErrors, OrderingAndBlasChoices) {
   const std::string f = write_spec("ordering", kMinimal);
   EXPECT_THAT(error_of(f, {"solver.ordering=metiss"}),
@@ -158,11 +192,12 @@ TEST(SpecErrors, LbfgsSystemIsAChoiceWithItsOwnKey) {
 
 TEST(Spec, ThePaperSpecsKeepIpoptsSolverPathAndTheDefaultRunDoesNot) {
   // The paper ran IPOPT's defaults; gaitopt's walking run changes the L-BFGS linear system, the
-  // multiplier step, the barrier update's centrality and the corrector (docs/design.md). A spec
-  // that loses one of these lines fails here.
+  // multiplier step, the barrier update's centrality and the corrector, and finishes with the
+  // exact Hessian (docs/design.md). A spec that loses one of these lines fails here.
   const std::string dir = testing::source_dir() + "/specs/";
   const Spec walk = load_spec(dir + "predictive2d/walk.yaml");
   EXPECT_EQ(walk.solver.lbfgs_system, "extended");
+  EXPECT_EQ(walk.solver.finish.hessian, "exact");
   for (const auto& [name, text] : {std::pair{"alpha_for_y", "bound-mult"},
                                    std::pair{"quality_function_centrality", "log"},
                                    std::pair{"corrector_type", "affine"}}) {
@@ -175,6 +210,7 @@ TEST(Spec, ThePaperSpecsKeepIpoptsSolverPathAndTheDefaultRunDoesNot) {
     const Spec paper = load_spec(dir + "predictive2d/walk_ig" + std::to_string(g) + ".yaml");
     EXPECT_EQ(paper.solver.lbfgs_system, "sherman-morrison");
     EXPECT_TRUE(paper.solver.extra.empty()) << "walk_ig" << g << ".yaml";
+    EXPECT_FALSE(paper.solver.finish.enabled()) << "walk_ig" << g << ".yaml";
   }
   for (int n = 2; n <= 10; ++n) {
     EXPECT_EQ(load_spec(dir + "pendulum/pendulum" + std::to_string(n) + ".yaml")
