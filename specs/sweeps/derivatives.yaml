@@ -9,7 +9,8 @@ grid:
   derivatives: [fd, adolc, codegen]
   initial_guess.number: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 per_spec:
-  walk: {initial_guess.number: [1, 2, 3]}
+  # the derivative backends compared on L-BFGS alone, as the paper ran: walk.yaml's exact-Hessian finish (which fd cannot give) off
+  walk: {initial_guess.number: [1, 2, 3], solver.finish.hessian: none}
 compare:
   axis: derivatives
   reference: codegen

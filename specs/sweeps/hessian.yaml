@@ -6,7 +6,8 @@ grid:
   solver.hessian: [limited-memory, exact]
   initial_guess.number: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 per_spec:
-  walk: {initial_guess.number: [1, 2, 3]}
+  # L-BFGS against the exact Hessian, as the paper compared them: walk.yaml's exact-Hessian finish off
+  walk: {initial_guess.number: [1, 2, 3], solver.finish.hessian: none}
 compare:
   axis: solver.hessian
   reference: limited-memory

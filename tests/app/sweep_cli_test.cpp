@@ -38,6 +38,20 @@ using gaitopt::testing::metrics;
 
 CliRun shell(const std::string& script) { return gaitopt::testing::run_shell_script(script, tmp("script.sh")); }
 
+TEST(SweepCli, EveryShippedSweepLoadsEachOfItsRuns) {
+  // --dry-run loads every run's spec with its overrides: a spec option that a sweep's axis
+  // contradicts (walk.yaml's exact-Hessian finish under derivatives: fd) fails here.
+  int sweeps = 0;
+  for (const auto& entry : fs::directory_iterator(gaitopt::testing::source_dir() + "/specs/sweeps")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++sweeps;
+    const CliRun r = gaitopt("sweep " + entry.path().string() + " -o " +
+                             tmp("dry_" + entry.path().stem().string()) + " --dry-run");
+    EXPECT_EQ(r.code, 0) << entry.path() << "\n" << r.output;
+  }
+  EXPECT_GE(sweeps, 8);
+}
+
 TEST(SweepCli, SolvesEveryRunAndWritesTheTables) {
   const std::string out = tmp("sweep_tables");
   const CliRun r = gaitopt("sweep " + small_sweep("tables") + " -o " + out + " -j 2");
