@@ -41,5 +41,10 @@ solver:
     # IPOPT's defaults for both (none).
     quality_function_centrality: log
     corrector_type: affine
+    # Iterative refinement only when a step's residual is above 1e-8 of the right-hand side
+    # (IPOPT's default: always once, and to 1e-10): 3.1–3.4 MUMPS solves per iteration instead
+    # of 3.8–4.0, and 261 / 152 / 134 iterations with the finish instead of 306 / 159 / 156.
+    min_refinement_steps: 0
+    residual_ratio_max: 1e-8
 initial_guess:
   number: 2              # 1 quasi-random, 2 measured walking, 3 measured running

@@ -52,7 +52,8 @@ TEST(Predictive2dCli, CoarseWalkSolvesWalksAndWritesTheGaitReport) {
   // tolerance catches a changed model, weight or constraint, not round-off.
   EXPECT_NEAR(m["solver"]["objective"].get<double>(), 0.0635143, 2e-4 * 0.0635143);
   // walk.yaml finishes with the exact Hessian (solver.finish): L-BFGS alone took 295
-  // iterations to the same optimum, with the finish 212 + 24.
+  // iterations to the same optimum, with the finish 212 + 24, and with walk.yaml's iterative
+  // refinement setting too 177 + 18.
   EXPECT_TRUE(m["solver"]["finish"]["ran"].get<bool>());
   EXPECT_EQ(m["solver"]["finish"]["status"], "Solve_Succeeded");
   const auto& g = m["results"];

@@ -192,15 +192,17 @@ TEST(SpecErrors, LbfgsSystemIsAChoiceWithItsOwnKey) {
 
 TEST(Spec, ThePaperSpecsKeepIpoptsSolverPathAndTheDefaultRunDoesNot) {
   // The paper ran IPOPT's defaults; gaitopt's walking run changes the L-BFGS linear system, the
-  // multiplier step, the barrier update's centrality and the corrector, and finishes with the
-  // exact Hessian (docs/design.md). A spec that loses one of these lines fails here.
+  // multiplier step, the barrier update's centrality and the corrector, the iterative
+  // refinement, and finishes with the exact Hessian (docs/design.md). A spec that loses one of these lines fails here.
   const std::string dir = testing::source_dir() + "/specs/";
   const Spec walk = load_spec(dir + "predictive2d/walk.yaml");
   EXPECT_EQ(walk.solver.lbfgs_system, "extended");
   EXPECT_EQ(walk.solver.finish.hessian, "exact");
   for (const auto& [name, text] : {std::pair{"alpha_for_y", "bound-mult"},
                                    std::pair{"quality_function_centrality", "log"},
-                                   std::pair{"corrector_type", "affine"}}) {
+                                   std::pair{"corrector_type", "affine"},
+                                   std::pair{"min_refinement_steps", "0"},
+                                   std::pair{"residual_ratio_max", "1e-8"}}) {
     const auto option = std::find_if(walk.solver.extra.begin(), walk.solver.extra.end(),
                                      [&](const IpoptOption& o) { return o.name == name; });
     ASSERT_NE(option, walk.solver.extra.end()) << "walk.yaml has no solver.ipopt." << name;
