@@ -416,8 +416,15 @@ struct StageOutcome {
   double cpu = 0;
 };
 
-StageOutcome run_stage(Ipopt::IpoptApplication& app, GaitoptTnlp* tnlp_raw) {
-  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = tnlp_raw;
+// The adapter for a stage solved with `o` (its Hessian mode).
+Ipopt::SmartPtr<GaitoptTnlp> make_tnlp(NlpEvaluator& ev, const SolverOptions& o,
+                                       const ProgressCallback& progress, SolveResult& result) {
+  return new GaitoptTnlp(ev, hessian_needs_second_derivatives(o.hessian), o.hessian == "exact",
+                         progress, result);
+}
+
+StageOutcome run_stage(Ipopt::IpoptApplication& app, const Ipopt::SmartPtr<GaitoptTnlp>& stage) {
+  const Ipopt::SmartPtr<Ipopt::TNLP> tnlp = Ipopt::GetRawPtr(stage);
   std::istringstream no_options_file;  // never read a stray ipopt.opt from the working folder
   if (app.Initialize(no_options_file) != Ipopt::Solve_Succeeded) {
     throw InternalError("IPOPT failed to initialize with validated options");
@@ -428,6 +435,23 @@ StageOutcome run_stage(Ipopt::IpoptApplication& app, GaitoptTnlp* tnlp_raw) {
   out.cpu = process_cpu_seconds() - cpu0;
   if (Ipopt::IsValid(app.Statistics())) out.iterations = app.Statistics()->IterationCount();
   return out;
+}
+
+// A later stage of one solve: IPOPT with `o`, restarted from `point` at barrier parameter
+// `mu`, its iterations numbered after the `earlier` ones, its log beside the first stage's.
+StageOutcome run_restart(NlpEvaluator& ev, const SolverOptions& o, const PrimalDualPoint& point,
+                         double mu, int earlier, bool finish, const std::string& log_file,
+                         const std::string& stage_name, const ProgressCallback& progress,
+                         SolveResult& result) {
+  auto app = configured_application(o);
+  if (!log_file.empty()) {
+    app->Options()->SetStringValue("output_file", stage_log_path(log_file, stage_name));
+  }
+  set_warm_start(*app, mu);
+  const auto tnlp = make_tnlp(ev, o, progress, result);
+  tnlp->warm_start_from(point);
+  tnlp->continue_after(earlier, finish);
+  return run_stage(*app, tnlp);
 }
 
 // A failed finish gives way to L-BFGS again; running out of iterations or time, or a stop
@@ -459,12 +483,11 @@ SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
   }
   auto app = configured_application(options);
   if (!log_file.empty()) app->Options()->SetStringValue("output_file", log_file);
-  auto* tnlp = new GaitoptTnlp(ev, exact, options.hessian == "exact", progress, result);
+  const auto tnlp = make_tnlp(ev, options, progress, result);
   if (finish.enabled()) tnlp->stop_when(finish.mu, finish.error);
   ev.reset_times();
   begin_mumps_accounting(kkt_ordering_from_name(options.ordering));
   const double cpu0 = process_cpu_seconds(), wall0 = wall_seconds();
-  const Ipopt::SmartPtr<Ipopt::TNLP> keep_first = tnlp;  // its switch point outlives the stage
   StageOutcome stage = run_stage(*app, tnlp);
   Ipopt::ApplicationReturnStatus status = stage.status;
   result.iterations = stage.iterations;
@@ -477,20 +500,14 @@ SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
     f.switch_mu = tnlp->last_mu();
     f.switch_error = tnlp->last_error();
     f.switch_objective = result.objective;
-    const PrimalDualPoint switch_point = tnlp->final_point();
+    const PrimalDualPoint& switch_point = tnlp->final_point();  // the first stage's, kept alive
     SolverOptions exact_options = options;
     exact_options.hessian = "exact";
     exact_options.tol = finish.tol;
     exact_options.max_iter = std::max(0, options.max_iter - stage.iterations);
-    auto finish_app = configured_application(exact_options);
-    if (!log_file.empty()) {
-      finish_app->Options()->SetStringValue("output_file", stage_log_path(log_file, "finish"));
-    }
-    set_warm_start(*finish_app, f.switch_mu);
-    auto* finisher = new GaitoptTnlp(ev, true, true, progress, result);
-    finisher->warm_start_from(switch_point);
-    finisher->continue_after(stage.iterations, /*finish=*/true);
-    const StageOutcome fin = run_stage(*finish_app, finisher);
+    const StageOutcome fin = run_restart(ev, exact_options, switch_point, f.switch_mu,
+                                         stage.iterations, /*finish=*/true, log_file, "finish",
+                                         progress, result);
     f.iterations = fin.iterations;
     f.status = status_name(fin.status);
     f.cpu = fin.cpu;
@@ -500,19 +517,13 @@ SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
       // L-BFGS goes on from where it stopped (its memory of curvature pairs is lost).
       SolverOptions resumed_options = options;
       resumed_options.max_iter = std::max(0, options.max_iter - result.iterations);
-      auto resumed_app = configured_application(resumed_options);
-      if (!log_file.empty()) {
-        resumed_app->Options()->SetStringValue("output_file", stage_log_path(log_file, "resumed"));
-      }
-      set_warm_start(*resumed_app, f.switch_mu);
-      auto* resumed = new GaitoptTnlp(ev, exact, false, progress, result);
-      resumed->warm_start_from(switch_point);
-      resumed->continue_after(result.iterations, /*finish=*/false);
       f.error = result.callback_error;  // the failed finish's, reported with it
       result.callback_error.clear();
       result.non_finite_callback.clear();
       result.non_finite_x.clear();
-      const StageOutcome again = run_stage(*resumed_app, resumed);
+      const StageOutcome again =
+          run_restart(ev, resumed_options, switch_point, f.switch_mu, result.iterations,
+                      /*finish=*/false, log_file, "resumed", progress, result);
       f.resumed_lbfgs = true;
       f.resumed_iterations = again.iterations;
       status = again.status;
