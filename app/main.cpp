@@ -22,6 +22,7 @@
 #include "core/io/surrogate_file.hpp"
 #include "app/sweep_command.hpp"
 #include "core/report/compare_reports.hpp"
+#include "core/report/option_listing.hpp"
 #include "core/run/check_derivatives.hpp"
 #include "core/run/eval_paths.hpp"
 #include "core/run/solve_spec.hpp"
@@ -88,12 +89,11 @@ int run_solve(const std::string& spec_file, const std::string& out_dir,
   const gaitopt::Spec spec = gaitopt::load_spec(spec_file, sets);
   gaitopt::reexec_for_blas(spec.solver.blas, g_argv,
                            fmt::format("{}: solver.blas", spec.file));
-  const std::string dir = out_dir.empty() ? spec.output_dir : out_dir;
+  const std::string dir = out_dir.empty() ? spec.output.dir : out_dir;
   if (!quiet) {
-    std::fprintf(stderr, "gaitopt: solving %s (%s, %d intervals, derivatives %s, %s, %s)\n",
-                 spec_file.c_str(), spec.problem.c_str(), spec.intervals,
-                 spec.derivatives.c_str(), spec.solver.linear_solver.c_str(),
-                 spec.solver.hessian.c_str());
+    fmt::print(stderr, "gaitopt: solving {} ({}, {} intervals, derivatives {}, {}, {})\n",
+               spec_file, spec.problem, spec.transcription.intervals, enum_name(spec.derivatives),
+               enum_name(spec.solver.linear_solver), enum_name(spec.solver.hessian));
   }
   ProgressPrinter printer(quiet);
   std::signal(SIGINT, on_interrupt);
@@ -222,6 +222,14 @@ int run_validate(const std::string& spec_file, const std::vector<std::string>& s
   return 0;
 }
 
+int run_options() {
+  gaitopt::SharedOptions defaults;
+  std::fputs(gaitopt::options_markdown([&](gaitopt::OptionVisitor& v) { defaults.visit_all(v); })
+                 .c_str(),
+             stdout);
+  return 0;
+}
+
 int run_compare(const std::string& a, const std::string& b, const std::vector<std::string>& tolerances,
                 double timing, const std::string& format) {
   gaitopt::CompareOptions options;
@@ -334,6 +342,12 @@ int main(int argc, char** argv) {
   eval_paths->add_option("--surrogate", surrogate_in, "Surrogate file from fit-surrogates")->check(CLI::ExistingFile);
   eval_paths->add_option("-o,--output", path_out, "CSV to write")->required();
 
+  CLI::App* options = app.add_subcommand(
+      "options",
+      "List every key a spec shares whatever its problem (transcription, derivatives, codegen, "
+      "solver, output): type, default, valid values and meaning, as a Markdown table (the one in "
+      "docs/spec.md)");
+
   gaitopt_app::SweepCommand& sweep = gaitopt_app::add_sweep_command(app);
   std::string compare_a, compare_b, compare_format = "md";
   std::vector<std::string> tolerances;
@@ -402,6 +416,7 @@ int main(int argc, char** argv) {
     if (check->parsed()) return run_check_derivatives(spec_file, sets, points, seed);
     if (import->parsed()) return run_import_osim(osim_file, model_out);
     if (eval_paths->parsed()) return run_eval_paths(osim_file, coordinates_file, surrogate_in, path_out);
+    if (options->parsed()) return run_options();
     if (compare->parsed()) return run_compare(compare_a, compare_b, tolerances, timing_factor, compare_format);
     if (fit->parsed()) return run_fit_surrogates(osim_file, surrogate_out, fit_samples, ranges_file, margin_deg);
   } catch (const gaitopt::Error& e) {

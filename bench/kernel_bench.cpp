@@ -35,10 +35,11 @@ struct Fixture {
       : problem(options(n)), kernel(problem), structure(analyze_structure(kernel)) {
     BackendOptions o;
     o.exact_hessian = backend_name != "fd";
-    o.cache_dir = bench_cache();
+    o.codegen.cache_dir = bench_cache();
     const bool tcc = backend_name == "codegen-libtcc";
-    if (tcc) o.compiler = ad::kLibtcc;
-    backend = make_derivative_backend(tcc ? "codegen" : backend_name, o);
+    if (tcc) o.codegen.compiler = ad::kLibtcc;
+    backend = make_derivative_backend(
+        tcc ? DerivativeMethod::kCodegen : *enum_from_name<DerivativeMethod>(backend_name), o);
     derivs = backend->prepare(kernel, structure);
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> d(-0.5, 0.5);
@@ -85,12 +86,12 @@ void compile(benchmark::State& state, int n, bool warm, bool tcc) {
   const KernelStructure structure = analyze_structure(kernel);
   BackendOptions o;
   o.exact_hessian = true;
-  o.cache_dir = (fs::temp_directory_path() / "gaitopt_bench_compile").string();
-  if (tcc) o.compiler = ad::kLibtcc;
+  o.codegen.cache_dir = (fs::temp_directory_path() / "gaitopt_bench_compile").string();
+  if (tcc) o.codegen.compiler = ad::kLibtcc;
   for (auto _ : state) {
-    if (!warm) fs::remove_all(o.cache_dir);
+    if (!warm) fs::remove_all(o.codegen.cache_dir);
     const double t0 = wall_seconds();
-    auto backend = make_derivative_backend("codegen", o);
+    auto backend = make_derivative_backend(DerivativeMethod::kCodegen, o);
     auto d = backend->prepare(kernel, structure);
     state.SetIterationTime(wall_seconds() - t0);
   }
@@ -101,7 +102,10 @@ void compile(benchmark::State& state, int n, bool warm, bool tcc) {
 
 int main(int argc, char** argv) {
   using gaitopt::Block;
-  std::vector<std::string> backends = gaitopt::derivative_backend_names();
+  std::vector<std::string> backends;
+  for (const auto method : gaitopt::available_derivative_methods()) {
+    backends.emplace_back(gaitopt::enum_name(method));
+  }
   if (gaitopt::ad::libtcc_available()) backends.push_back("codegen-libtcc");
   for (int n : {2, 5, 10}) {
     for (const auto& b : backends) {

@@ -46,8 +46,8 @@ void run(benchmark::State& state, std::string backend_name, Block block) {
   Walking& w = walking();
   BackendOptions o;
   o.exact_hessian = block == Block::kHessian;
-  o.cache_dir = (fs::temp_directory_path() / "gaitopt_bench_cache").string();
-  auto backend = make_derivative_backend(backend_name, o);
+  o.codegen.cache_dir = (fs::temp_directory_path() / "gaitopt_bench_cache").string();
+  auto backend = make_derivative_backend(*enum_from_name<DerivativeMethod>(backend_name), o);
   auto derivs = backend->prepare(w.kernel, w.structure);
   // Interval 10 of the 50-interval transcription of the quasi-random guess, jittered.
   const int N = 50;
@@ -78,7 +78,8 @@ void run(benchmark::State& state, std::string backend_name, Block block) {
 
 int main(int argc, char** argv) {
   using gaitopt::Block;
-  for (const auto& b : gaitopt::derivative_backend_names()) {
+  for (const auto method : gaitopt::available_derivative_methods()) {
+    const std::string b(gaitopt::enum_name(method));
     benchmark::RegisterBenchmark(("values/" + b).c_str(), gaitopt::run, b, Block::kValues)->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("jacobian/" + b).c_str(), gaitopt::run, b, Block::kJacobian)->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("gradient/" + b).c_str(), gaitopt::run, b, Block::kGradient)->Unit(benchmark::kMicrosecond);

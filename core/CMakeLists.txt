@@ -17,6 +17,7 @@ add_library(gaitopt_core STATIC
   ocp/nlp.cpp
   ocp/radau.cpp
   ocp/radau_transcription.cpp
+  ocp/transcription_options.cpp
   problems/musculoskeletal/muscle_driven_layout.cpp
   problems/musculoskeletal/musculoskeletal_dynamics.cpp
   problems/predictive2d/gait_cycle.cpp
@@ -52,10 +53,13 @@ add_library(gaitopt_core STATIC
   io/model_file.cpp
   io/motion_file.cpp
   io/osim_import.cpp
-  io/spec.cpp
+  io/data_dirs.cpp
+  io/option_emitter.cpp
+  io/option_reader.cpp
   io/surrogate_file.cpp
   io/yaml_reader.cpp
   report/curves.cpp
+  report/option_listing.cpp
   report/compare_reports.cpp
   report/run_report.cpp
   report/trajectory_files.cpp
@@ -63,6 +67,7 @@ add_library(gaitopt_core STATIC
   run/eval_paths.cpp
   run/memory_estimate.cpp
   run/solve_spec.cpp
+  run/spec.cpp
   sweep/slurm.cpp
   sweep/sweep_report.cpp
   sweep/sweep_runner.cpp

@@ -28,6 +28,16 @@
 #endif
 
 namespace gaitopt::ad {
+
+void CompilerOptions::visit(OptionVisitor& v) {
+  v.option("compiler", compiler,
+           "the C compiler of derivatives: codegen (cc, a path, or libtcc: in memory)");
+  v.option("flags", flags, "its flags");
+  v.option("cache_dir", cache_dir, "where compiled kernels are kept",
+           {.default_text = "GAITOPT_CACHE_DIR, else $XDG_CACHE_HOME/gaitopt, else ~/.cache/gaitopt",
+            .path = true,
+            .empty_text = "default"});
+}
 namespace fs = std::filesystem;
 
 namespace {

@@ -11,14 +11,18 @@
 #include <string>
 
 #include "core/ad/codegen.hpp"
+#include "core/common/options.hpp"
 
 namespace gaitopt::ad {
 
+/// The spec's `codegen:` section, and how many compilers run at a time.
 struct CompilerOptions {
   std::string compiler = "cc";
   std::string flags = "-O1";  ///< gcc -O1: the best compile/run trade-off measured here
   std::string cache_dir;      ///< "" = default_cache_dir()
-  int jobs = 0;               ///< compiler processes at a time; 0 = the number of cores
+  int jobs = 0;               ///< compiler processes at a time; 0 = the number of cores (not a key)
+
+  void visit(OptionVisitor& v);
 };
 
 /// GAITOPT_CACHE_DIR, else $XDG_CACHE_HOME/gaitopt, else ~/.cache/gaitopt.

@@ -15,17 +15,4 @@ const std::vector<ProblemType>& problem_types() {
   return types;
 }
 
-Spec load_spec(const std::string& file, const std::vector<std::string>& overrides) {
-  std::vector<ProblemSpecMaker> makers;
-  for (const ProblemType& t : problem_types()) makers.push_back({t.name, t.make_spec});
-  return load_spec(file, overrides, makers);
-}
-
-std::unique_ptr<ProblemSession> make_session(const Spec& spec) {
-  for (const ProblemType& t : problem_types()) {
-    if (t.name == spec.problem) return t.make_session(spec);
-  }
-  throw InternalError("no problem registered as '" + spec.problem + "'");
-}
-
 }  // namespace gaitopt

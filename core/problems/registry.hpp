@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "core/io/spec.hpp"
+#include "core/ocp/transcription_options.hpp"
 #include "core/problems/problem_session.hpp"
+#include "core/problems/problem_spec.hpp"
 
 namespace gaitopt {
 
@@ -18,17 +19,14 @@ struct ProblemType {
   std::string name;     ///< the spec's `problem:` value
   std::string summary;  ///< one line for --help and docs
   std::function<std::unique_ptr<ProblemSpec>()> make_spec;
-  /// Builds the model, the guess and the NLP of a spec whose problem is this one.
-  std::function<std::unique_ptr<ProblemSession>(const Spec&)> make_session;
+  /// Builds the model, the guess and the NLP of a spec whose problem sections are `section`
+  /// (made by make_spec) on the mesh `transcription`.
+  std::function<std::unique_ptr<ProblemSession>(const ProblemSpec& section,
+                                                const TranscriptionOptions& transcription)>
+      make_session;
 };
 
 /// Every registered problem, in the order shown to users.
 const std::vector<ProblemType>& problem_types();
-
-/// load_spec with every registered problem.
-Spec load_spec(const std::string& file, const std::vector<std::string>& overrides = {});
-
-/// The session of `spec.problem`.
-std::unique_ptr<ProblemSession> make_session(const Spec& spec);
 
 }  // namespace gaitopt

@@ -28,17 +28,20 @@ void write_metrics_json(const std::string& path, const RunRecord& r) {
   j["solver"] = {{"status", s.status},         {"success", s.success},
                  {"iterations", s.iterations}, {"objective", s.objective},
                  {"inf_pr", s.inf_pr},         {"inf_du", s.inf_du},
-                 {"linear_solver", r.linear_solver}, {"hessian", r.hessian}};
-  if (r.hessian == "limited-memory") j["solver"]["lbfgs_system"] = r.lbfgs_system;
-  j["solver"]["ordering"] = r.ordering;
-  j["solver"]["blas"] = {{"requested", r.blas_requested},
+                 {"linear_solver", enum_name(r.solver.linear_solver)},
+                 {"hessian", enum_name(r.solver.hessian)}};
+  if (r.solver.hessian == HessianMode::kLimitedMemory) {
+    j["solver"]["lbfgs_system"] = enum_name(r.solver.lbfgs_system);
+  }
+  j["solver"]["ordering"] = enum_name(r.solver.ordering);
+  j["solver"]["blas"] = {{"requested", enum_name(r.solver.blas)},
                          {"family", r.blas.family},
                          {"name", r.blas.name},
                          {"library", r.blas.path},
                          {"threads", r.blas.threads}};
   if (s.finish.requested) {
     const FinishRecord& f = s.finish;
-    nlohmann::ordered_json fj = {{"hessian", "exact"}, {"ran", f.ran}};
+    nlohmann::ordered_json fj = {{"hessian", enum_name(r.solver.finish.hessian)}, {"ran", f.ran}};
     if (f.ran) {
       fj["switch_iteration"] = f.switch_iteration;
       fj["switch_mu"] = f.switch_mu;
@@ -53,12 +56,13 @@ void write_metrics_json(const std::string& path, const RunRecord& r) {
     }
     j["solver"]["finish"] = fj;
   }
-  if (!r.ipopt_options.empty()) {
+  if (!r.solver.extra.empty()) {
     nlohmann::ordered_json options = nlohmann::ordered_json::object();
-    for (const auto& [name, value] : r.ipopt_options) options[name] = value;
+    for (const IpoptOption& o : r.solver.extra) options[o.name] = o.text;
     j["solver"]["ipopt_options"] = options;
   }
   j["derivatives"] = {{"backend", r.backend}};
+  if (!r.options.is_null()) j["options"] = r.options;
   j["timing_s"] = {{"total", s.cpu_total},
                    {"ipopt_other", s.cpu_total - t.sum()},
                    {"nlp_f", t.nlp_f},
@@ -137,18 +141,19 @@ void write_summary_md(const std::string& path, const RunRecord& r) {
                      s.iterations, s.objective);
   out << fmt::format("| primal / dual infeasibility | {:.3g} / {:.3g} |\n", s.inf_pr, s.inf_du);
   out << fmt::format("| derivatives | {} |\n| linear solver | {} |\n| Hessian | {} |\n",
-                     r.backend, r.linear_solver,
-                     r.hessian == "limited-memory"
-                         ? fmt::format("limited-memory (L-BFGS, {} KKT system)", r.lbfgs_system)
-                         : r.hessian);
+                     r.backend, enum_name(r.solver.linear_solver),
+                     r.solver.hessian == HessianMode::kLimitedMemory
+                         ? fmt::format("limited-memory (L-BFGS, {} KKT system)",
+                                       enum_name(r.solver.lbfgs_system))
+                         : std::string(enum_name(r.solver.hessian)));
   if (s.finish.requested) out << fmt::format("| finish (solver.finish) | {} |\n", finish_summary(s.finish));
-  out << fmt::format("| KKT ordering | {} |\n", r.ordering);
+  out << fmt::format("| KKT ordering | {} |\n", enum_name(r.solver.ordering));
   out << fmt::format("| BLAS | {}, {} thread{} (`{}`; solver.blas: {}) |\n", r.blas.name,
                      r.blas.threads, r.blas.threads == 1 ? "" : "s", r.blas.path,
-                     r.blas_requested);
-  if (!r.ipopt_options.empty()) {
+                     enum_name(r.solver.blas));
+  if (!r.solver.extra.empty()) {
     std::vector<std::string> set;
-    for (const auto& [name, value] : r.ipopt_options) set.push_back(fmt::format("`{}: {}`", name, value));
+    for (const IpoptOption& o : r.solver.extra) set.push_back(fmt::format("`{}: {}`", o.name, o.text));
     out << fmt::format("| other IPOPT options (solver.ipopt) | {} |\n", fmt::join(set, ", "));
   }
   out << '\n';

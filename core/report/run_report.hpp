@@ -9,6 +9,7 @@
 
 #include "core/solve/blas_choice.hpp"
 #include "core/solve/ipopt_solver.hpp"
+#include "core/solve/solver_options.hpp"
 
 namespace gaitopt {
 
@@ -20,13 +21,12 @@ struct RunRecord {
   int variables = 0, fixed_variables = 0;
   int equality_constraints = 0, inequality_constraints = 0;
   int jacobian_nonzeros = 0;
-  std::string backend;
-  std::string linear_solver, hessian;
-  std::string lbfgs_system;  ///< with hessian limited-memory: extended | sherman-morrison
-  std::string ordering;        ///< solver.ordering
-  std::string blas_requested;  ///< solver.blas
-  BlasLibrary blas;            ///< the BLAS that ran
-  std::vector<std::pair<std::string, std::string>> ipopt_options;  ///< passed through from solver.ipopt
+  std::string backend;  ///< the derivative backend that ran (codegen may fall back to vm)
+  SolverOptions solver;  ///< the spec's solver section, as solved
+  /// Every shared option of the spec as solved (options_json of SharedOptions): metrics.json
+  /// "options".
+  nlohmann::ordered_json options;
+  BlasLibrary blas;  ///< the BLAS that ran
   double setup_seconds = 0;
   SolveResult result;
   std::vector<std::string> notes;  ///< things the user should know (regenerated guess, …)

@@ -102,8 +102,9 @@ DerivativeCheck check_derivatives(const Spec& spec, int random_points, unsigned 
   DerivativeCheck check;
   check.points = 1 + random_points;
   std::map<std::string, std::unique_ptr<DerivativeBackend>> backends;
-  for (const auto& name : derivative_backend_names()) {
-    backends[name] = make_derivative_backend(name, options);
+  for (const DerivativeMethod method : available_derivative_methods()) {
+    const std::string name(enum_name(method));
+    backends[name] = make_derivative_backend(method, options);
     if (name != check.reference) check.backends.push_back(name);
     if (backends[name]->name() != name) {
       check.fell_back.push_back(fmt::format("{} ran as {}", name, backends[name]->name()));

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/io/spec.hpp"
+#include "core/run/spec.hpp"
 
 namespace gaitopt {
 

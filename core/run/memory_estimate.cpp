@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/problems/registry.hpp"
+#include "core/run/spec.hpp"
 
 namespace gaitopt {
 namespace {
@@ -26,7 +27,7 @@ struct Sizes {
 
 Sizes sizes_at(const Spec& spec, int intervals) {
   Spec probe = spec;
-  probe.intervals = intervals;
+  probe.transcription.intervals = intervals;
   const auto session = make_session(probe);
   const Nlp& nlp = session->nlp();
   Sizes s;
@@ -58,7 +59,7 @@ MemoryEstimate estimate_solve_memory(const Spec& spec) {
   const int n1 = std::max(spec.problem_spec->min_intervals(), 10);
   const int n2 = 2 * n1;
   const Sizes a = sizes_at(spec, n1), b = sizes_at(spec, n2);
-  const double t = static_cast<double>(spec.intervals - n1) / (n2 - n1);
+  const double t = static_cast<double>(spec.transcription.intervals - n1) / (n2 - n1);
   auto extrapolate = [t](double at1, double at2) { return at1 + t * (at2 - at1); };
   MemoryEstimate e;
   e.variables = static_cast<std::int64_t>(extrapolate(a.variables, b.variables));
@@ -94,7 +95,7 @@ std::optional<double> available_memory_bytes() {
 }
 
 void refuse_if_too_large(const Spec& spec) {
-  if (spec.intervals <= 4 * spec.problem_spec->default_intervals()) return;
+  if (spec.transcription.intervals <= 4 * spec.problem_spec->default_intervals()) return;
   const std::optional<double> available = available_memory_bytes();
   if (!available) return;
   const MemoryEstimate e = estimate_solve_memory(spec);
@@ -103,7 +104,7 @@ void refuse_if_too_large(const Spec& spec) {
       "{}: transcription.intervals: {} intervals make {} variables and {} constraints; the solve "
       "would need about {} of memory and {} is available. Use fewer intervals (the problem's "
       "default is {}) or a machine (or Slurm --mem) with more memory",
-      spec.file, spec.intervals, e.variables, e.constraints, gib(e.bytes), gib(*available),
+      spec.file, spec.transcription.intervals, e.variables, e.constraints, gib(e.bytes), gib(*available),
       spec.problem_spec->default_intervals()));
 }
 

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "core/io/spec.hpp"
+#include "core/run/spec.hpp"
 
 namespace gaitopt {
 
@@ -19,7 +19,7 @@ struct MemoryEstimate {
 };
 
 /// Builds the spec's problem on two small meshes (no derivatives, no solver), extrapolates its
-/// sizes linearly to spec.intervals (every problem's sizes are affine in the interval count)
+/// sizes linearly to spec.transcription.intervals (every problem's sizes are affine in the interval count)
 /// and turns them into bytes with the per-entry costs measured in docs/design.md.
 MemoryEstimate estimate_solve_memory(const Spec& spec);
 

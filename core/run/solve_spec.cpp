@@ -9,6 +9,7 @@
 #include "core/common/cpu_timer.hpp"
 #include "core/common/stop_request.hpp"
 #include "core/ocp/radau_transcription.hpp"
+#include "core/report/option_listing.hpp"
 #include "core/run/memory_estimate.hpp"
 
 #include "core/solve/derivative_backend.hpp"
@@ -20,11 +21,8 @@ namespace fs = std::filesystem;
 
 BackendOptions backend_options(const Spec& spec) {
   BackendOptions o;
-  o.exact_hessian =
-      hessian_needs_second_derivatives(spec.solver.hessian) || spec.solver.finish.enabled();
-  o.compiler = spec.compiler;
-  o.flags = spec.compiler_flags;
-  o.cache_dir = spec.cache_dir;
+  o.exact_hessian = needs_second_derivatives(spec.solver.hessian) || spec.solver.finish.enabled();
+  o.codegen = spec.codegen;
   return o;
 }
 
@@ -112,13 +110,10 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   outcome.output_dir = output_dir;
   record.spec_file = spec.file;
   record.spec_yaml = effective_spec_yaml(spec);
-  record.linear_solver = spec.solver.linear_solver;
-  record.hessian = spec.solver.hessian;
-  record.lbfgs_system = spec.solver.lbfgs_system;
-  record.ordering = spec.solver.ordering;
-  record.blas_requested = spec.solver.blas;
+  record.solver = spec.solver;
+  SharedOptions shared = spec;  // visiting needs a mutable object; the copy is not changed
+  record.options = options_json([&](OptionVisitor& v) { shared.visit_all(v); });
   record.blas = loaded_blas();
-  for (const IpoptOption& o : spec.solver.extra) record.ipopt_options.emplace_back(o.name, o.text);
 
   std::error_code ec;
   fs::create_directories(output_dir, ec);
@@ -162,7 +157,7 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
     record.notes.push_back(fmt::format(
         "solver.blas: {} was asked for, and {} ran ({}): only the gaitopt command restarts "
         "itself on another BLAS",
-        spec.solver.blas, record.blas.name, record.blas.path));
+        enum_name(spec.solver.blas), record.blas.name, record.blas.path));
   }
   if (evaluator->threads() < spec.solver.threads) {
     record.notes.push_back(fmt::format("solver.threads: {} requested, {} used ({} kernels cannot "

@@ -5,9 +5,8 @@
 
 #include <memory>
 
-#include "core/io/spec.hpp"
+#include "core/run/spec.hpp"
 #include "core/ocp/nlp.hpp"
-#include "core/problems/registry.hpp"
 #include "core/solve/derivative_backend.hpp"
 #include "core/report/run_report.hpp"
 #include "core/solve/ipopt_solver.hpp"

@@ -54,11 +54,6 @@ fs::path multiarch_folder() {
 
 }  // namespace
 
-const std::vector<std::string>& blas_choice_names() {
-  static const std::vector<std::string> names{"reference", "openblas", "system"};
-  return names;
-}
-
 BlasLibrary loaded_blas() {
   BlasLibrary b;
   std::string file = loaded_object("libblas.so");
@@ -90,18 +85,18 @@ BlasLibrary loaded_blas() {
   return b;
 }
 
-bool blas_choice_met(const std::string& choice, const BlasLibrary& loaded) {
-  return choice == "system" || choice == loaded.family;
+bool blas_choice_met(BlasChoice choice, const BlasLibrary& loaded) {
+  return choice == BlasChoice::kSystem || enum_name(choice) == loaded.family;
 }
 
-std::vector<std::string> blas_folders(const std::string& choice, const std::string& where) {
+std::vector<std::string> blas_folders(BlasChoice choice, const std::string& where) {
   const fs::path lib = multiarch_folder();
   std::vector<std::string> folders;
   std::string package;
-  if (choice == "reference") {
+  if (choice == BlasChoice::kReference) {
     folders = {(lib / "blas").string(), (lib / "lapack").string()};
     package = "libblas3 liblapack3";
-  } else if (choice == "openblas") {
+  } else if (choice == BlasChoice::kOpenblas) {
     folders = {(lib / "openblas-serial").string()};
     package = "libopenblas0-serial";
   } else {
@@ -114,13 +109,13 @@ std::vector<std::string> blas_folders(const std::string& choice, const std::stri
       throw Error(fmt::format(
           "{}: '{}' needs Debian's {} ({} has no libblas.so.3); install it with "
           "'apt-get install {}', or use blas: system (the library the system selects)",
-          where, choice, package, f, package));
+          where, enum_name(choice), package, f, package));
     }
   }
   return folders;
 }
 
-void reexec_for_blas(const std::string& choice, char** argv, const std::string& where) {
+void reexec_for_blas(BlasChoice choice, char** argv, const std::string& where) {
   if (blas_choice_met(choice, loaded_blas())) return;
   const std::vector<std::string> folders = blas_folders(choice, where);
   if (std::getenv(kRestartedVariable) != nullptr) return;  // tried once; the report says
@@ -129,7 +124,7 @@ void reexec_for_blas(const std::string& choice, char** argv, const std::string& 
   if (const char* old = std::getenv("LD_LIBRARY_PATH")) path += old;
   if (!path.empty() && path.back() == ':') path.pop_back();
   setenv("LD_LIBRARY_PATH", path.c_str(), 1);
-  setenv(kRestartedVariable, choice.c_str(), 1);
+  setenv(kRestartedVariable, std::string(enum_name(choice)).c_str(), 1);
   execv("/proc/self/exe", argv);
   // exec failed: carry on with the loaded library (the report names it)
 }

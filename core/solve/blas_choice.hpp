@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "core/solve/solver_options.hpp"
+
 namespace gaitopt {
 
 /// The BLAS this process has loaded.
@@ -21,22 +23,19 @@ struct BlasLibrary {
   int threads = 1;      ///< threads it may use (OpenBLAS: openblas_get_num_threads)
 };
 
-/// "reference" | "openblas" | "system" (whatever the loader gives: no restart).
-const std::vector<std::string>& blas_choice_names();
-
 BlasLibrary loaded_blas();
 
 /// True when `choice` is satisfied by the loaded library.
-bool blas_choice_met(const std::string& choice, const BlasLibrary& loaded);
+bool blas_choice_met(BlasChoice choice, const BlasLibrary& loaded);
 
 /// Folders to put first on LD_LIBRARY_PATH for `choice` (BLAS and LAPACK), or throws
 /// gaitopt::Error naming `where` and the Debian package to install when they are absent.
-std::vector<std::string> blas_folders(const std::string& choice, const std::string& where);
+std::vector<std::string> blas_folders(BlasChoice choice, const std::string& where);
 
 /// For the gaitopt command: when the loaded BLAS does not meet `choice`, restarts the process
 /// (argv as given) with the chosen library first on LD_LIBRARY_PATH. Returns when no restart
 /// is needed, or after a restart that did not help (the report then names the library that
 /// ran). Throws gaitopt::Error when the chosen library is not installed.
-void reexec_for_blas(const std::string& choice, char** argv, const std::string& where);
+void reexec_for_blas(BlasChoice choice, char** argv, const std::string& where);
 
 }  // namespace gaitopt

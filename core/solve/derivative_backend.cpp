@@ -8,38 +8,47 @@
 
 namespace gaitopt {
 
-const std::vector<std::string>& derivative_backend_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n{"codegen", "vm", "fd"};
-    if (adolc_available()) n.insert(n.begin() + 2, "adolc");
-    return n;
-  }();
-  return names;
+std::string derivative_method_unavailable(DerivativeMethod method) {
+  if (method == DerivativeMethod::kAdolc && !adolc_available()) {
+    return "adolc is unavailable: gaitopt was built without ADOL-C (install libadolc-dev and "
+           "rebuild)";
+  }
+  return "";
+}
+
+std::vector<DerivativeMethod> available_derivative_methods() {
+  std::vector<DerivativeMethod> methods;
+  for (const auto& v : EnumTable<DerivativeMethod>::values) {
+    if (derivative_method_unavailable(v.value).empty()) methods.push_back(v.value);
+  }
+  return methods;
 }
 
 void KernelDerivatives::hessian(const double*, const double*, double, const double*, double*) {
   throw InternalError("this derivative backend has no Hessian");
 }
 
-std::unique_ptr<DerivativeBackend> make_derivative_backend(const std::string& name,
+std::unique_ptr<DerivativeBackend> make_derivative_backend(DerivativeMethod method,
                                                            const BackendOptions& options) {
-  if (name == "fd") return std::make_unique<FiniteDifferenceBackend>();
-  if (name == "vm") return std::make_unique<VmBackend>(options);
-  if (name == "adolc") return make_adolc_backend(options);
-  if (name == "codegen") {
-    if (!ad::compiler_available(options.compiler)) {
-      auto vm = std::make_unique<VmBackend>(options);
-      fmt::print(stderr,
-                 "gaitopt: warning: C compiler '{}' not found; derivatives: codegen falls back "
-                 "to vm (the interpreter, same results, slower). Install gcc or set "
-                 "codegen.compiler.\n",
-                 options.compiler);
-      return vm;
-    }
-    return std::make_unique<CodegenBackend>(options);
+  switch (method) {
+    case DerivativeMethod::kFd:
+      return std::make_unique<FiniteDifferenceBackend>();
+    case DerivativeMethod::kVm:
+      return std::make_unique<VmBackend>(options);
+    case DerivativeMethod::kAdolc:
+      return make_adolc_backend(options);
+    case DerivativeMethod::kCodegen:
+      if (!ad::compiler_available(options.codegen.compiler)) {
+        fmt::print(stderr,
+                   "gaitopt: warning: C compiler '{}' not found; derivatives: codegen falls "
+                   "back to vm (the interpreter, same results, slower). Install gcc or set "
+                   "codegen.compiler.\n",
+                   options.codegen.compiler);
+        return std::make_unique<VmBackend>(options);
+      }
+      return std::make_unique<CodegenBackend>(options);
   }
-  throw Error(fmt::format("unknown derivative backend '{}' (valid: {})", name,
-                          fmt::join(derivative_backend_names(), ", ")));
+  throw InternalError("internal error: unknown derivative method");
 }
 
 }  // namespace gaitopt

@@ -1,15 +1,18 @@
 #pragma once
-// The interface every derivative backend implements (fd now; codegen, vm and adolc plug in
-// here). A backend prepares one KernelDerivatives per kernel; the NlpEvaluator evaluates it
-// once per instance and scatters the blocks into IPOPT's vectors.
+// The interface every derivative backend implements (codegen, vm, adolc, fd). A backend
+// prepares one KernelDerivatives per kernel; the NlpEvaluator evaluates it once per instance
+// and scatters the blocks into IPOPT's vectors.
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "core/ocp/kernel.hpp"
+#include "core/ad/compiler.hpp"
+#include "core/common/options.hpp"
 #include "core/common/sparsity.hpp"
+#include "core/ocp/kernel.hpp"
 #include "core/ocp/kernel_structure.hpp"
 
 namespace gaitopt {
@@ -55,20 +58,34 @@ class DerivativeBackend {
   std::vector<std::string> notes_;
 };
 
+/// How derivatives are computed (the spec's `derivatives:`), the seed paper's comparison.
+enum class DerivativeMethod { kCodegen, kVm, kAdolc, kFd };
+template <>
+struct EnumTable<DerivativeMethod> {
+  static constexpr std::array<EnumValue<DerivativeMethod>, 4> values{{
+      {DerivativeMethod::kCodegen, "codegen",
+       "trace, generate C for values and derivatives, compile and load it (cached)"},
+      {DerivativeMethod::kVm, "vm", "the same expression graph run by gaitopt's interpreter"},
+      {DerivativeMethod::kAdolc, "adolc", "the same kernels taped with ADOL-C"},
+      {DerivativeMethod::kFd, "fd", "forward finite differences (no second derivatives)"},
+  }};
+};
+
+/// Why `method` cannot be used in this build ("" when it can): adolc without ADOL-C.
+std::string derivative_method_unavailable(DerivativeMethod method);
+
+/// The methods this build can use, in the order shown to users.
+std::vector<DerivativeMethod> available_derivative_methods();
+
 struct BackendOptions {
-  bool exact_hessian = false;    ///< prepare second derivatives (hessian: exact)
-  std::string compiler = "cc";   ///< codegen: C compiler
-  std::string flags = "-O1";     ///< codegen: its flags
-  std::string cache_dir;         ///< codegen: "" = the default cache folder
+  bool exact_hessian = false;  ///< prepare second derivatives (hessian: exact)
+  ad::CompilerOptions codegen;  ///< the C compiler, its flags and the kernel cache
   /// Told what a long preparation step is doing (e.g. compiling a kernel); may be empty.
   std::function<void(const std::string&)> on_progress;
 };
 
-/// Backends this build knows, in the order shown to users.
-const std::vector<std::string>& derivative_backend_names();
-
-/// The backend called `name` (one of derivative_backend_names()).
-std::unique_ptr<DerivativeBackend> make_derivative_backend(const std::string& name,
+/// The backend of `method`; throws gaitopt::Error when it is unavailable in this build.
+std::unique_ptr<DerivativeBackend> make_derivative_backend(DerivativeMethod method,
                                                            const BackendOptions& options = {});
 
 }  // namespace gaitopt

@@ -145,7 +145,7 @@ std::unique_ptr<KernelDerivatives> CodegenBackend::prepare(const Kernel& kernel,
   const double t0 = process_cpu_seconds();
   const ad::GeneratedC source = ad::generate_c(kernel.name(), hash, functions);
   const double generate_seconds = process_cpu_seconds() - t0;
-  ad::CompilerOptions compiler{options_.compiler, options_.flags, options_.cache_dir};
+  const ad::CompilerOptions& compiler = options_.codegen;
   if (options_.on_progress && compiler.compiler != ad::kLibtcc && source.lines() > 100000) {
     options_.on_progress(fmt::format(
         "preparing {}: {} lines of C in {} translation units ({} {}; compiled once, then "

@@ -290,6 +290,29 @@ class GaitoptTnlp : public Ipopt::TNLP {
   PrimalDualPoint final_point_;
 };
 
+// IPOPT's spellings of gaitopt's modes (the spec's names are gaitopt's: they happen to agree
+// today, but only this mapping is IPOPT's).
+const char* ipopt_value(LinearSolver s) {
+  switch (s) {
+    case LinearSolver::kMumps: return "mumps";
+    case LinearSolver::kMa27: return "ma27";
+    case LinearSolver::kMa57: return "ma57";
+    case LinearSolver::kMa77: return "ma77";
+    case LinearSolver::kMa86: return "ma86";
+    case LinearSolver::kMa97: return "ma97";
+    case LinearSolver::kPardiso: return "pardiso";
+  }
+  throw InternalError("internal error: unknown linear solver");
+}
+
+const char* ipopt_value(MuStrategy m) {
+  return m == MuStrategy::kMonotone ? "monotone" : "adaptive";
+}
+
+const char* ipopt_value(LbfgsSystem l) {
+  return l == LbfgsSystem::kShermanMorrison ? "sherman-morrison" : "extended";
+}
+
 // Sets one pass-through option with the type IPOPT registered for it.
 void set_extra_option(Ipopt::IpoptApplication& app, const IpoptOption& opt) {
   auto reg = app.RegOptions()->GetOption(opt.name);
@@ -347,12 +370,13 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> configured_application(const SolverOpti
   auto opts = app->Options();
   opts->SetNumericValue("tol", o.tol);
   opts->SetIntegerValue("max_iter", o.max_iter);
-  opts->SetStringValue("mu_strategy", o.mu_strategy);
-  opts->SetStringValue("linear_solver", o.linear_solver);
-  opts->SetStringValue("hessian_approximation",
-                       o.hessian == "limited-memory" ? "limited-memory" : "exact");
-  if (o.hessian == "limited-memory") {
-    opts->SetStringValue("limited_memory_aug_solver", o.lbfgs_system);
+  opts->SetStringValue("mu_strategy", ipopt_value(o.mu_strategy));
+  opts->SetStringValue("linear_solver", ipopt_value(o.linear_solver));
+  opts->SetStringValue("hessian_approximation", o.hessian == HessianMode::kLimitedMemory
+                                                    ? "limited-memory"
+                                                    : "exact");
+  if (o.hessian == HessianMode::kLimitedMemory) {
+    opts->SetStringValue("limited_memory_aug_solver", ipopt_value(o.lbfgs_system));
   }
   opts->SetIntegerValue("file_print_level", o.print_level);
   opts->SetIntegerValue("print_level", 0);  // the console shows gaitopt's progress instead
@@ -419,7 +443,7 @@ struct StageOutcome {
 // The adapter for a stage solved with `o` (its Hessian mode).
 Ipopt::SmartPtr<GaitoptTnlp> make_tnlp(NlpEvaluator& ev, const SolverOptions& o,
                                        const ProgressCallback& progress, SolveResult& result) {
-  return new GaitoptTnlp(ev, hessian_needs_second_derivatives(o.hessian), o.hessian == "exact",
+  return new GaitoptTnlp(ev, needs_second_derivatives(o.hessian), o.hessian == HessianMode::kExact,
                          progress, result);
 }
 
@@ -474,19 +498,20 @@ SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
   keep_freed_memory_for_reuse();
   make_orderings_reproducible();
   SolveResult result;
-  const bool exact = hessian_needs_second_derivatives(options.hessian);
+  const bool exact = needs_second_derivatives(options.hessian);
   const FinishOptions& finish = options.finish;
   if ((exact || finish.enabled()) && !ev.has_hessian()) {
     throw Error(fmt::format("hessian: {} needs second derivatives, which derivatives: {} "
                             "does not provide; use hessian: limited-memory",
-                            exact ? options.hessian : "exact (solver.finish)", ev.backend_name()));
+                            exact ? enum_name(options.hessian) : "exact (solver.finish)",
+                            ev.backend_name()));
   }
   auto app = configured_application(options);
   if (!log_file.empty()) app->Options()->SetStringValue("output_file", log_file);
   const auto tnlp = make_tnlp(ev, options, progress, result);
   if (finish.enabled()) tnlp->stop_when(finish.mu, finish.error);
   ev.reset_times();
-  begin_mumps_accounting(kkt_ordering_from_name(options.ordering));
+  begin_mumps_accounting(options.ordering);
   const double cpu0 = process_cpu_seconds(), wall0 = wall_seconds();
   StageOutcome stage = run_stage(*app, tnlp);
   Ipopt::ApplicationReturnStatus status = stage.status;
@@ -502,7 +527,7 @@ SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
     f.switch_objective = result.objective;
     const PrimalDualPoint& switch_point = tnlp->final_point();  // the first stage's, kept alive
     SolverOptions exact_options = options;
-    exact_options.hessian = "exact";
+    exact_options.hessian = HessianMode::kExact;
     exact_options.tol = finish.tol;
     exact_options.max_iter = std::max(0, options.max_iter - stage.iterations);
     const StageOutcome fin = run_restart(ev, exact_options, switch_point, f.switch_mu,

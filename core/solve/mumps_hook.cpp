@@ -133,17 +133,6 @@ std::string ordering_name(int infog7) {
 
 }  // namespace
 
-const std::vector<std::string>& kkt_ordering_names() {
-  static const std::vector<std::string> names{"automatic", "metis"};
-  return names;
-}
-
-KktOrdering kkt_ordering_from_name(const std::string& name) {
-  if (name == "automatic") return KktOrdering::kAutomatic;
-  if (name == "metis") return KktOrdering::kMetis;
-  throw InternalError("unknown KKT ordering '" + name + "'");
-}
-
 void begin_mumps_accounting(KktOrdering ordering) {
   state().ordering = ordering;
   state().activity = MumpsActivity{};

@@ -10,15 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "core/solve/solver_options.hpp"
+
 namespace gaitopt {
-
-/// Fill-reducing ordering of the KKT matrix.
-///   automatic: MUMPS's own choice (SCOTCH in Debian's build; IPOPT's mumps_pivot_order)
-///   metis:     METIS_NodeND on the matrix's pattern, computed once per analysis
-enum class KktOrdering { kAutomatic, kMetis };
-
-const std::vector<std::string>& kkt_ordering_names();  ///< "automatic", "metis"
-KktOrdering kkt_ordering_from_name(const std::string& name);
 
 /// What MUMPS did during one solve.
 struct MumpsActivity {

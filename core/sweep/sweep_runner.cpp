@@ -21,7 +21,7 @@
 #include "core/common/stop_request.hpp"
 #include "core/common/subprocess.hpp"
 #include "core/common/text_hash.hpp"
-#include "core/problems/registry.hpp"
+#include "core/run/spec.hpp"
 
 namespace gaitopt {
 namespace fs = std::filesystem;

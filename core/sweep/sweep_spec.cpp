@@ -9,7 +9,7 @@
 
 #include "core/common/error.hpp"
 #include "core/io/yaml_reader.hpp"
-#include "core/problems/registry.hpp"
+#include "core/run/spec.hpp"
 
 namespace gaitopt {
 namespace fs = std::filesystem;

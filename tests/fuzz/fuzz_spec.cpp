@@ -6,8 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/io/spec.hpp"
-#include "core/problems/registry.hpp"
+#include "core/run/spec.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

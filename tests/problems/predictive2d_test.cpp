@@ -50,7 +50,7 @@ TEST(Predictive2d, ObjectiveAndSpeedAtTheQuasiRandomGuess) {
   const Gait2d g;
   const int N = 6;
   const Nlp nlp = transcribe_radau(g.problem, N, predictive2d_guess(g.problem, quasi_random_guess(g.problem, N)));
-  auto backend = make_derivative_backend("vm", {});
+  auto backend = make_derivative_backend(DerivativeMethod::kVm, {});
   NlpEvaluator ev(nlp, *backend);
   const double step = 0.6 * 1.33 / (N - 1);
   const double distance = 0.6 * 1.33 + step;  // the last mesh state is one step further
@@ -80,7 +80,7 @@ TEST(Predictive2d, MetabolicTermEntersAtMeshPointsTimesIntervalPerDistance) {
   const OcpGuess guess = predictive2d_guess(with, motion_guess(with, motion, N, {}, notes));
   const Nlp nlp_on = transcribe_radau(with, N, guess);
   const Nlp nlp_off = transcribe_radau(g.problem, N, guess);
-  auto backend = make_derivative_backend("vm", {});
+  auto backend = make_derivative_backend(DerivativeMethod::kVm, {});
   NlpEvaluator ev_on(nlp_on, *backend), ev_off(nlp_off, *backend);
   const double T = 0.6, h = T / N;
   const int fwd = g.problem.x_q(g.problem.forward_dof());
@@ -134,7 +134,7 @@ void check_exact_derivatives(const Predictive2dProblem& problem) {
   const Nlp nlp = transcribe_radau(problem, N, predictive2d_guess(problem, motion_guess(problem, motion, N, {}, notes)));
   BackendOptions options;
   options.exact_hessian = true;
-  auto backend = make_derivative_backend("vm", options);
+  auto backend = make_derivative_backend(DerivativeMethod::kVm, options);
   NlpEvaluator ev(nlp, *backend);
   const int n = nlp.n_variables(), m = nlp.n_constraints();
   std::vector<double> x = nlp.x_start();

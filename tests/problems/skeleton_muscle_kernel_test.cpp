@@ -23,7 +23,8 @@ struct PreparedBackends {
   PreparedBackends(const std::vector<std::string>& names, const Kernel& kernel,
                    const KernelStructure& s, const BackendOptions& o) {
     for (const auto& n : names) {
-      backends.push_back(make_derivative_backend(n, n == "fd" ? BackendOptions{} : o));
+      backends.push_back(make_derivative_backend(*enum_from_name<DerivativeMethod>(n),
+                                                 n == "fd" ? BackendOptions{} : o));
       EXPECT_EQ(backends.back()->name(), n) << n << " ran as " << backends.back()->name();
       d.push_back(backends.back()->prepare(kernel, s));
     }
@@ -70,7 +71,7 @@ TEST(SkeletonMuscleKernel, Gait2dBackendsAgree) {
   const KernelStructure s = analyze_structure(kernel);
   BackendOptions o;
   o.exact_hessian = true;
-  o.cache_dir = (std::filesystem::temp_directory_path() / "gaitopt_msk_cache").string();
+  o.codegen.cache_dir = (std::filesystem::temp_directory_path() / "gaitopt_msk_cache").string();
   std::vector<std::string> names{"codegen", "vm", "fd"};
   if (adolc_available()) names.push_back("adolc");
   PreparedBackends prepared(names, kernel, s, o);
@@ -138,8 +139,8 @@ TEST(SkeletonMuscleKernel, Subject3dWithContactBackendsAgree) {
   ASSERT_EQ(nm, 92);
   const KernelStructure s = analyze_structure(kernel);
   BackendOptions o;
-  o.compiler = "libtcc";
-  o.cache_dir = (std::filesystem::temp_directory_path() / "gaitopt_msk_cache").string();
+  o.codegen.compiler = "libtcc";
+  o.codegen.cache_dir = (std::filesystem::temp_directory_path() / "gaitopt_msk_cache").string();
   std::vector<std::string> names{"vm", "codegen", "fd"};
   if (adolc_available()) names.push_back("adolc");
   PreparedBackends prepared(names, kernel, s, o);

@@ -10,7 +10,7 @@
 #include "core/io/motion_file.hpp"
 #include "core/io/surrogate_file.hpp"
 #include "core/ocp/radau_transcription.hpp"
-#include "core/problems/registry.hpp"
+#include "core/run/spec.hpp"
 #include "core/problems/tracking3d/tracking3d_guess.hpp"
 #include "core/problems/tracking3d/tracking3d_problem.hpp"
 #include "tests/test_support.hpp"

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/common/error.hpp"
-#include "core/problems/registry.hpp"
+#include "core/run/spec.hpp"
 #include "core/run/memory_estimate.hpp"
 #include "tests/test_support.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/io/spec.hpp"
+#include "core/run/spec.hpp"
 #include "core/ocp/kernel_structure.hpp"
 #include "core/run/solve_spec.hpp"
 #include "tests/test_support.hpp"
@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 BackendOptions options_with_hessian() {
   BackendOptions o;
   o.exact_hessian = true;
-  o.cache_dir = (fs::temp_directory_path() / "gaitopt_backends_test_cache").string();
+  o.codegen.cache_dir = (fs::temp_directory_path() / "gaitopt_backends_test_cache").string();
   return o;
 }
 
@@ -38,7 +38,7 @@ TEST(Backends, EveryBackendIsBuiltAndRunsUnderCi) {
   EXPECT_TRUE(adolc_available()) << "gaitopt was built without ADOL-C (libadolc-dev)";
   EXPECT_TRUE(ad::libtcc_available()) << "gaitopt was built without libtcc (libtcc-dev)";
   EXPECT_TRUE(ad::compiler_available("cc")) << "no C compiler 'cc' for the codegen backend";
-  EXPECT_EQ(make_derivative_backend("codegen", options_with_hessian())->name(), "codegen");
+  EXPECT_EQ(make_derivative_backend(DerivativeMethod::kCodegen, options_with_hessian())->name(), "codegen");
 }
 
 class PendulumKernels : public ::testing::TestWithParam<int> {};
@@ -48,15 +48,15 @@ TEST_P(PendulumKernels, AgreeAcrossBackends) {
   const PendulumProblem problem(testing::pendulum_options(n));
   const RadauIntervalKernel<PendulumProblem> kernel(problem);
   const KernelStructure s = analyze_structure(kernel);
-  auto codegen = make_derivative_backend("codegen", options_with_hessian());
+  auto codegen = make_derivative_backend(DerivativeMethod::kCodegen, options_with_hessian());
   ASSERT_EQ(codegen->name(), "codegen") << "codegen fell back to the vm: no C compiler";
-  auto vm = make_derivative_backend("vm", options_with_hessian());
-  auto fd = make_derivative_backend("fd");
+  auto vm = make_derivative_backend(DerivativeMethod::kVm, options_with_hessian());
+  auto fd = make_derivative_backend(DerivativeMethod::kFd);
   auto dc = codegen->prepare(kernel, s), dv = vm->prepare(kernel, s), df = fd->prepare(kernel, s);
   std::unique_ptr<DerivativeBackend> adolc;
   std::unique_ptr<KernelDerivatives> da;
   if (adolc_available()) {
-    adolc = make_derivative_backend("adolc", options_with_hessian());
+    adolc = make_derivative_backend(DerivativeMethod::kAdolc, options_with_hessian());
     da = adolc->prepare(kernel, s);
     ASSERT_NE(da->hessian_structure(), nullptr);
     EXPECT_EQ(da->hessian_structure()->row, dc->hessian_structure()->row) << "same Hessian pattern";
@@ -166,7 +166,7 @@ TEST(ExactHessian, ReachesThePapersOptimumInFewIterations) {
   if (adolc_available()) backends.push_back("adolc");
   for (const std::string& backend : backends) {
     const Spec spec = load_spec(file, {"derivatives=" + backend, "solver.hessian=exact",
-                                       "codegen.cache_dir=" + options_with_hessian().cache_dir});
+                                       "codegen.cache_dir=" + options_with_hessian().codegen.cache_dir});
     const RunOutcome o =
         solve_spec(spec, (fs::temp_directory_path() / "gaitopt_exact" / backend).string(), {});
     ASSERT_TRUE(o.record.result.success) << backend;
@@ -206,7 +206,7 @@ TEST(AdolcBackend, TapesALargeKernelInMemory) {
   fs::current_path(dir);
   const LongRecurrenceKernel kernel;
   const KernelStructure s = analyze_structure(kernel);
-  auto backend = make_derivative_backend("adolc");
+  auto backend = make_derivative_backend(DerivativeMethod::kAdolc);
   auto derivatives = backend->prepare(kernel, s);
   const double in[2] = {0.6, 0.3};
   std::vector<double> jac(s.jacobian.nnz()), out(1);

@@ -59,7 +59,7 @@ TEST(NlpEvaluator, TwoThreadsEvaluateLikeOne) {
   const Nlp nlp = transcribe_radau(problem, N, pendulum_guess(problem, zero_trajectories(n, N)));
   BackendOptions options;
   options.exact_hessian = true;
-  auto backend = make_derivative_backend("vm", options);
+  auto backend = make_derivative_backend(DerivativeMethod::kVm, options);
   NlpEvaluator one(nlp, *backend), two(nlp, *backend, 2);
   EXPECT_EQ(one.threads(), 1);
   EXPECT_EQ(two.threads(), 2);
@@ -111,7 +111,7 @@ TEST(NlpEvaluator, VariableReadTwiceHasTheRightHessian) {
   nlp.add_instance(id, {1, 0}, {}, {0.0}, {0.0});
   BackendOptions options;
   options.exact_hessian = true;
-  auto backend = make_derivative_backend("vm", options);
+  auto backend = make_derivative_backend(DerivativeMethod::kVm, options);
   NlpEvaluator ev(nlp, *backend);
   const std::vector<double> x{0.7, -0.4};
   const double sigma = 1.3;

@@ -77,7 +77,7 @@ void PendulumSpec::read_problem(MapReader& top) {
   ocp.finish();
 }
 
-void PendulumSpec::read_guess(MapReader& top, const Spec&) {
+void PendulumSpec::read_guess(MapReader& top, const TranscriptionOptions&) {
   MapReader g = top.map("initial_guess");
   guess.number = g.integer("number", 1, 1, 1000000);
   guess.seed = static_cast<unsigned>(g.integer("seed", guess.number, 0, 2147483647));

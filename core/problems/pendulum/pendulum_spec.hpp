@@ -4,7 +4,8 @@
 
 #include <string>
 
-#include "core/io/spec.hpp"
+#include "core/io/data_dirs.hpp"
+#include "core/problems/problem_spec.hpp"
 #include "core/problems/pendulum/pendulum_problem.hpp"
 
 namespace gaitopt {
@@ -24,7 +25,7 @@ class PendulumSpec : public ProblemSpec {
   PendulumGuessSpec guess;
 
   void read_problem(MapReader& top) override;
-  void read_guess(MapReader& top, const Spec& spec) override;
+  void read_guess(MapReader& top, const TranscriptionOptions& transcription) override;
   /// The paper's mesh per pendulum size (FORMULATION §1.3).
   int default_intervals() const override;
   int min_intervals() const override { return 1; }

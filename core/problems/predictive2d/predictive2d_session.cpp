@@ -23,12 +23,12 @@ namespace {
 
 class Predictive2dSession : public ProblemSession {
  public:
-  explicit Predictive2dSession(const Spec& spec)
-      : spec_(spec), section_(spec.section<Predictive2dSpec>()),
+  Predictive2dSession(const Predictive2dSpec& section, int intervals)
+      : intervals_(intervals), section_(section),
         model_(load_model(section_.model_file)),
         problem_(model_, read_surrogates_yaml(section_.surrogate_file, model_.model, model_.muscles),
                  section_.options) {
-    const int N = spec.intervals;
+    const int N = intervals;
     CoordinateGuess coords;
     if (section_.guess.number == 1) {
       coords = quasi_random_guess(problem_, N);
@@ -46,7 +46,7 @@ class Predictive2dSession : public ProblemSession {
   void write_results(const std::string& dir, const std::vector<double>& x,
                      RunRecord& record) const override {
     const OcpDescription& d = problem_.description();
-    const int N = spec_.intervals;
+    const int N = intervals_;
     write_solution_csv((fs::path(dir) / "solution.csv").string(), d,
                        extract_radau_trajectory(d, N, x));
     record.files.push_back("solution.csv — the half gait cycle: time, states and controls at t0 "
@@ -129,7 +129,7 @@ class Predictive2dSession : public ProblemSession {
   }
 
  private:
-  const Spec& spec_;
+  int intervals_;
   const Predictive2dSpec& section_;
   ModelFile model_;
   Predictive2dProblem problem_;
@@ -141,7 +141,10 @@ ProblemType predictive2d_type() {
   return {"predictive2d",
           "2D muscle-driven predictive simulation of walking (the paper's example 2)",
           [] { return std::make_unique<Predictive2dSpec>(); },
-          [](const Spec& spec) { return std::make_unique<Predictive2dSession>(spec); }};
+          [](const ProblemSpec& section, const TranscriptionOptions& t) {
+            return std::make_unique<Predictive2dSession>(section_as<Predictive2dSpec>(section),
+                                                         t.intervals);
+          }};
 }
 
 }  // namespace gaitopt

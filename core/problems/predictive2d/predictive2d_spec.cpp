@@ -89,7 +89,7 @@ void Predictive2dSpec::read_problem(MapReader& top) {
   ocp.finish();
 }
 
-void Predictive2dSpec::read_guess(MapReader& top, const Spec&) {
+void Predictive2dSpec::read_guess(MapReader& top, const TranscriptionOptions&) {
   MapReader g = top.map("initial_guess");
   guess.number = g.integer("number", 2, 1, 3);
   const char* motions[] = {"", "ik_walking_half_cycle.mot", "ik_running_half_cycle.mot"};

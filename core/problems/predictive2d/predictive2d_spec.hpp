@@ -5,7 +5,8 @@
 
 #include <string>
 
-#include "core/io/spec.hpp"
+#include "core/io/data_dirs.hpp"
+#include "core/problems/problem_spec.hpp"
 #include "core/problems/predictive2d/predictive2d_guess.hpp"
 #include "core/problems/predictive2d/predictive2d_problem.hpp"
 
@@ -27,7 +28,7 @@ class Predictive2dSpec : public ProblemSpec {
   Predictive2dGuessSpec guess;
 
   void read_problem(MapReader& top) override;
-  void read_guess(MapReader& top, const Spec& spec) override;
+  void read_guess(MapReader& top, const TranscriptionOptions& transcription) override;
   void emit_problem(YAML::Emitter& e) const override;
   void emit_guess(YAML::Emitter& e) const override;
 };

@@ -22,20 +22,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::unique_ptr<Tracking3dProblem> make_problem(const Spec& spec, const Tracking3dSpec& s) {
+std::unique_ptr<Tracking3dProblem> make_problem(const Tracking3dSpec& s, int intervals) {
   const ModelFile model = load_model(s.files.model);
   TrackedTrial trial = process_trial(
       read_motion_table(s.files.ik), read_motion_table(s.files.id), read_motion_table(s.files.grf),
       Tracking3dProblem::dof_names(model), Tracking3dProblem::dof_rotational(model),
-      spec.intervals, s.processing);
+      intervals, s.processing);
   return std::make_unique<Tracking3dProblem>(model, read_surrogates_yaml(s.files.surrogates, model.model, model.muscles),
                                              std::move(trial), s.options);
 }
 
 class Tracking3dSession : public ProblemSession {
  public:
-  explicit Tracking3dSession(const Spec& spec)
-      : spec_(spec), section_(spec.section<Tracking3dSpec>()), problem_(make_problem(spec, section_)) {
+  Tracking3dSession(const Tracking3dSpec& section, int intervals)
+      : intervals_(intervals), section_(section), problem_(make_problem(section_, intervals)) {
     std::unique_ptr<MuscleRedundancyGuess> muscles;
     if (section_.guess.number == 3) {
       muscles = std::make_unique<MuscleRedundancyGuess>(MuscleRedundancyGuess{
@@ -45,8 +45,8 @@ class Tracking3dSession : public ProblemSession {
           read_muscle_guess_table(section_.files.tendon_force_rate)});
     }
     const OcpGuess guess =
-        tracking3d_guess(*problem_, spec.intervals, section_.guess, muscles.get(), notes_);
-    nlp_ = transcribe_radau(*problem_, spec.intervals, guess);
+        tracking3d_guess(*problem_, intervals, section_.guess, muscles.get(), notes_);
+    nlp_ = transcribe_radau(*problem_, intervals, guess);
 
     std::vector<std::string> actuated;
     for (int j = 0; j < problem_->n_actuator(); ++j) {
@@ -67,7 +67,7 @@ class Tracking3dSession : public ProblemSession {
                      RunRecord& record) const override {
     const Tracking3dProblem& p = *problem_;
     const OcpDescription& d = p.description();
-    const int N = spec_.intervals;
+    const int N = intervals_;
     Trajectory all = extract_radau_trajectory(d, N, x);
     for (double& t : all.time) t += p.trial().window_start;
     write_solution_csv((fs::path(dir) / "solution.csv").string(), d, all);
@@ -151,7 +151,7 @@ class Tracking3dSession : public ProblemSession {
   }
 
  private:
-  const Spec& spec_;
+  int intervals_;
   const Tracking3dSpec& section_;
   std::unique_ptr<Tracking3dProblem> problem_;
 };
@@ -163,7 +163,10 @@ ProblemType tracking3d_type() {
           "3D muscle-driven tracking of walking with contact-model calibration (the paper's "
           "example 3)",
           [] { return std::make_unique<Tracking3dSpec>(); },
-          [](const Spec& spec) { return std::make_unique<Tracking3dSession>(spec); }};
+          [](const ProblemSpec& section, const TranscriptionOptions& t) {
+            return std::make_unique<Tracking3dSession>(section_as<Tracking3dSpec>(section),
+                                                       t.intervals);
+          }};
 }
 
 }  // namespace gaitopt

@@ -215,14 +215,14 @@ void Tracking3dSpec::read_problem(MapReader& top) {
   ocp.finish();
 }
 
-void Tracking3dSpec::read_guess(MapReader& top, const Spec& spec) {
+void Tracking3dSpec::read_guess(MapReader& top, const TranscriptionOptions& transcription) {
   MapReader g = top.map("initial_guess");
   guess.number = g.integer("number", 2, 1, 3);
   guess.acceleration_cutoff_hz = processing.acceleration_cutoff_hz;
-  if (guess.number >= 2 && spec.intervals < 7) {
+  if (guess.number >= 2 && transcription.intervals < 7) {
     g.fail("number", fmt::format("initial guess {} filters the tracked data, which needs at least "
                                  "7 mesh intervals (transcription.intervals is {}); use guess 1",
-                                 guess.number, spec.intervals));
+                                 guess.number, transcription.intervals));
   }
   guess.pelvis_height = g.number("pelvis_height", 0.9385, 0, 10);
   const fs::path data = fs::path(gaitopt_data_dir()) / "tracking3d";

@@ -6,7 +6,8 @@
 
 #include <string>
 
-#include "core/io/spec.hpp"
+#include "core/io/data_dirs.hpp"
+#include "core/problems/problem_spec.hpp"
 #include "core/problems/tracking3d/tracked_trial.hpp"
 #include "core/problems/tracking3d/tracking3d_guess.hpp"
 #include "core/problems/tracking3d/tracking3d_problem.hpp"
@@ -29,7 +30,7 @@ class Tracking3dSpec : public ProblemSpec {
   Tracking3dGuessOptions guess;
 
   void read_problem(MapReader& top) override;
-  void read_guess(MapReader& top, const Spec& spec) override;
+  void read_guess(MapReader& top, const TranscriptionOptions& transcription) override;
   void emit_problem(YAML::Emitter& e) const override;
   void emit_guess(YAML::Emitter& e) const override;
 };

@@ -5,9 +5,13 @@
 
 #include <algorithm>
 #include <fstream>
+#include <set>
 
 #include "core/problems/pendulum/pendulum_spec.hpp"
-#include "core/problems/registry.hpp"
+#include "core/io/option_emitter.hpp"
+#include "core/io/option_reader.hpp"
+#include "core/report/option_listing.hpp"
+#include "core/run/spec.hpp"
 #include "tests/test_support.hpp"
 
 namespace gaitopt {
@@ -42,16 +46,16 @@ TEST(Spec, DefaultsFollowThePaper) {
   const Spec s = load_spec(write_spec("minimal", kMinimal));
   EXPECT_EQ(s.problem, "pendulum");
   EXPECT_EQ(s.section<PendulumSpec>().options.dofs, 3);
-  EXPECT_EQ(s.intervals, 25);
-  EXPECT_EQ(s.derivatives, "codegen");
-  EXPECT_EQ(s.solver.linear_solver, "mumps");
-  EXPECT_EQ(s.solver.hessian, "limited-memory");
+  EXPECT_EQ(s.transcription.intervals, 25);
+  EXPECT_EQ(s.derivatives, DerivativeMethod::kCodegen);
+  EXPECT_EQ(s.solver.linear_solver, LinearSolver::kMumps);
+  EXPECT_EQ(s.solver.hessian, HessianMode::kLimitedMemory);
   EXPECT_DOUBLE_EQ(s.solver.tol, 1e-6);
-  EXPECT_EQ(s.solver.mu_strategy, "adaptive");
-  EXPECT_EQ(s.solver.lbfgs_system, "extended");  // gaitopt's; the paper's specs pin IPOPT's
+  EXPECT_EQ(s.solver.mu_strategy, MuStrategy::kAdaptive);
+  EXPECT_EQ(s.solver.lbfgs_system, LbfgsSystem::kExtended);  // gaitopt's; the paper's specs pin IPOPT's
   EXPECT_EQ(s.section<PendulumSpec>().options.perturbation_time.size(), 100u);
   EXPECT_DOUBLE_EQ(s.section<PendulumSpec>().options.links[1].mass, 46.0);
-  EXPECT_EQ(s.output_dir, "reports/minimal");
+  EXPECT_EQ(s.output.dir, "reports/minimal");
 }
 
 TEST(Spec, SetOverridesAnyKey) {
@@ -59,7 +63,7 @@ TEST(Spec, SetOverridesAnyKey) {
                            {"solver.tol=1e-8", "transcription.intervals=10",
                             "initial_guess.number=4", "ocp.bounds.q=1.0"});
   EXPECT_DOUBLE_EQ(s.solver.tol, 1e-8);
-  EXPECT_EQ(s.intervals, 10);
+  EXPECT_EQ(s.transcription.intervals, 10);
   EXPECT_EQ(s.section<PendulumSpec>().guess.number, 4);
   EXPECT_DOUBLE_EQ(s.section<PendulumSpec>().options.q_max, 1.0);
 }
@@ -187,7 +191,8 @@ TEST(SpecErrors, LbfgsSystemIsAChoiceWithItsOwnKey) {
                     HasSubstr("sherman-morrison")));
   EXPECT_THAT(error_of(f, {"solver.ipopt.limited_memory_aug_solver=extended"}),
               HasSubstr("set through solver.lbfgs_system"));
-  EXPECT_EQ(load_spec(f, {"solver.lbfgs_system=extended"}).solver.lbfgs_system, "extended");
+  EXPECT_EQ(load_spec(f, {"solver.lbfgs_system=sherman-morrison"}).solver.lbfgs_system,
+            LbfgsSystem::kShermanMorrison);
 }
 
 TEST(Spec, ThePaperSpecsKeepIpoptsSolverPathAndTheDefaultRunDoesNot) {
@@ -196,8 +201,8 @@ TEST(Spec, ThePaperSpecsKeepIpoptsSolverPathAndTheDefaultRunDoesNot) {
   // refinement, and finishes with the exact Hessian (docs/design.md). A spec that loses one of these lines fails here.
   const std::string dir = testing::source_dir() + "/specs/";
   const Spec walk = load_spec(dir + "predictive2d/walk.yaml");
-  EXPECT_EQ(walk.solver.lbfgs_system, "extended");
-  EXPECT_EQ(walk.solver.finish.hessian, "exact");
+  EXPECT_EQ(walk.solver.lbfgs_system, LbfgsSystem::kExtended);
+  EXPECT_EQ(walk.solver.finish.hessian, FinishHessian::kExact);
   for (const auto& [name, text] : {std::pair{"alpha_for_y", "bound-mult"},
                                    std::pair{"quality_function_centrality", "log"},
                                    std::pair{"corrector_type", "affine"},
@@ -210,14 +215,14 @@ TEST(Spec, ThePaperSpecsKeepIpoptsSolverPathAndTheDefaultRunDoesNot) {
   }
   for (int g = 1; g <= 3; ++g) {
     const Spec paper = load_spec(dir + "predictive2d/walk_ig" + std::to_string(g) + ".yaml");
-    EXPECT_EQ(paper.solver.lbfgs_system, "sherman-morrison");
+    EXPECT_EQ(paper.solver.lbfgs_system, LbfgsSystem::kShermanMorrison);
     EXPECT_TRUE(paper.solver.extra.empty()) << "walk_ig" << g << ".yaml";
     EXPECT_FALSE(paper.solver.finish.enabled()) << "walk_ig" << g << ".yaml";
   }
   for (int n = 2; n <= 10; ++n) {
     EXPECT_EQ(load_spec(dir + "pendulum/pendulum" + std::to_string(n) + ".yaml")
                   .solver.lbfgs_system,
-              "sherman-morrison");
+              LbfgsSystem::kShermanMorrison);
   }
 }
 
@@ -248,6 +253,137 @@ TEST(Spec, PaperSpecsValidate) {
     EXPECT_EQ(p.dofs, n);
     EXPECT_EQ(p.scaling, PendulumScaling::kPaper);
     EXPECT_NEAR(p.q_max, n == 3 ? 3 * M_PI : M_PI / 2, 1e-12);
+  }
+}
+
+
+// The declarations are the one source of the shared keys: docs/spec.md's table is theirs.
+TEST(SharedOptions, TheDocsHoldTheTableTheDeclarationsGive) {
+  std::ifstream in(testing::source_dir() + "/docs/spec.md");
+  const std::string docs((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string begin = "<!-- shared-options:begin -->\n", end = "<!-- shared-options:end -->";
+  const auto b = docs.find(begin), e = docs.find(end);
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(e, std::string::npos);
+  SharedOptions defaults;
+  EXPECT_EQ(docs.substr(b + begin.size(), e - b - begin.size()),
+            options_markdown([&](OptionVisitor& v) { defaults.visit_all(v); }))
+      << "docs/spec.md's table of shared keys is stale: replace it with `gaitopt options`";
+}
+
+// Collects every enum option a declaration makes.
+class ChoiceCollector : public OptionVisitor {
+ public:
+  std::vector<std::pair<std::string, ChoiceOption>> choices;
+
+ protected:
+  void number(const NumberOption&) override {}
+  void integer(const IntegerOption&) override {}
+  void boolean(const BooleanOption&) override {}
+  void text(const TextOption&) override {}
+  void choice(const ChoiceOption& o) override { choices.emplace_back(std::string(o.info.key), o); }
+  void pass_through(const PassThroughOption&) override {}
+  void section(const OptionInfo&, const SectionStyle&,
+               const std::function<void(OptionVisitor&)>& visit_inner) override {
+    visit_inner(*this);
+  }
+};
+
+TEST(SharedOptions, EveryModeHasDistinctNamesThatSelectIt) {
+  SharedOptions options;
+  ChoiceCollector collector;
+  options.visit_all(collector);
+  ASSERT_GE(collector.choices.size(), 9u);  // scheme, derivatives and the solver's seven
+  for (const auto& [key, c] : collector.choices) {
+    std::set<std::string_view> names;
+    for (std::size_t i = 0; i < c.choices.size(); ++i) {
+      EXPECT_TRUE(names.insert(c.choices[i].first).second) << key << ": " << c.choices[i].first;
+      EXPECT_FALSE(c.choices[i].second.empty()) << key << ": " << c.choices[i].first << " has no doc";
+      c.set(static_cast<int>(i));
+      EXPECT_EQ(c.current(), static_cast<int>(i)) << key << ": " << c.choices[i].first;
+    }
+  }
+}
+
+// What the effective spec writes reads back as the same options, for every shipped spec: the
+// reader and the writer come from one declaration.
+TEST(SharedOptions, TheEffectiveSpecReadsBackToTheSameOptions) {
+  for (const auto& entry : fs::recursive_directory_iterator(testing::source_dir() + "/specs")) {
+    if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "sweeps") {
+      continue;
+    }
+    const Spec spec = load_spec(entry.path().string());
+    SharedOptions written = spec;
+    YAML::Emitter e;
+    e.SetDoublePrecision(17);
+    e << YAML::BeginMap;
+    OptionEmitter emitter(e);
+    written.visit_all(emitter);
+    e << YAML::EndMap;
+    auto source = std::make_shared<SpecSource>();
+    source->file = "(effective spec)";
+    MapReader top(YAML::Load(e.c_str()), "", source);
+    SharedOptions read;
+    read.transcription.min_intervals = spec.transcription.min_intervals;
+    OptionReader reader(top);
+    read.visit_all(reader);
+    top.finish();
+    auto json = [](SharedOptions o) { return options_json([&](OptionVisitor& v) { o.visit_all(v); }); };
+    EXPECT_EQ(json(read).dump(), json(written).dump()) << entry.path();
+  }
+}
+
+TEST(SharedOptions, TheRunRecordHasEveryOptionByName) {
+  const Spec walk = load_spec(testing::source_dir() + "/specs/predictive2d/walk.yaml");
+  SharedOptions shared = walk;
+  const auto j = options_json([&](OptionVisitor& v) { shared.visit_all(v); });
+  EXPECT_EQ(j["transcription"]["intervals"], 50);
+  EXPECT_EQ(j["derivatives"], "codegen");
+  EXPECT_EQ(j["solver"]["lbfgs_system"], "extended");
+  EXPECT_EQ(j["solver"]["finish"]["hessian"], "exact");
+  EXPECT_DOUBLE_EQ(j["solver"]["finish"]["tol"].get<double>(), 1e-8);
+  EXPECT_EQ(j["solver"]["ipopt"]["alpha_for_y"], "bound-mult");
+  EXPECT_EQ(j["codegen"]["cache_dir"], "");
+  EXPECT_EQ(j["output"]["dir"], "reports/walk");
+}
+
+TEST(SharedOptions, AnEmptyPathWrittenAsDefaultReadsBackAsTheDefault) {
+  const std::string f = write_spec("cache_default", kMinimal);
+  EXPECT_EQ(load_spec(f, {"codegen.cache_dir=default"}).codegen.cache_dir, "");
+  EXPECT_EQ(load_spec(f, {"codegen.cache_dir=./default"}).codegen.cache_dir, "./default");
+}
+
+// A mode this build lacks (adolc without ADOL-C) is refused with the reason and the others.
+struct OneMethod {
+  DerivativeMethod method = DerivativeMethod::kCodegen;
+  void visit(OptionVisitor& v) {
+    v.option("derivatives", method, "", {}, [](DerivativeMethod m) {
+      return m == DerivativeMethod::kVm ? std::string("vm is switched off here") : std::string();
+    });
+  }
+};
+
+TEST(SpecErrors, AnUnavailableModeSaysWhyAndListsTheAvailableOnes) {
+  auto source = std::make_shared<SpecSource>();
+  source->file = "x.yaml";
+  OneMethod o;
+  MapReader ok(YAML::Load("derivatives: fd"), "", source);
+  read_options(ok, o);
+  EXPECT_EQ(o.method, DerivativeMethod::kFd);
+  MapReader off(YAML::Load("derivatives: vm"), "", source);
+  try {
+    read_options(off, o);
+    ADD_FAILURE() << "vm was accepted";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("x.yaml:1:14: derivatives: vm is switched off here; available: "
+                                    "codegen, adolc, fd"));
+  }
+  MapReader typo(YAML::Load("derivatives: vn"), "", source);
+  try {
+    read_options(typo, o);
+    ADD_FAILURE() << "vn was accepted";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("valid choices: codegen, adolc, fd"));
   }
 }
 
