@@ -40,6 +40,11 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(pugixml REQUIRED)
 
 add_subdirectory(core)
+# The tests' own headers (tests/test_support.hpp, …) through an include root of their own, as
+# core's layers' (core/CMakeLists.txt).
+set(tests_root ${CMAKE_BINARY_DIR}/layers/tests)
+file(MAKE_DIRECTORY ${tests_root})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/tests ${tests_root}/tests SYMBOLIC)
 if(GAITOPT_FUZZ)
   add_subdirectory(tests/fuzz)
   return()

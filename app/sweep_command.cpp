@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "app/exit_codes.hpp"
 #include "core/common/error.hpp"
 #include "core/sweep/sweep_report.hpp"
 #include "core/sweep/sweep_runner.hpp"
@@ -46,6 +47,17 @@ SweepCommand& add_sweep_command(CLI::App& app) {
   c.command->add_option("--mem", c.slurm_options.memory, "Memory per run")->capture_default_str();
   c.command->add_option("--throttle", c.slurm_options.throttle, "At most K runs at once on Slurm (%K)")
       ->check(CLI::NonNegativeNumber);
+  c.command->footer(std::string("Examples:\n"
+                                "  gaitopt sweep specs/sweeps/quick.yaml -j 2\n"
+                                "  gaitopt sweep specs/sweeps/derivatives.yaml --dry-run\n"
+                                "  gaitopt sweep specs/sweeps/walking_guesses.yaml --slurm --time "
+                                "00:30:00 --mem 4G\n\n"
+                                "Exit codes:\n"
+                                "  0  every run converged (or, --slurm, the jobs were submitted)\n"
+                                "  1  a run did not converge, failed, crashed, timed out or was "
+                                "not run\n"
+                                "  2  bad input: the sweep spec, a spec it names, an option\n") +
+                    kInternalErrorLine);
   return c;
 }
 

@@ -1,16 +1,24 @@
 # Tests mirror core/. Each file is its own executable so ctest runs them in parallel.
 include(GoogleTest)
 
-# One main for every test executable: a private temporary folder per test process.
+# One main for every test executable: a private temporary folder per test process, and the
+# process set up for solving as the gaitopt command sets itself up (app/process_setup.hpp).
 add_library(gaitopt_test_main STATIC test_main.cpp)
-target_link_libraries(gaitopt_test_main PUBLIC GTest::gtest)
+target_link_libraries(gaitopt_test_main PUBLIC GTest::gtest gaitopt_process)
+
+# The gaitopt command with test hooks (the CLI tests that must hold a solve at an iteration or
+# fail its finish); the command users run has none.
+add_executable(gaitopt-test-hooks app/gaitopt_with_test_hooks.cpp)
+target_link_libraries(gaitopt-test-hooks PRIVATE gaitopt_cli gaitopt_kkt_interposer)
 
 function(gaitopt_test name source)
   add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${tests_root})
   target_link_libraries(${name} PRIVATE gaitopt_core gaitopt_test_main GTest::gmock
                                         nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
   target_compile_definitions(${name} PRIVATE GAITOPT_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             GAITOPT_BINARY="$<TARGET_FILE:gaitopt>")
+                                             GAITOPT_BINARY="$<TARGET_FILE:gaitopt>"
+                                             GAITOPT_HOOKED_BINARY="$<TARGET_FILE:gaitopt-test-hooks>")
   # Compiled kernels go to a cache inside the build tree, not the user's.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
                        ENVIRONMENT "GAITOPT_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache")
@@ -31,6 +39,7 @@ gaitopt_test(fd_backend_test solve/fd_backend_test.cpp)
 gaitopt_test(nlp_evaluator_test solve/nlp_evaluator_test.cpp)
 gaitopt_test(backends_test solve/backends_test.cpp)
 gaitopt_test(reference_dgemm_test solve/reference_dgemm_test.cpp)
+target_link_libraries(reference_dgemm_test PRIVATE gaitopt_kkt_interposer)
 gaitopt_test(spec_test run/spec_test.cpp)
 gaitopt_test(osim_import_test io/osim_import_test.cpp)
 gaitopt_test(table_errors_test io/table_errors_test.cpp)
@@ -45,10 +54,10 @@ gaitopt_test(sweep_test sweep/sweep_test.cpp)
 gaitopt_test(compare_reports_test report/compare_reports_test.cpp)
 gaitopt_test(cli_test app/cli_test.cpp)
 gaitopt_test(sweep_cli_test app/sweep_cli_test.cpp)
-add_dependencies(sweep_cli_test gaitopt)
+add_dependencies(sweep_cli_test gaitopt gaitopt-test-hooks)
 gaitopt_test(slurm_cli_test app/slurm_cli_test.cpp)
 add_dependencies(slurm_cli_test gaitopt)
-add_dependencies(cli_test gaitopt)
+add_dependencies(cli_test gaitopt gaitopt-test-hooks)
 gaitopt_test(linear_system_cli_test app/linear_system_cli_test.cpp)
 add_dependencies(linear_system_cli_test gaitopt)
 gaitopt_test(predictive2d_cli_test app/predictive2d_cli_test.cpp)
@@ -83,7 +92,7 @@ set_target_properties(smooth_contact_simbody_test PROPERTIES CXX_STANDARD 17)
 
 # Simbody behind an interface without its headers, for oracle tests compiled as C++20.
 add_library(simbody_contact_oracle STATIC dynamics/simbody_contact_oracle.cpp)
-target_include_directories(simbody_contact_oracle PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(simbody_contact_oracle PUBLIC ${tests_root})
 target_link_libraries(simbody_contact_oracle PUBLIC gaitopt_core SimTKsimbody SimTKmath SimTKcommon)
 target_compile_options(simbody_contact_oracle PRIVATE -UNDEBUG)
 set_target_properties(simbody_contact_oracle PROPERTIES CXX_STANDARD 17)
@@ -92,7 +101,16 @@ target_link_libraries(tracking3d_contact_simbody_test PRIVATE simbody_contact_or
 gaitopt_test(muscle_assembly_test problems/muscle_assembly_test.cpp)
 target_link_libraries(muscle_assembly_test PRIVATE simbody_contact_oracle)
 
-# Layers (docs/design.md): core/io and core/report name no problem; a new problem adds a folder
-# under core/problems and one registry line, nothing in the shared layers.
-add_test(NAME Layers.SharedLayersIncludeNoProblem
-         COMMAND sh -c "! grep -rn '#include \"core/problems/' '${PROJECT_SOURCE_DIR}/core/io' '${PROJECT_SOURCE_DIR}/core/report' '${PROJECT_SOURCE_DIR}/core/solve' '${PROJECT_SOURCE_DIR}/core/ocp'")
+# Layers (docs/design.md): an include against the layer order does not compile. Two probes
+# built with the io layer's include path (core/io and the layers below it): one includes
+# headers of io, muscle, ad and common and compiles; the other includes core/run's spec.hpp and
+# must fail for want of that header. They are built by the tests, never by `all`.
+foreach(probe allowed violation)
+  add_library(layer_probe_${probe} OBJECT EXCLUDE_FROM_ALL layers/io_includes_${probe}.cpp)
+  target_link_libraries(layer_probe_${probe} PRIVATE gaitopt_io)
+  add_test(NAME Layers.${probe}_include
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layer_probe_${probe})
+  set_tests_properties(Layers.${probe}_include PROPERTIES RESOURCE_LOCK build_tree)
+endforeach()
+set_tests_properties(Layers.violation_include PROPERTIES
+                     PASS_REGULAR_EXPRESSION "core/run/spec.hpp: No such file or directory")

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/solve/blas_choice.hpp"
-#include "core/solve/ipopt_solver.hpp"
+#include "core/solve/solve_result.hpp"
 #include "core/solve/solver_options.hpp"
 
 namespace gaitopt {

@@ -30,6 +30,7 @@ void check_solvable(const Spec& spec) {
   require_linear_solver_available(spec.solver.linear_solver,
                                   fmt::format("{}: solver.linear_solver", spec.file));
   check_ipopt_options(spec.solver);
+  check_linear_system_available(spec.solver, spec.file);
   blas_folders(spec.solver.blas, fmt::format("{}: solver.blas", spec.file));  // installed?
   refuse_if_too_large(spec);
 }
@@ -101,8 +102,7 @@ void write_report(const std::string& output_dir, RunRecord& record, fs::file_tim
 }  // namespace
 
 RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
-                      const ProgressCallback& progress,
-                      const std::function<void(const std::string&)>& message, bool overwrite) {
+                      const SolveObservers& observers, bool overwrite) {
   check_solvable(spec);
   if (!overwrite) refuse_foreign_folder(output_dir);
   RunOutcome outcome;
@@ -136,7 +136,7 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
     record.problem_name = session->name();
     record.notes = session->notes();
     BackendOptions options = backend_options(spec);
-    options.on_progress = message;
+    options.on_progress = observers.message;
     backend = make_derivative_backend(spec.derivatives, options);
     record.backend = backend->name();
     evaluator = std::make_unique<NlpEvaluator>(session->nlp(), *backend, spec.solver.threads);
@@ -178,7 +178,8 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   record.setup_seconds = evaluator->setup_seconds();
 
   record.result = solve_with_ipopt(*evaluator, spec.solver,
-                                   (fs::path(output_dir) / "ipopt.log").string(), progress);
+                                   (fs::path(output_dir) / "ipopt.log").string(),
+                                   observers.progress, observers.hooks);
   record.files.push_back("ipopt.log — IPOPT's own output");
   if (record.result.finish.ran) {
     record.files.push_back("ipopt_finish.log — IPOPT's output for the exact-Hessian finish");

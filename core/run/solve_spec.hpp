@@ -21,14 +21,19 @@ struct RunOutcome {
   std::string output_dir;
 };
 
+/// Who hears how a solve goes, and the hooks tests steer it with.
+struct SolveObservers {
+  ProgressCallback progress;  ///< after every IPOPT iteration
+  /// Long preparation steps (compiling a kernel), as a line of text.
+  std::function<void(const std::string&)> message;
+  SolveHooks hooks;  ///< tests only (core/solve/solve_result.hpp)
+};
+
 /// Solves `spec` and writes its report into `output_dir` (created if needed), also when the
-/// solver does not converge. Throws gaitopt::Error for unusable input or environment.
-/// `message`, when given, hears about long preparation steps (compiling a kernel). A folder
+/// solver does not converge. Throws gaitopt::Error for unusable input or environment. A folder
 /// that holds files but no gaitopt report is refused (gaitopt::Error) unless `overwrite`.
 RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
-                      const ProgressCallback& progress,
-                      const std::function<void(const std::string&)>& message = {},
-                      bool overwrite = false);
+                      const SolveObservers& observers = {}, bool overwrite = false);
 
 /// Checks what solve_spec would need beyond the spec itself (linear solver library, IPOPT
 /// options); throws gaitopt::Error.

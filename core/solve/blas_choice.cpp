@@ -2,7 +2,6 @@
 
 #include <dlfcn.h>
 #include <link.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -16,9 +15,6 @@
 namespace gaitopt {
 namespace fs = std::filesystem;
 namespace {
-
-// Marks a process that was restarted for its BLAS, so that it never restarts twice.
-constexpr const char* kRestartedVariable = "GAITOPT_BLAS_RESTARTED";
 
 // The file of the first loaded shared object whose name contains `needle` ("" if none).
 std::string loaded_object(const char* needle) {
@@ -113,20 +109,6 @@ std::vector<std::string> blas_folders(BlasChoice choice, const std::string& wher
     }
   }
   return folders;
-}
-
-void reexec_for_blas(BlasChoice choice, char** argv, const std::string& where) {
-  if (blas_choice_met(choice, loaded_blas())) return;
-  const std::vector<std::string> folders = blas_folders(choice, where);
-  if (std::getenv(kRestartedVariable) != nullptr) return;  // tried once; the report says
-  std::string path;
-  for (const std::string& f : folders) path += f + ":";
-  if (const char* old = std::getenv("LD_LIBRARY_PATH")) path += old;
-  if (!path.empty() && path.back() == ':') path.pop_back();
-  setenv("LD_LIBRARY_PATH", path.c_str(), 1);
-  setenv(kRestartedVariable, std::string(enum_name(choice)).c_str(), 1);
-  execv("/proc/self/exe", argv);
-  // exec failed: carry on with the loaded library (the report names it)
 }
 
 }  // namespace gaitopt

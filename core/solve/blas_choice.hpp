@@ -3,8 +3,8 @@
 //
 // Debian selects libblas.so.3 and liblapack.so.3 system-wide through update-alternatives.
 // gaitopt can run on a chosen one instead: the `gaitopt solve` command restarts itself once
-// with the library's folder first on LD_LIBRARY_PATH (reexec_for_blas) before anything is
-// built. The reference BLAS takes the same round-off path on every x86-64 machine; OpenBLAS
+// with the library's folder first on LD_LIBRARY_PATH (app/process_setup.hpp) before anything
+// is built. The reference BLAS takes the same round-off path on every x86-64 machine; OpenBLAS
 // picks its kernels by CPU, is faster on the walking KKT factorization and may take another
 // path to (or to another) optimum. docs/design.md has the measurements.
 
@@ -32,10 +32,5 @@ bool blas_choice_met(BlasChoice choice, const BlasLibrary& loaded);
 /// gaitopt::Error naming `where` and the Debian package to install when they are absent.
 std::vector<std::string> blas_folders(BlasChoice choice, const std::string& where);
 
-/// For the gaitopt command: when the loaded BLAS does not meet `choice`, restarts the process
-/// (argv as given) with the chosen library first on LD_LIBRARY_PATH. Returns when no restart
-/// is needed, or after a restart that did not help (the report then names the library that
-/// ran). Throws gaitopt::Error when the chosen library is not installed.
-void reexec_for_blas(BlasChoice choice, char** argv, const std::string& where);
 
 }  // namespace gaitopt

@@ -1,71 +1,33 @@
 #pragma once
-// Solving an Nlp with IPOPT through its C++ TNLP interface.
+// Solving an Nlp with IPOPT: the staged strategy. One IPOPT solve from the problem's guess;
+// with solver.finish, an L-BFGS stage that stops at the switch point, an exact-Hessian stage
+// restarted from that primal–dual point, and, when that stage fails, L-BFGS resumed from the
+// same point. The TNLP adapter is core/solve/ipopt_tnlp.hpp, the option mapping
+// core/solve/ipopt_options.hpp.
 
-#include <functional>
 #include <string>
-#include <vector>
 
-#include "core/solve/mumps_hook.hpp"
+#include "core/solve/ipopt_options.hpp"
 #include "core/solve/nlp_evaluator.hpp"
+#include "core/solve/solve_result.hpp"
 #include "core/solve/solver_options.hpp"
 
 namespace gaitopt {
 
-struct IterationInfo {
-  int iteration = 0;
-  double objective = 0, inf_pr = 0, inf_du = 0;
-  bool restoration = false;
-  bool finish = false;  ///< an iteration of the exact-Hessian finish (solver.finish)
-};
-using ProgressCallback = std::function<void(const IterationInfo&)>;
-
-/// What the exact-Hessian finish (solver.finish) did, when a spec asked for one.
-struct FinishRecord {
-  bool requested = false;
-  bool ran = false;           ///< the L-BFGS stage reached the switch point
-  int switch_iteration = 0;   ///< L-BFGS iterations before the switch
-  double switch_mu = 0, switch_error = 0, switch_objective = 0;
-  int iterations = 0;         ///< the exact-Hessian stage's iterations
-  std::string status;         ///< its IPOPT status
-  std::string error;          ///< why a callback of it failed, when one did
-  double cpu = 0;             ///< its CPU seconds
-  /// It failed, and L-BFGS went on from the switch point for `resumed_iterations`.
-  bool resumed_lbfgs = false;
-  int resumed_iterations = 0;
-};
-
-struct SolveResult {
-  std::string status;   ///< IPOPT's return status, e.g. "Solve_Succeeded"
-  bool success = false; ///< converged to the requested (or acceptable) tolerance
-  int iterations = 0;
-  double objective = 0;   ///< at x; the last iterate's when IPOPT returned no point
-  double inf_pr = 0, inf_du = 0;
-  std::vector<double> x;  ///< final (scaled) variables, the last iterate if not converged
-  bool x_is_start = false;  ///< IPOPT returned no point (e.g. CPU time exceeded): x = the start
-  CallbackTimes times;
-  MumpsActivity mumps;  ///< MUMPS's analyses, factorizations and solves (linear_solver: mumps)
-  FinishRecord finish;
-  double cpu_total = 0;   ///< CPU seconds in IPOPT's optimize call, callbacks included
-  double wall_total = 0;
-  std::string callback_error;  ///< why a callback failed, when one did
-  /// The first callback that returned a NaN or an infinity, and the point it was given
-  /// (empty when every value was finite); solve_spec turns them into `non_finite`.
-  std::string non_finite_callback;
-  std::vector<double> non_finite_x;
-  std::string non_finite;  ///< which kernel, interval, output and inputs (see NlpEvaluator)
-};
-
-/// Checks options against IPOPT's registry (names, types, valid strings) without solving;
-/// throws gaitopt::Error naming the spec location. Used by `gaitopt validate` and by solve.
-void check_ipopt_options(const SolverOptions& options);
-
-/// Runs IPOPT from nlp.x_start(). IPOPT's own output goes to `log_file`; an exact-Hessian
-/// finish (options.finish) writes its own to stage_log_path(log_file, "finish"), and L-BFGS
-/// resumed after a failed finish to stage_log_path(log_file, "resumed").
 /// The log of a later stage of one solve ("finish", "resumed"): ipopt.log → ipopt_finish.log.
 std::string stage_log_path(const std::string& log_file, const std::string& stage);
 
+/// Runs IPOPT from nlp.x_start(). IPOPT's own output goes to `log_file`; an exact-Hessian
+/// finish (options.finish) writes its own to stage_log_path(log_file, "finish"), and L-BFGS
+/// resumed after a failed finish to stage_log_path(log_file, "resumed"). Without gaitopt's
+/// MUMPS interposer in the program, `result.mumps` stays empty (and KktOrdering::kMetis is
+/// refused: check_linear_system_available).
 SolveResult solve_with_ipopt(NlpEvaluator& evaluator, const SolverOptions& options,
-                             const std::string& log_file, const ProgressCallback& progress);
+                             const std::string& log_file, const ProgressCallback& progress,
+                             const SolveHooks& hooks = {});
+
+/// Throws gaitopt::Error naming `where` when `options` need what this program lacks:
+/// solver.ordering: metis without the MUMPS interposer.
+void check_linear_system_available(const SolverOptions& options, const std::string& where);
 
 }  // namespace gaitopt

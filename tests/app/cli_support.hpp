@@ -31,14 +31,27 @@ inline CliRun run_shell_script(const std::string& script, const std::string& fil
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
-inline CliRun gaitopt(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " " + GAITOPT_BINARY + " " + args + " 2>&1";
+/// Runs `binary args` with `env` (assignments before the command), stdout and stderr captured.
+inline CliRun run_binary(const std::string& binary, const std::string& args,
+                         const std::string& env) {
+  const std::string cmd = env + " " + binary + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};
   while (fgets(buf.data(), buf.size(), pipe) != nullptr) out += buf.data();
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+/// The gaitopt command users run.
+inline CliRun gaitopt(const std::string& args, const std::string& env = "") {
+  return run_binary(GAITOPT_BINARY, args, env);
+}
+
+/// The same command built with test hooks (tests/app/gaitopt_with_test_hooks.cpp), which reads
+/// GAITOPT_TEST_* from `env`.
+inline CliRun gaitopt_with_test_hooks(const std::string& args, const std::string& env) {
+  return run_binary(GAITOPT_HOOKED_BINARY, args, env);
 }
 
 /// The metrics.json of the report in `dir` (an empty value when there is none).

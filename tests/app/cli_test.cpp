@@ -32,6 +32,7 @@ using ::testing::Not;
 
 using testing::CliRun;
 using testing::gaitopt;
+using testing::gaitopt_with_test_hooks;
 
 std::string spec(int n) { return testing::source_dir() + "/specs/pendulum/pendulum" + std::to_string(n) + ".yaml"; }
 using testing::read_text;
@@ -42,7 +43,16 @@ TEST(Cli, VersionAndHelp) {
   const CliRun help = gaitopt("solve --help");
   EXPECT_EQ(help.code, 0);
   EXPECT_THAT(help.output, HasSubstr("--set"));
-  EXPECT_THAT(help.output, HasSubstr("1  the solver did not converge"));
+  EXPECT_THAT(help.output, HasSubstr("1  not converged or interrupted"));
+  // Every command's help has its own examples and exit codes, none another's.
+  for (const std::string command : {"validate", "check-derivatives", "options", "import-osim",
+                                    "fit-surrogates", "eval-paths", "sweep", "compare"}) {
+    const CliRun r = gaitopt(command + " --help");
+    EXPECT_EQ(r.code, 0) << command;
+    EXPECT_THAT(r.output, HasSubstr("gaitopt " + command + " ")) << command << " has no example";
+    EXPECT_THAT(r.output, Not(HasSubstr("gaitopt solve specs/"))) << command << " shows solve's";
+  }
+  EXPECT_THAT(gaitopt("--help").output, HasSubstr("sweep"));
 }
 
 TEST(Cli, SolveWritesTheReportAndExitsZero) {
@@ -129,12 +139,13 @@ CliRun run_shell(const std::string& script) {
 // Runs `gaitopt solve ...` in the background with its output in `log`, waits until `ready`
 // (a shell condition) holds, sends `signal` and returns the exit code and the output. The wait
 // polls a condition the solve sets itself, so it never races the solver.
-CliRun solve_and_signal(const std::string& args, const std::string& env, const std::string& log,
-                        const std::string& ready, const std::string& signal) {
+CliRun solve_and_signal(const std::string& binary, const std::string& args,
+                        const std::string& env, const std::string& log, const std::string& ready,
+                        const std::string& signal) {
   fs::create_directories(fs::path(log).parent_path());
   fs::remove(log);
   const std::string script =
-      env + " " + GAITOPT_BINARY + " solve " + args + " > " + log + " 2>&1 & pid=$!; " +
+      env + " " + binary + " solve " + args + " > " + log + " 2>&1 & pid=$!; " +
       "for i in $(seq 1200); do " + ready + " && break; sleep 0.05; done; kill -" + signal +
       " $pid; wait $pid; code=$?; cat " + log + "; exit $code";
   return run_shell(script);
@@ -193,8 +204,8 @@ TEST(Cli, ExactHessianFinishReachesThePapersOptimum) {
 
 TEST(Cli, AFailedFinishGoesOnWithLbfgsFromTheSwitchPoint) {
   const std::string out = tmp("finish_failed");
-  const CliRun r = gaitopt("solve " + spec(4) + " -o " + out + " -q" + kFinish,
-                           "GAITOPT_TEST_FAIL_FINISH=1");
+  const CliRun r = gaitopt_with_test_hooks("solve " + spec(4) + " -o " + out + " -q" + kFinish,
+                                           "GAITOPT_TEST_FAIL_FINISH=1");
   ASSERT_EQ(r.code, 0) << r.output;
   const nlohmann::json m = metrics(out);
   EXPECT_NEAR(m["solver"]["objective"].get<double>(), 0.053808532, 1e-5 * 0.053808532);
@@ -212,13 +223,27 @@ TEST(Cli, AFailedFinishGoesOnWithLbfgsFromTheSwitchPoint) {
               HasSubstr("L-BFGS then went on from the switch point"));
 }
 
+// The command users run has no test hooks: the same variables change nothing.
+TEST(Cli, TheUsersCommandReadsNoTestHooks) {
+  const std::string out = tmp("finish_unhooked");
+  const CliRun r = gaitopt("solve " + spec(4) + " -o " + out + " -q" + kFinish,
+                           "GAITOPT_TEST_FAIL_FINISH=1 GAITOPT_TEST_HOLD_AT_ITERATION=1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, Not(HasSubstr("holding")));
+  const nlohmann::json m = metrics(out);
+  const auto& f = m["solver"]["finish"];
+  ASSERT_TRUE(f["ran"].get<bool>()) << f.dump();
+  EXPECT_EQ(f["status"], "Solve_Succeeded");
+  EXPECT_FALSE(f["resumed_lbfgs"].get<bool>());
+}
 
 TEST(Cli, InterruptStopsTheSolveAfterTheIterationAndWritesTheReport) {
   for (const std::string signal : {"INT", "TERM"}) {
     const std::string out = tmp("interrupted_" + signal);
     fs::remove_all(out);
     const std::string log = out + ".log";
-    const CliRun r = solve_and_signal(spec(10) + " -o " + out, "GAITOPT_TEST_HOLD_AT_ITERATION=3",
+    const CliRun r = solve_and_signal(GAITOPT_HOOKED_BINARY, spec(10) + " -o " + out,
+                                      "GAITOPT_TEST_HOLD_AT_ITERATION=3",
                                       log, "grep -q \"holding at iteration 3\" " + log, signal);
     EXPECT_EQ(r.code, 1) << r.output;
     EXPECT_THAT(r.output, HasSubstr("interrupted; stopping"));
@@ -252,7 +277,7 @@ TEST(Cli, InterruptDuringTheCompileEndsTheCompilerAndWritesTheReport) {
     fs::remove_all(cache);
     fs::remove(marker);
     const std::string cc = blocking_compiler(marker);
-    const CliRun r = solve_and_signal(spec(2) + " -o " + out + " --set codegen.compiler=" + cc +
+    const CliRun r = solve_and_signal(GAITOPT_BINARY, spec(2) + " -o " + out + " --set codegen.compiler=" + cc +
                                           " --set codegen.cache_dir=" + cache,
                                       "", out + ".log", "test -f " + marker, signal);
     EXPECT_EQ(r.code, 1) << r.output;

@@ -19,6 +19,7 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using gaitopt::testing::CliRun;
 using gaitopt::testing::gaitopt;
+using gaitopt::testing::gaitopt_with_test_hooks;
 using gaitopt::testing::read_text;
 
 std::string tmp(const std::string& name) { return (fs::temp_directory_path() / name).string(); }
@@ -96,7 +97,7 @@ TEST(SweepCli, InterruptStopsTheRunningSolvesCleanlyAndTheirRunsResume) {
   const std::string out = tmp("sweep_interrupt");
   const std::string log = tmp("sweep_interrupt.log");
   // Every solve holds at iteration 3 until it is stopped; the sweep forwards its SIGTERM.
-  const CliRun r = shell("GAITOPT_TEST_HOLD_AT_ITERATION=3 " + std::string(GAITOPT_BINARY) + " sweep " +
+  const CliRun r = shell("GAITOPT_TEST_HOLD_AT_ITERATION=3 " + std::string(GAITOPT_HOOKED_BINARY) + " sweep " +
                          small_sweep("interrupt") + " -o " + out + " -j 2 > " + log + " 2>&1 & pid=$!; " +
                          "for i in $(seq 600); do [ $(grep -l 'holding at iteration 3' " + out +
                          "/logs/*.log 2>/dev/null | wc -l) -ge 2 ] && break; sleep 0.05; done; kill -TERM $pid; "
@@ -115,8 +116,9 @@ TEST(SweepCli, InterruptStopsTheRunningSolvesCleanlyAndTheirRunsResume) {
 
 TEST(SweepCli, ATimedOutRunIsReportedAndTheSweepGoesOn) {
   const std::string out = tmp("sweep_timeout");
-  const CliRun r = gaitopt("sweep " + small_sweep("timeout") + " -o " + out + " -j 2 --run-timeout 1",
-                           "GAITOPT_TEST_HOLD_AT_ITERATION=3");
+  const CliRun r = gaitopt_with_test_hooks(
+      "sweep " + small_sweep("timeout") + " -o " + out + " -j 2 --run-timeout 1",
+      "GAITOPT_TEST_HOLD_AT_ITERATION=3");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_THAT(r.output, HasSubstr("4/4 done (4 not solved)"));
   // Stopped at iteration 3 (User_Requested_Stop) or, on a slow build, while still setting up.

@@ -21,7 +21,7 @@
 #include <utility>
 
 #include "core/solve/blas_choice.hpp"
-#include "core/solve/next_definition.hpp"
+#include "core/solve/interpose/next_definition.hpp"
 
 namespace {
 

@@ -1,4 +1,7 @@
-#include "core/solve/mumps_hook.hpp"
+// gaitopt's own `dmumps_c`, between IPOPT and Debian's MUMPS (core/solve/mumps_activity.hpp):
+// IPOPT calls `dmumps_c` through the dynamic linker; the definition in the executable comes
+// first in the lookup, and forwards to the library's with dlsym(RTLD_NEXT). Only programs
+// that link the target gaitopt_kkt_interposer have it.
 
 #include <dmumps_c.h>
 #include <metis.h>
@@ -7,7 +10,8 @@
 
 #include "core/common/cpu_timer.hpp"
 #include "core/common/error.hpp"
-#include "core/solve/next_definition.hpp"
+#include "core/solve/interpose/next_definition.hpp"
+#include "core/solve/mumps_activity.hpp"
 
 namespace gaitopt {
 namespace {
@@ -131,19 +135,25 @@ std::string ordering_name(int infog7) {
   }
 }
 
-}  // namespace
-
-void begin_mumps_accounting(KktOrdering ordering) {
+void begin_accounting(KktOrdering ordering) {
   state().ordering = ordering;
   state().activity = MumpsActivity{};
   state().perm_in.clear();
 }
 
-MumpsActivity mumps_activity() { return state().activity; }
+MumpsActivity activity() { return state().activity; }
+
+// Linked into a program as an object file, this registers at start-up.
+[[maybe_unused]] const bool registered = [] {
+  register_mumps_interposer({begin_accounting, activity});
+  return true;
+}();
+
+}  // namespace
 
 }  // namespace gaitopt
 
-// IPOPT's MUMPS interface calls this instead of the library's (see mumps_hook.hpp).
+// IPOPT's MUMPS interface calls this instead of the library's (see the top of this file).
 extern "C" void dmumps_c(DMUMPS_STRUC_C* id) {
   using namespace gaitopt;
   HookState& s = state();

@@ -1,11 +1,10 @@
 #pragma once
-// gaitopt's own `dmumps_c`, between IPOPT and Debian's MUMPS: it counts and times MUMPS's
-// analyses, factorizations and solves for the report's CPU table, and can hand MUMPS a
-// METIS nested-dissection ordering of the KKT matrix (Debian's MUMPS is built without
-// METIS; gaitopt links Debian's libmetis and passes the permutation as a user ordering).
-//
-// IPOPT calls `dmumps_c` through the dynamic linker; the definition in gaitopt's executable
-// comes first in the lookup, and forwards to the library's with dlsym(RTLD_NEXT).
+// What a solve can learn of MUMPS's work, and hand it, when the program links gaitopt's MUMPS
+// interposer (the CMake target gaitopt_kkt_interposer, core/solve/interpose/mumps_hook.cpp):
+// its own `dmumps_c` between IPOPT and Debian's MUMPS counts and times MUMPS's analyses,
+// factorizations and solves for the report's CPU table, and can hand MUMPS a METIS
+// nested-dissection ordering of the KKT matrix (Debian's MUMPS is built without METIS).
+// Without the interposer MUMPS runs unobserved and `solver.ordering: metis` is refused.
 
 #include <string>
 #include <vector>
@@ -29,10 +28,18 @@ struct MumpsActivity {
   std::string ordering_used;    ///< "metis" or MUMPS's choice after analysis (INFOG(7))
 };
 
-/// Starts a solve's accounting with the given ordering.
-void begin_mumps_accounting(KktOrdering ordering);
+/// The interposer's entry points.
+struct MumpsInterposer {
+  /// Starts a solve's accounting with the given ordering.
+  void (*begin)(KktOrdering ordering);
+  /// The activity since `begin`.
+  MumpsActivity (*activity)();
+};
 
-/// The activity since begin_mumps_accounting.
-MumpsActivity mumps_activity();
+/// Called once by the interposer when the program starts.
+void register_mumps_interposer(const MumpsInterposer& interposer);
+
+/// The interposer this program links, or nullptr.
+const MumpsInterposer* mumps_interposer();
 
 }  // namespace gaitopt
