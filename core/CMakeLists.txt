@@ -20,7 +20,7 @@ endfunction()
 
 gaitopt_layer(common
   SOURCES common/atomic_file.cpp common/coloring.cpp common/numeric_table.cpp common/signal.cpp
-          common/spline.cpp common/subprocess.cpp
+          common/spline.cpp common/statistics.cpp common/subprocess.cpp
   DEPENDS fmt::fmt Eigen3::Eigen)
 
 gaitopt_layer(ad
@@ -57,12 +57,14 @@ gaitopt_layer(report
   DEPENDS gaitopt_solve nlohmann_json::nlohmann_json)
 
 gaitopt_layer(problems
-  SOURCES problems/musculoskeletal/muscle_driven_layout.cpp
+  SOURCES problems/musculoskeletal/feet.cpp problems/musculoskeletal/gait_cycle.cpp
+          problems/musculoskeletal/muscle_driven_layout.cpp
           problems/musculoskeletal/musculoskeletal_dynamics.cpp
+          problems/musculoskeletal/musculoskeletal_files.cpp
           problems/pendulum/pendulum_guess.cpp problems/pendulum/pendulum_osim.cpp
           problems/pendulum/pendulum_problem.cpp problems/pendulum/pendulum_session.cpp
           problems/pendulum/pendulum_spec.cpp
-          problems/predictive2d/gait_cycle.cpp problems/predictive2d/gait_files.cpp
+          problems/predictive2d/gait_files.cpp problems/predictive2d/gait_samples.cpp
           problems/predictive2d/predictive2d_guess.cpp
           problems/predictive2d/predictive2d_problem.cpp
           problems/predictive2d/predictive2d_session.cpp

@@ -49,6 +49,7 @@ gaitopt_test(skeleton_muscle_kernel_test problems/skeleton_muscle_kernel_test.cp
 gaitopt_test(predictive2d_test problems/predictive2d_test.cpp)
 gaitopt_test(tracked_trial_test problems/tracked_trial_test.cpp)
 gaitopt_test(tracking3d_test problems/tracking3d_test.cpp)
+gaitopt_test(musculoskeletal_test problems/musculoskeletal_test.cpp)
 gaitopt_test(memory_estimate_test run/memory_estimate_test.cpp)
 gaitopt_test(sweep_test sweep/sweep_test.cpp)
 gaitopt_test(compare_reports_test report/compare_reports_test.cpp)
@@ -114,3 +115,13 @@ foreach(probe allowed violation)
 endforeach()
 set_tests_properties(Layers.violation_include PROPERTIES
                      PASS_REGULAR_EXPRESSION "core/run/spec.hpp: No such file or directory")
+
+# The problem interface (core/ocp/ocp_problem.hpp): a class without `dynamics` is refused, and the
+# compiler says which requirement failed.
+add_library(ocp_problem_probe OBJECT EXCLUDE_FROM_ALL ocp/ocp_problem_probe.cpp)
+target_link_libraries(ocp_problem_probe PRIVATE gaitopt_ocp)
+add_test(NAME Ocp.AProblemWithoutDynamicsIsRefusedByName
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ocp_problem_probe)
+set_tests_properties(Ocp.AProblemWithoutDynamicsIsRefusedByName PROPERTIES
+                     RESOURCE_LOCK build_tree
+                     PASS_REGULAR_EXPRESSION "required expression [^ ]*problem.dynamics")

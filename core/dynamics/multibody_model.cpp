@@ -17,4 +17,10 @@ int MultibodyModel::body_index(const std::string& n) const {
   return -1;
 }
 
+double MultibodyModel::total_mass() const {
+  double mass = 0;
+  for (const Body& b : bodies) mass += b.mass;
+  return mass;
+}
+
 }  // namespace gaitopt

@@ -82,6 +82,7 @@ struct MultibodyModel {
   /// Indices of the unlocked coordinates: the degrees of freedom, in coordinate order.
   std::vector<int> dofs() const;
   int body_index(const std::string& name) const;  ///< -1 when absent
+  double total_mass() const;                      ///< Σ body masses [kg]
 };
 
 }  // namespace gaitopt

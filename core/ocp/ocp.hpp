@@ -3,7 +3,9 @@
 //
 // A problem class provides an `OcpDescription` (dimensions, scaling, bounds, names) and these
 // member templates, all in physical (unscaled) units; `p` are the static parameters
-// (dim n_parameters, constant over time, decided by the optimizer):
+// (dim n_parameters, constant over time, decided by the optimizer). The concept OcpProblem
+// (core/ocp/ocp_problem.hpp) states the required ones, so that a class that lacks one is
+// refused with a message naming it:
 //
 //   template <class S> void dynamics(const S* x, const S* u, const S* p, const S* data,
 //                                    S* xdot) const;

@@ -16,6 +16,7 @@
 #include "core/ocp/kernel.hpp"
 #include "core/ocp/nlp.hpp"
 #include "core/ocp/ocp.hpp"
+#include "core/ocp/ocp_problem.hpp"
 #include "core/ocp/radau.hpp"
 
 namespace gaitopt {
@@ -82,7 +83,7 @@ struct TrailingInputs {
 /// (scaled; E0/EN = the objective endpoint states of X_0 and X_N), param [share of the horizon
 /// (1/N), data...], so h = T·param[0]; outputs [collocation defects (3·nx), path (n_path),
 /// continuity (nx)]; objective factor·(Σ_j B_j·h·L(X_{k,j}, U_k, P) + h·L_mesh(X_k, U_k, P)).
-template <class Problem>
+template <OcpProblem Problem>
 class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
  public:
   explicit RadauIntervalKernel(const Problem& problem)
@@ -196,7 +197,7 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
 };
 
 /// The boundary kernel: inputs [X_0, X_N, P, T?] (scaled), outputs problem.boundary(...).
-template <class Problem>
+template <OcpProblem Problem>
 class RadauBoundaryKernel : public KernelFor<RadauBoundaryKernel<Problem>> {
  public:
   explicit RadauBoundaryKernel(const Problem& problem)
@@ -249,7 +250,7 @@ void append_trailing_inputs(const OcpDescription& d, const RadauLayout& layout,
 }  // namespace detail
 
 /// Transcribes `problem` on `intervals` mesh intervals. The problem must outlive the NLP.
-template <class Problem>
+template <OcpProblem Problem>
 Nlp transcribe_radau(const Problem& problem, int intervals, const OcpGuess& guess) {
   const OcpDescription& d = problem.description();
   GAITOPT_ASSERT(d.path_names.empty() || static_cast<int>(d.path_names.size()) == d.n_path,

@@ -108,25 +108,6 @@ std::vector<SweepRow> collect_rows(const std::vector<SweepRun>& runs, const std:
   return rows;
 }
 
-RatioStats mean_sd(const std::vector<double>& values) {
-  RatioStats s;
-  double sum = 0;
-  for (double v : values) {
-    if (std::isfinite(v)) {
-      sum += v;
-      ++s.n;
-    }
-  }
-  if (s.n == 0) return s;
-  s.mean = sum / s.n;
-  double ss = 0;
-  for (double v : values) {
-    if (std::isfinite(v)) ss += (v - s.mean) * (v - s.mean);
-  }
-  s.sd = s.n > 1 ? std::sqrt(ss / (s.n - 1)) : 0.0;
-  return s;
-}
-
 std::vector<ComparisonGroup> compare_runs(const SweepSpec& sweep, const std::vector<SweepRow>& rows) {
   std::vector<ComparisonGroup> groups;
   if (!sweep.has_comparison) return groups;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/statistics.hpp"
 #include "core/sweep/sweep_runner.hpp"
 #include "core/sweep/sweep_spec.hpp"
 
@@ -26,12 +27,8 @@ struct SweepRow {
 std::vector<SweepRow> collect_rows(const std::vector<SweepRun>& runs, const std::vector<RunState>& states,
                                    const std::string& out_dir);
 
-/// Mean ± sample SD (n − 1) of the finite values; n = how many.
-struct RatioStats {
-  double mean = 0, sd = 0;
-  int n = 0;
-};
-RatioStats mean_sd(const std::vector<double>& values);
+/// Mean ± sample SD (n − 1) of the finite ratios of a group (core/common/statistics.hpp).
+using RatioStats = MeanSd;
 
 /// One group of the comparison: the runs sharing every setting but the compared axis and the
 /// `per` axis. For each compared value: per-`per` ratios of each metric to the reference.

@@ -4,7 +4,11 @@
 
 #include <cmath>
 
+#include "core/ocp/ocp_problem.hpp"
 #include "core/ocp/radau.hpp"
+#include "core/problems/pendulum/pendulum_problem.hpp"
+#include "core/problems/predictive2d/predictive2d_problem.hpp"
+#include "core/problems/tracking3d/tracking3d_problem.hpp"
 
 namespace gaitopt {
 namespace {
@@ -42,4 +46,20 @@ TEST(Radau3, IsExactForCubics) {
 }
 
 }  // namespace
+// The problem interface is a concept: every problem class meets it, and a class without one of
+// its members does not (tests/ocp/ocp_problem_probe.cpp shows the compiler's message).
+static_assert(OcpProblem<PendulumProblem>);
+static_assert(OcpProblem<Predictive2dProblem>);
+static_assert(OcpProblem<Tracking3dProblem>);
+struct WithoutDynamics {
+  std::string name() const { return "x"; }
+  const OcpDescription& description() const { return d; }
+  template <class S> S lagrange(const S*, const S*, const S*, const S*) const { return S(0.0); }
+  template <class S> void boundary(const S*, const S*, const S*, const S&, S*) const {}
+  template <class S> void path(const S*, const S*, const S*, const S*, S*) const {}
+  std::vector<double> interval_data(int, double) const { return {}; }
+  OcpDescription d;
+};
+static_assert(!OcpProblem<WithoutDynamics>);
+
 }  // namespace gaitopt

@@ -10,7 +10,7 @@
 #include "core/io/motion_file.hpp"
 #include "core/io/surrogate_file.hpp"
 #include "core/ocp/radau_transcription.hpp"
-#include "core/problems/predictive2d/gait_cycle.hpp"
+#include "core/problems/musculoskeletal/gait_cycle.hpp"
 #include "core/problems/predictive2d/predictive2d_guess.hpp"
 #include "core/problems/predictive2d/predictive2d_problem.hpp"
 #include "core/solve/derivative_backend.hpp"
@@ -229,9 +229,7 @@ TEST(Predictive2d, GaitCycleReconstructionMirrorsTheHalfCycle) {
     half.qddot.push_back(q);
     half.torque.push_back(q);
     const double right = k >= 3 ? 600.0 : 0.0, left = k < 3 ? 500.0 : 0.0;
-    half.grf.push_back({1.0, right, 2.0, left});
-    half.cop.push_back({0.0, 0.0});
-    half.free_moment.push_back({0.0, 0.0});
+    half.feet.push_back({FootLoad{{1.0, right, 0.0}, {}, {}}, FootLoad{{2.0, left, 0.0}, {}, {}}});
     std::vector<double> a(nm);
     for (int i = 0; i < nm; ++i) a[i] = i + 0.1 * k;
     half.activation.push_back(a);
@@ -241,7 +239,7 @@ TEST(Predictive2d, GaitCycleReconstructionMirrorsTheHalfCycle) {
     half.actuator_excitation.push_back({0.0});
   }
   const double distance = 0.8, duration = 0.4;
-  const GaitCycle c = reconstruct_gait_cycle(p, half, distance, duration);
+  const GaitCycle c = reconstruct_gait_cycle(p.symmetry(), half, distance, duration, 62.0);
   ASSERT_TRUE(c.heel_strike_found);
   EXPECT_FALSE(c.from_left);
   EXPECT_EQ(c.heel_strike_index, 3);  // last index below 20 N is 2
@@ -254,7 +252,7 @@ TEST(Predictive2d, GaitCycleReconstructionMirrorsTheHalfCycle) {
   EXPECT_NEAR(mirrored.time[r], duration - 0.15, 1e-12);
   EXPECT_NEAR(mirrored.q[r][p.forward_dof()], distance - 0.3, 1e-12);
   for (int i = 0; i < nd; ++i) EXPECT_DOUBLE_EQ(mirrored.q[r + 1][i] - (i == p.forward_dof() ? distance - 0.3 : 0.0), i == p.forward_dof() ? 0.1 : half.q[1][p.mirror_dof(i)]);
-  EXPECT_DOUBLE_EQ(mirrored.grf[r][1], half.grf[0][3]);  // right ← left
+  EXPECT_DOUBLE_EQ(mirrored.feet[r][0].force.y, half.feet[0][1].force.y);  // right ← left
   EXPECT_DOUBLE_EQ(mirrored.activation[r][0], half.activation[0][p.mirror_muscle(0)]);
   EXPECT_NEAR(c.stride_length, 1.6, 1e-12);
   EXPECT_NEAR(c.cadence, 150.0, 1e-12);

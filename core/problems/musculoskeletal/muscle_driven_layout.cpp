@@ -2,6 +2,45 @@
 
 namespace gaitopt {
 
+void MuscleDrivenRows::set_muscles(int muscles, double value, double rate) {
+  const std::size_t rows = q.size();
+  activation.assign(rows, std::vector<double>(muscles, value));
+  tendon_force = activation;
+  activation_rate.assign(rows, std::vector<double>(muscles, rate));
+  tendon_force_rate = activation_rate;
+}
+
+std::vector<double> MuscleDrivenLayout::guess_state(const MuscleDrivenRows& rows, int r) const {
+  std::vector<double> x(nx(), 0.0);
+  for (int m = 0; m < muscles_; ++m) {
+    x[x_activation(m)] = rows.activation[r][m];
+    x[x_tendon_force(m)] = rows.tendon_force[r][m];
+  }
+  for (int k = 0; k < dofs_; ++k) {
+    x[x_q(k)] = rows.q[r][k];
+    x[x_qdot(k)] = rows.qdot[r][k];
+  }
+  for (int j = 0; j < actuators_; ++j) x[x_actuator(j)] = rows.actuator_activation;
+  return x;
+}
+
+OcpGuess MuscleDrivenLayout::guess_intervals(const MuscleDrivenRows& rows) const {
+  OcpGuess g;
+  for (int r = 0; r < static_cast<int>(rows.q.size()); ++r) {
+    const std::vector<double> x = guess_state(rows, r);
+    for (int j = 0; j < 4; ++j) g.states.push_back(x);
+    std::vector<double> u(nu(), 0.0);
+    for (int m = 0; m < muscles_; ++m) {
+      u[u_activation_rate(m)] = rows.activation_rate[r][m];
+      u[u_tendon_force_rate(m)] = rows.tendon_force_rate[r][m];
+    }
+    for (int k = 0; k < dofs_; ++k) u[u_qddot(k)] = rows.qddot[r][k];
+    for (int j = 0; j < actuators_; ++j) u[u_excitation(j)] = rows.actuator_excitation;
+    g.controls.push_back(std::move(u));
+  }
+  return g;
+}
+
 void MuscleDrivenLayout::describe_muscles(OcpDescription& d, const std::vector<Muscle>& muscles,
                                           const MuscleVariableScaling& s) const {
   d.nx = nx();
@@ -17,7 +56,7 @@ void MuscleDrivenLayout::describe_muscles(OcpDescription& d, const std::vector<M
   d.control_names.resize(d.nu);
   d.control_units.resize(d.nu);
   const ActivationDynamics& act = s.activation;
-  for (int m = 0; m < n_m_; ++m) {
+  for (int m = 0; m < muscles_; ++m) {
     const std::string& name = muscles[m].name;
     set_state(d, x_activation(m), 0, 1, 1, "a_" + name, "-");
     set_state(d, x_tendon_force(m), 0, s.tendon_force_max, s.tendon_force_max, "Ft_" + name, "-");
@@ -31,11 +70,11 @@ void MuscleDrivenLayout::describe_muscles(OcpDescription& d, const std::vector<M
 void MuscleDrivenLayout::set_activation_rate_bounds(OcpDescription& d, int first,
                                                     const ActivationDynamics& a) const {
   constexpr double kInf = 1e20;  // beyond IPOPT's nlp_upper_bound_inf: no bound
-  for (int m = 0; m < n_m_; ++m) {
+  for (int m = 0; m < muscles_; ++m) {
     d.path_bounds.lower[first + m] = 0.0;
     d.path_bounds.upper[first + m] = kInf;
-    d.path_bounds.lower[first + n_m_ + m] = -kInf;
-    d.path_bounds.upper[first + n_m_ + m] = 1 / a.activation_time;
+    d.path_bounds.lower[first + muscles_ + m] = -kInf;
+    d.path_bounds.upper[first + muscles_ + m] = 1 / a.activation_time;
   }
 }
 

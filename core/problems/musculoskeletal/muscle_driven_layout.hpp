@@ -24,36 +24,54 @@ struct MuscleVariableScaling {
   ActivationDynamics activation;         ///< ȧ ∈ [−1/τ_d, 1/τ_a]
 };
 
+/// A starting point of a muscle-driven problem, row by row: row k for mesh point k and the
+/// collocation points of interval k (physical units).
+struct MuscleDrivenRows {
+  std::vector<std::vector<double>> q, qdot, qddot;  ///< rows × DOFs
+  /// rows × muscles: a, F̃_T, ȧ [1/s], dF̃_T/dt [1/s]
+  std::vector<std::vector<double>> activation, tendon_force, activation_rate, tendon_force_rate;
+  double actuator_activation = 0.1, actuator_excitation = 0.1;  ///< every torque actuator
+
+  /// Every muscle of every row at a = F̃_T = `value` and ȧ = dF̃_T/dt = `rate`.
+  void set_muscles(int muscles, double value, double rate);
+};
+
 class MuscleDrivenLayout {
  public:
   explicit MuscleDrivenLayout(int n_muscle = 0, int n_dof = 0, int n_actuator = 0)
-      : n_m_(n_muscle), n_dof_(n_dof), n_act_(n_actuator) {}
+      : muscles_(n_muscle), dofs_(n_dof), actuators_(n_actuator) {}
 
-  int nx() const { return 2 * n_m_ + 2 * n_dof_ + n_act_; }
-  int nu() const { return 2 * n_m_ + n_dof_ + n_act_; }
+  int nx() const { return 2 * muscles_ + 2 * dofs_ + actuators_; }
+  int nu() const { return 2 * muscles_ + dofs_ + actuators_; }
   int x_activation(int m) const { return m; }
-  int x_tendon_force(int m) const { return n_m_ + m; }
-  int x_q(int k) const { return 2 * n_m_ + 2 * k; }
-  int x_qdot(int k) const { return 2 * n_m_ + 2 * k + 1; }
-  int x_actuator(int j) const { return 2 * n_m_ + 2 * n_dof_ + j; }
+  int x_tendon_force(int m) const { return muscles_ + m; }
+  int x_q(int k) const { return 2 * muscles_ + 2 * k; }
+  int x_qdot(int k) const { return 2 * muscles_ + 2 * k + 1; }
+  int x_actuator(int j) const { return 2 * muscles_ + 2 * dofs_ + j; }
   int u_activation_rate(int m) const { return m; }
-  int u_tendon_force_rate(int m) const { return n_m_ + m; }
-  int u_qddot(int k) const { return 2 * n_m_ + k; }
-  int u_excitation(int j) const { return 2 * n_m_ + n_dof_ + j; }
+  int u_tendon_force_rate(int m) const { return muscles_ + m; }
+  int u_qddot(int k) const { return 2 * muscles_ + k; }
+  int u_excitation(int j) const { return 2 * muscles_ + dofs_ + j; }
+
+  /// The state of row r (nx values; the layout's states, nothing else).
+  std::vector<double> guess_state(const MuscleDrivenRows& rows, int r) const;
+  /// The starting point of every row: states at the 4 points of each interval, controls per
+  /// interval. The final mesh state (periodic, or the last row's) is the caller's to append.
+  OcpGuess guess_intervals(const MuscleDrivenRows& rows) const;
 
   /// ẋ at a collocation point; `actuator_time_constant` is τ of the torque actuators [s].
   template <class S>
   void muscle_driven_dynamics(const S* x, const S* u, double actuator_time_constant,
                               S* xdot) const {
-    for (int m = 0; m < n_m_; ++m) {
+    for (int m = 0; m < muscles_; ++m) {
       xdot[x_activation(m)] = u[u_activation_rate(m)];
       xdot[x_tendon_force(m)] = u[u_tendon_force_rate(m)];
     }
-    for (int k = 0; k < n_dof_; ++k) {
+    for (int k = 0; k < dofs_; ++k) {
       xdot[x_q(k)] = x[x_qdot(k)];
       xdot[x_qdot(k)] = u[u_qddot(k)];
     }
-    for (int j = 0; j < n_act_; ++j) {
+    for (int j = 0; j < actuators_; ++j) {
       xdot[x_actuator(j)] = (u[u_excitation(j)] - x[x_actuator(j)]) / S(actuator_time_constant);
     }
   }
@@ -82,7 +100,7 @@ class MuscleDrivenLayout {
                           std::string name, std::string unit);
 
  private:
-  int n_m_, n_dof_, n_act_;
+  int muscles_, dofs_, actuators_;
 };
 
 }  // namespace gaitopt

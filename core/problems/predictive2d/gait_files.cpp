@@ -9,7 +9,6 @@
 
 #include "core/common/error.hpp"
 #include "core/io/motion_file.hpp"
-#include "core/report/trajectory_files.hpp"
 
 namespace gaitopt {
 namespace fs = std::filesystem;
@@ -144,9 +143,9 @@ std::vector<GaitCurve> gait_curves(const Predictive2dProblem& p, const GaitCycle
   }
   const double bw = cycle.body_mass * kGravity / 100.0;
   std::vector<double> fx, fy;
-  for (const auto& g : s.grf) {
-    fx.push_back(g[0] / bw);
-    fy.push_back(g[1] / bw);
+  for (const auto& feet : s.feet) {
+    fx.push_back(feet[0].force.x / bw);
+    fy.push_back(feet[0].force.y / bw);
   }
   add(make_curve("grf_fore_aft_r", "GRF fore-aft (right)", "%BW", "kinematics"), fx, grfs, "Fore-aft", 1.0);
   add(make_curve("grf_vertical_r", "GRF vertical (right)", "%BW", "kinematics"), fy, grfs, "Vertical", 1.0);
@@ -204,7 +203,7 @@ void write_gait_cycle_csv(const std::string& path, const Predictive2dProblem& p,
     for (int k = 0; k < p.n_dof(); ++k) out << ',' << s.q[r][k] * (model.coordinates[dyn.dofs()[k]].rotational ? 180 / M_PI : 1.0);
     for (int k = 0; k < p.n_dof(); ++k) out << ',' << s.qdot[r][k] * (model.coordinates[dyn.dofs()[k]].rotational ? 180 / M_PI : 1.0);
     for (int k = 0; k < p.n_dof(); ++k) out << ',' << s.torque[r][k] / cycle.body_mass;
-    for (double g : s.grf[r]) out << ',' << g / bw;
+    for (const FootLoad& f : s.feet[r]) out << ',' << f.force.x / bw << ',' << f.force.y / bw;
     for (const auto* v : {&s.activation[r], &s.excitation[r], &s.tendon_force[r]}) {
       for (double x : *v) out << ',' << x;
     }
@@ -214,49 +213,6 @@ void write_gait_cycle_csv(const std::string& path, const Predictive2dProblem& p,
     if (!s.metabolic_rate.empty()) out << ',' << s.metabolic_rate[r];
     out << '\n';
   }
-}
-
-void write_motion_mot(const std::string& path, const Predictive2dProblem& p, const GaitCycle& cycle) {
-  const MusculoskeletalDynamics& dyn = p.dynamics_model();
-  const MultibodyModel& model = dyn.model().model;
-  std::vector<MotColumn> columns;
-  for (std::size_t c = 0; c < model.coordinates.size(); ++c) {
-    const Coordinate& coord = model.coordinates[c];
-    const double unit = coord.rotational ? 180.0 / M_PI : 1.0;
-    MotColumn col{coord.name, {}};
-    const int k = dyn.dof_of(static_cast<int>(c));
-    for (const auto& q : cycle.samples.q) col.values.push_back((k >= 0 ? q[k] : coord.default_value) * unit);
-    columns.push_back(std::move(col));
-  }
-  write_mot(path, "motion", cycle.samples.time, columns, true);
-}
-
-void write_grf_mot(const std::string& path, const GaitCycle& cycle) {
-  const GaitSamples& s = cycle.samples;
-  std::vector<MotColumn> columns;
-  auto column = [&](const std::string& name, auto value) {
-    MotColumn c{name, {}};
-    for (std::size_t r = 0; r < s.size(); ++r) c.values.push_back(value(r));
-    columns.push_back(std::move(c));
-  };
-  const char* sides[] = {"r", "l"};
-  for (int side = 0; side < 2; ++side) {
-    const std::string f = fmt::format("ground_force_{}_", sides[side]);
-    column(f + "vx", [&](std::size_t r) { return s.grf[r][2 * side]; });
-    column(f + "vy", [&](std::size_t r) { return s.grf[r][2 * side + 1]; });
-    column(f + "vz", [](std::size_t) { return 0.0; });
-  }
-  for (int side = 0; side < 2; ++side) {
-    const std::string f = fmt::format("ground_force_{}_", sides[side]);
-    const std::string t = fmt::format("ground_torque_{}_", sides[side]);
-    column(f + "px", [&](std::size_t r) { return s.cop[r][side]; });
-    column(f + "py", [](std::size_t) { return 0.0; });
-    column(f + "pz", [](std::size_t) { return 0.0; });
-    column(t + "x", [](std::size_t) { return 0.0; });
-    column(t + "y", [](std::size_t) { return 0.0; });
-    column(t + "z", [&](std::size_t r) { return s.free_moment[r][side]; });
-  }
-  write_mot(path, "grf", s.time, columns, false);
 }
 
 }  // namespace gaitopt

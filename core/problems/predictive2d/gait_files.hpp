@@ -1,11 +1,12 @@
 #pragma once
-// Result files of the 2D walking simulation: the full gait cycle as CSV and OpenSim motion /
-// ground-reaction files, and its curves against measured gait (R², RMSE).
+// Result files of the 2D walking simulation: the full gait cycle as CSV and its curves against
+// measured gait (R², RMSE); the OpenSim files are core/problems/musculoskeletal's.
 
 #include <string>
 #include <vector>
 
-#include "core/problems/predictive2d/gait_cycle.hpp"
+#include "core/problems/musculoskeletal/gait_cycle.hpp"
+#include "core/problems/predictive2d/predictive2d_problem.hpp"
 #include "core/report/curves.hpp"
 
 namespace gaitopt {
@@ -23,10 +24,5 @@ std::vector<GaitCurve> gait_curves(const Predictive2dProblem& problem, const Gai
 /// GRFs (%BW), activations, excitations, tendon forces (N), actuator signals.
 void write_gait_cycle_csv(const std::string& path, const Predictive2dProblem& problem,
                           const GaitCycle& cycle);
-/// motion.mot: every model coordinate over the cycle (rotations in degrees, inDegrees=yes).
-void write_motion_mot(const std::string& path, const Predictive2dProblem& problem,
-                      const GaitCycle& cycle);
-/// grf.mot: OpenSim external loads (ground_force_{r,l}_v*, _p*, ground_torque_{r,l}_*).
-void write_grf_mot(const std::string& path, const GaitCycle& cycle);
 
 }  // namespace gaitopt

@@ -104,36 +104,12 @@ CoordinateGuess motion_guess(const Predictive2dProblem& problem, const MotionTab
 }
 
 OcpGuess predictive2d_guess(const Predictive2dProblem& p, const CoordinateGuess& coords) {
-  const OcpDescription& d = p.description();
   const int N = static_cast<int>(coords.q.size());
-  auto state_row = [&](int r) {
-    std::vector<double> x(d.nx, 0.0);
-    for (int m = 0; m < p.n_muscle(); ++m) {
-      x[p.x_activation(m)] = 0.1;
-      x[p.x_tendon_force(m)] = 0.1;
-    }
-    for (int k = 0; k < p.n_dof(); ++k) {
-      x[p.x_q(k)] = coords.q[r][k];
-      x[p.x_qdot(k)] = coords.qdot[r][k];
-    }
-    for (int j = 0; j < p.n_actuator(); ++j) x[p.x_actuator(j)] = 0.1;
-    return x;
-  };
-  OcpGuess g;
-  for (int r = 0; r < N; ++r) {
-    const std::vector<double> x = state_row(r);
-    for (int j = 0; j < 4; ++j) g.states.push_back(x);
-    std::vector<double> u(d.nu, 0.0);
-    for (int m = 0; m < p.n_muscle(); ++m) {
-      u[p.u_activation_rate(m)] = 0.01;
-      u[p.u_tendon_force_rate(m)] = 0.01;
-    }
-    for (int k = 0; k < p.n_dof(); ++k) u[p.u_qddot(k)] = coords.qddot[r][k];
-    for (int j = 0; j < p.n_actuator(); ++j) u[p.u_excitation(j)] = 0.1;
-    g.controls.push_back(std::move(u));
-  }
+  MuscleDrivenRows rows{coords.q, coords.qdot, coords.qddot, {}, {}, {}, {}, 0.1, 0.1};
+  rows.set_muscles(p.n_muscle(), 0.1, 0.01);
+  OcpGuess g = p.guess_intervals(rows);
   // Final mesh state: the first row with the sides swapped, one step further forward.
-  const std::vector<double> first = state_row(0);
+  const std::vector<double> first = p.guess_state(rows, 0);
   std::vector<double> last = first;
   for (int m = 0; m < p.n_muscle(); ++m) {
     last[p.x_activation(m)] = first[p.x_activation(p.mirror_muscle(m))];

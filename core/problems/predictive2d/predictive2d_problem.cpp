@@ -9,36 +9,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 bool starts_with(const std::string& s, const std::string& head) { return s.rfind(head, 0) == 0; }
-
-/// The other side's name (x_l ↔ x_r), or the name itself when it has no side.
-std::string mirror_name(const std::string& name) {
-  if (ends_with(name, "_l")) return name.substr(0, name.size() - 2) + "_r";
-  if (ends_with(name, "_r")) return name.substr(0, name.size() - 2) + "_l";
-  return name;
-}
-
-template <class Named>
-std::vector<int> mirror_map(const std::vector<Named>& items, const std::vector<int>& subset,
-                            const char* what) {
-  std::vector<int> mirror(subset.size(), -1);
-  for (std::size_t i = 0; i < subset.size(); ++i) {
-    const std::string twin = mirror_name(items[subset[i]].name);
-    for (std::size_t j = 0; j < subset.size(); ++j) {
-      if (items[subset[j]].name == twin) mirror[i] = static_cast<int>(j);
-    }
-    if (mirror[i] < 0) {
-      throw Error(fmt::format("predictive2d: {} '{}' has no twin '{}' on the other side (the "
-                              "half-cycle periodicity swaps left and right)",
-                              what, items[subset[i]].name, twin));
-    }
-  }
-  return mirror;
-}
 
 }  // namespace
 
@@ -68,10 +39,12 @@ Predictive2dProblem::Predictive2dProblem(const ModelFile& model,
       n_dof_(dyn_.n_dof()), n_m_(dyn_.n_muscle()) {
   const auto& coords = model.model.coordinates;
   const std::vector<int>& dofs = dyn_.dofs();
-  mirror_dof_ = mirror_map(coords, dofs, "coordinate");
-  std::vector<int> all_muscles(n_m_);
-  for (int m = 0; m < n_m_; ++m) all_muscles[m] = m;
-  mirror_muscle_ = mirror_map(model.muscles, all_muscles, "muscle");
+  std::vector<std::string> dof_names, muscle_names;
+  for (int c : dofs) dof_names.push_back(coords[c].name);
+  for (const Muscle& m : model.muscles) muscle_names.push_back(m.name);
+  mirror_dof_ = twin_indices(dof_names, "coordinate", "predictive2d");
+  mirror_muscle_ = twin_indices(muscle_names, "muscle", "predictive2d");
+  feet_ = feet_of(model);
   for (int k = 0; k < n_dof_; ++k) {
     if (coords[dofs[k]].name == o_.forward_coordinate) forward_dof_ = k;
   }
@@ -128,8 +101,6 @@ Predictive2dProblem::Predictive2dProblem(const ModelFile& model,
     set_x(d, x_actuator(j), -1, 1, 1, "a_" + name, "-");
     set_u(d, u_excitation(j), -1, 1, 1, "e_" + name, "-");
   }
-  std::vector<std::string> dof_names;
-  for (int k = 0; k < n_dof_; ++k) dof_names.push_back(coords[dofs[k]].name);
   name_path_constraints(d, dof_names, model.muscles);
   d.x0_bounds = d.x_bounds;
   d.x0_bounds.lower[x_q(forward_dof_)] = d.x0_bounds.upper[x_q(forward_dof_)] = 0.0;
@@ -140,6 +111,15 @@ Predictive2dProblem::Predictive2dProblem(const ModelFile& model,
   set_activation_rate_bounds(d, n_dof_ + n_m_, act);
   d.boundary_bounds.lower.assign(d.n_boundary, 0.0);
   d.boundary_bounds.upper.assign(d.n_boundary, 0.0);
+}
+
+BilateralSymmetry Predictive2dProblem::symmetry() const {
+  BilateralSymmetry s;
+  s.dof_twin = mirror_dof_;
+  s.muscle_twin = mirror_muscle_;
+  for (int f = 0; f < feet_.size(); ++f) s.foot_twin.push_back(feet_.twin(f));
+  s.forward_dof = forward_dof_;
+  return s;
 }
 
 }  // namespace gaitopt

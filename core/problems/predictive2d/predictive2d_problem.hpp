@@ -20,6 +20,8 @@
 #include "core/muscle/bhargava2004.hpp"
 #include "core/muscle/degroote2016.hpp"
 #include "core/ocp/ocp.hpp"
+#include "core/problems/musculoskeletal/feet.hpp"
+#include "core/problems/musculoskeletal/gait_cycle.hpp"
 #include "core/problems/musculoskeletal/muscle_driven_layout.hpp"
 #include "core/problems/musculoskeletal/musculoskeletal_dynamics.hpp"
 
@@ -78,12 +80,15 @@ class Predictive2dProblem : public MuscleDrivenLayout {
   int n_dof() const { return n_dof_; }
   int n_muscle() const { return n_m_; }
   int n_actuator() const { return static_cast<int>(actuator_dof_.size()); }
-  // State and control indices.
   // State and control indices: MuscleDrivenLayout's x_activation … u_excitation.
   /// The twin on the other side (itself for pelvis, trunk, …).
   int mirror_dof(int k) const { return mirror_dof_[k]; }
   int mirror_muscle(int m) const { return mirror_muscle_[m]; }
   int forward_dof() const { return forward_dof_; }
+  /// The feet the model's contact spheres are under (right, left).
+  const Feet& feet() const { return feet_; }
+  /// The half cycle's left–right map, for the gait cycle (planar: no lateral mirror).
+  BilateralSymmetry symmetry() const;
   int actuator_dof(int j) const { return actuator_dof_[j]; }
   double actuator_gain(int j) const { return actuator_gain_[j]; }
   double muscle_mass(int m) const { return muscle_mass_[m]; }
@@ -118,6 +123,7 @@ class Predictive2dProblem : public MuscleDrivenLayout {
   std::vector<int> mirror_dof_, mirror_muscle_, actuator_dof_;
   std::vector<double> actuator_gain_, muscle_mass_;
   int forward_dof_ = -1;
+  Feet feet_;
   OcpDescription d_;
 };
 

@@ -8,8 +8,10 @@
 #include "core/io/motion_file.hpp"
 #include "core/io/surrogate_file.hpp"
 #include "core/ocp/radau_transcription.hpp"
-#include "core/problems/predictive2d/gait_cycle.hpp"
+#include "core/problems/musculoskeletal/gait_cycle.hpp"
+#include "core/problems/musculoskeletal/musculoskeletal_files.hpp"
 #include "core/problems/predictive2d/gait_files.hpp"
+#include "core/problems/predictive2d/gait_samples.hpp"
 #include "core/problems/predictive2d/predictive2d_guess.hpp"
 #include "core/problems/predictive2d/predictive2d_problem.hpp"
 #include "core/problems/predictive2d/predictive2d_spec.hpp"
@@ -56,7 +58,8 @@ class Predictive2dSession : public ProblemSession {
     const int fwd = problem_.x_q(problem_.forward_dof());
     const double distance = mesh.states[N][fwd] - mesh.states[0][fwd];
     const GaitSamples half = evaluate_mesh_points(problem_, mesh);
-    const GaitCycle cycle = reconstruct_gait_cycle(problem_, half, distance, mesh.final_time);
+    const GaitCycle cycle = reconstruct_gait_cycle(problem_.symmetry(), half, distance,
+                                                   mesh.final_time, model_.model.total_mass());
     if (!cycle.heel_strike_found) {
       record.notes.push_back("no heel strike found (the vertical GRF of neither foot crosses "
                              "20 N): the cycle starts at the half cycle's first mesh point");
@@ -65,8 +68,10 @@ class Predictive2dSession : public ProblemSession {
                              "the left one and mirrored");
     }
     write_gait_cycle_csv((fs::path(dir) / "gait_cycle.csv").string(), problem_, cycle);
-    write_motion_mot((fs::path(dir) / "motion.mot").string(), problem_, cycle);
-    write_grf_mot((fs::path(dir) / "grf.mot").string(), cycle);
+    write_coordinates_mot((fs::path(dir) / "motion.mot").string(), problem_.dynamics_model(),
+                          cycle.samples.time, cycle.samples.q);
+    write_ground_reactions_mot((fs::path(dir) / "grf.mot").string(), problem_.feet(),
+                               cycle.samples.time, cycle.samples.feet);
     record.files.push_back("gait_cycle.csv — the full gait cycle from right heel strike: angles "
                            "(deg), speeds, generalized forces (per kg), GRFs (%BW), activations, "
                            "excitations, tendon forces (N)");
@@ -88,7 +93,7 @@ class Predictive2dSession : public ProblemSession {
     gait += fmt::format("| stance (right foot, vertical GRF > {} N) | {:.1f} % |\n",
                         kContactThreshold, 100 * cycle.stance_fraction);
     double peak_fy = 0;
-    for (const auto& g : cycle.samples.grf) peak_fy = std::max(peak_fy, g[1]);
+    for (const auto& feet : cycle.samples.feet) peak_fy = std::max(peak_fy, feet[0].force.y);
     const double bw = cycle.body_mass * 9.81;
     gait += fmt::format("| peak vertical GRF (right) | {:.1f} %BW |\n", 100 * peak_fy / bw);
     if (cycle.cost_of_transport >= 0) {

@@ -147,7 +147,6 @@ MuscleGuessTable read_muscle_guess_table(const std::string& path) {
 OcpGuess tracking3d_guess(const Tracking3dProblem& p, int intervals,
                           const Tracking3dGuessOptions& o, const MuscleRedundancyGuess* muscles,
                           std::vector<std::string>& notes) {
-  const OcpDescription& d = p.description();
   const int N = intervals;
   GAITOPT_ASSERT(static_cast<int>(p.trial().time.size()) == N, "one tracking sample per interval");
   if (o.number < 1 || o.number > 3) {
@@ -173,33 +172,10 @@ OcpGuess tracking3d_guess(const Tracking3dProblem& p, int intervals,
                     "trial's mean speed)");
   }
 
-  auto state_row = [&](int k) {
-    std::vector<double> x(d.nx, 0.0);
-    for (int m = 0; m < nm; ++m) {
-      x[p.x_activation(m)] = a[k][m];
-      x[p.x_tendon_force(m)] = ft[k][m];
-    }
-    for (int i = 0; i < p.n_dof(); ++i) {
-      x[p.x_q(i)] = joints.q[k][i];
-      x[p.x_qdot(i)] = joints.qdot[k][i];
-    }
-    for (int j = 0; j < p.n_actuator(); ++j) x[p.x_actuator(j)] = o.actuator_value;
-    return x;
-  };
-  OcpGuess g;
-  for (int k = 0; k < N; ++k) {
-    const std::vector<double> x = state_row(k);
-    for (int r = 0; r < 4; ++r) g.states.push_back(x);
-    std::vector<double> u(d.nu, 0.0);
-    for (int m = 0; m < nm; ++m) {
-      u[p.u_activation_rate(m)] = da[k][m];
-      u[p.u_tendon_force_rate(m)] = dft[k][m];
-    }
-    for (int i = 0; i < p.n_dof(); ++i) u[p.u_qddot(i)] = joints.qddot[k][i];
-    for (int j = 0; j < p.n_actuator(); ++j) u[p.u_excitation(j)] = o.actuator_value;
-    g.controls.push_back(std::move(u));
-  }
-  g.states.push_back(state_row(N - 1));
+  const MuscleDrivenRows rows{joints.q, joints.qdot, joints.qddot, a, ft, da, dft,
+                              o.actuator_value, o.actuator_value};
+  OcpGuess g = p.guess_intervals(rows);
+  g.states.push_back(p.guess_state(rows, N - 1));
   g.parameters = p.generic_parameters();
   return g;
 }

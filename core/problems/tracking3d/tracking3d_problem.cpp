@@ -8,36 +8,11 @@
 namespace gaitopt {
 namespace {
 
-
-std::string left_twin(const std::string& body) {
-  return body.ends_with("_r") ? body.substr(0, body.size() - 2) + "_l" : "";
-}
-
-/// The model with the spheres of both feet: the right foot's as given, then their mirror
-/// images on the left foot's bodies.
+/// The model with the spheres of both feet (the right foot's as given, then their mirror
+/// images) and the problem's gravity.
 ModelFile with_foot_spheres(ModelFile m, const Tracking3dOptions& o) {
   m.model.gravity = o.gravity;
-  m.contacts.clear();
-  for (int side = 0; side < 2; ++side) {
-    for (const FootSphere& f : o.spheres) {
-      const std::string body = side == 0 ? f.body : left_twin(f.body);
-      const int index = m.model.body_index(body);
-      if (index < 0) {
-        throw Error(fmt::format("tracking3d: contact sphere '{}' is on body '{}', which the model "
-                                "does not have{}",
-                                f.name, side == 0 ? f.body : body,
-                                side == 0 ? "" : " (the left foot mirrors the right: …_r → …_l)"));
-      }
-      ContactSphere c;
-      c.name = f.name + (side == 0 ? "_r" : "_l");
-      c.body = index;
-      c.center = {f.location.x, f.location.y, side == 0 ? f.location.z : -f.location.z};
-      c.radius = f.radius;
-      c.parameters = o.contact;
-      m.contacts.push_back(c);
-    }
-  }
-  return m;
+  return with_mirrored_foot_spheres(std::move(m), o.spheres, o.contact, "tracking3d");
 }
 
 }  // namespace
@@ -90,7 +65,7 @@ std::vector<bool> Tracking3dProblem::dof_rotational(const ModelFile& model) {
 Tracking3dProblem::Tracking3dProblem(const ModelFile& model,
                                      std::vector<MuscleSurrogate> surrogates, TrackedTrial trial,
                                      Tracking3dOptions options)
-    : o_(std::move(options)), model_(with_foot_spheres(model, o_)),
+    : o_(std::move(options)), model_(with_foot_spheres(model, o_)), feet_(feet_of(model_)),
       dyn_("tracking3d", model_, std::move(surrogates), o_.contact.paper_friction_min),
       trial_(std::move(trial)), n_dof_(dyn_.n_dof()), n_m_(dyn_.n_muscle()) {
   const MultibodyModel& mb = model_.model;

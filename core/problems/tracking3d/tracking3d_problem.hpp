@@ -25,6 +25,7 @@
 #include "core/io/model_file.hpp"
 #include "core/muscle/degroote2016.hpp"
 #include "core/ocp/ocp.hpp"
+#include "core/problems/musculoskeletal/feet.hpp"
 #include "core/problems/musculoskeletal/muscle_driven_layout.hpp"
 #include "core/problems/musculoskeletal/musculoskeletal_dynamics.hpp"
 #include "core/problems/tracking3d/tracked_trial.hpp"
@@ -38,15 +39,6 @@ struct Tracking3dWeights {
   double torques = 10.0;       ///< w_T: generalized forces of every DOF but the floating base
   double activations = 1.0;    ///< w_a: muscle activations squared
   double controls = 0.001;     ///< w_u: scaled q̈, ȧ and dF̃_T/dt squared
-};
-
-/// A contact sphere of the right foot; the left foot has its mirror image (body …_r → …_l,
-/// z → −z), as the seed paper's model (FORMULATION §3.2).
-struct FootSphere {
-  std::string name;              ///< e.g. s1 (the spheres are s1_r, s1_l)
-  std::string body;              ///< the right foot's body, e.g. calcn_r
-  Vec3<double> location{0, 0, 0};  ///< centre in the body [m]
-  double radius = 0.032;         ///< [m]
 };
 
 /// Which sphere coordinates are calibrated (static parameters) and within which bounds.
@@ -84,7 +76,7 @@ std::vector<FootSphere> paper_foot_spheres();
 template <class S>
 struct TrackingMeshOutputs {
   std::vector<S> generalized_forces;  ///< τ per DOF (inverse dynamics with contact)
-  S grf[6], grm[6];                   ///< right x y z, left x y z; moments about the origin
+  S grf[6], grm[6];  ///< right x y z, left x y z (sum_foot_loads); moments about the origin
   std::vector<ContactForce<S>> contacts;  ///< per model contact sphere
   std::vector<S> muscle_torques, passive_torques;  ///< per DOF
   std::vector<HillState<S>> hill;
@@ -111,6 +103,8 @@ class Tracking3dProblem : public MuscleDrivenLayout {
   const TrackedTrial& trial() const { return trial_; }
   /// The model with both feet's contact spheres, as solved (contact spheres s1_r … s6_l).
   const ModelFile& model() const { return model_; }
+  /// The right foot then the left, and the spheres under each.
+  const Feet& feet() const { return feet_; }
 
   int n_dof() const { return n_dof_; }
   int n_muscle() const { return n_m_; }
@@ -161,6 +155,7 @@ class Tracking3dProblem : public MuscleDrivenLayout {
  private:
   Tracking3dOptions o_;
   ModelFile model_;
+  Feet feet_;
   MusculoskeletalDynamics dyn_;
   TrackedTrial trial_;
   int n_dof_, n_m_;
@@ -212,16 +207,8 @@ TrackingMeshOutputs<S> Tracking3dProblem::evaluate_mesh(const S* x, const S* u, 
   out.muscle_torques = std::move(details.muscle_torques);
   out.contacts = std::move(details.contacts);
   out.hill = std::move(details.hill);
-  for (int i = 0; i < 6; ++i) out.grf[i] = out.grm[i] = S(0.0);
-  for (std::size_t i = 0; i < out.contacts.size(); ++i) {
-    const ContactForce<S>& f = out.contacts[i];
-    const int side = 3 * sphere_side_[i];
-    const Vec3<S> m = cross(f.point_G, f.force_G);
-    for (int a = 0; a < 3; ++a) {
-      out.grf[side + a] += f.force_G[a];
-      out.grm[side + a] += m[a];
-    }
-  }
+  for (int i = 0; i < 6; ++i) out.grf[i] = out.grm[i] = S(0.0);  // also without spheres
+  sum_foot_loads(feet_, out.contacts, out.grf, out.grm);
   out.passive_torques.assign(n_dof_, S(0.0));
   for (int k = 0; k < n_dof_; ++k) {
     if (has_passive_[k]) out.passive_torques[k] = passive_[k](q[k], qd[k]);

@@ -10,6 +10,7 @@
 #include "core/io/motion_file.hpp"
 #include "core/io/surrogate_file.hpp"
 #include "core/ocp/radau_transcription.hpp"
+#include "core/problems/musculoskeletal/musculoskeletal_files.hpp"
 #include "core/problems/tracking3d/tracking3d_guess.hpp"
 #include "core/problems/tracking3d/tracking3d_problem.hpp"
 #include "core/problems/tracking3d/tracking3d_spec.hpp"
@@ -75,8 +76,10 @@ class Tracking3dSession : public ProblemSession {
                            "start and the collocation points (physical units)");
 
     const TrackingSolution s = evaluate_tracking_solution(p, N, x);
-    write_tracking_motion((fs::path(dir) / "motion.mot").string(), p, s);
-    write_tracking_grf((fs::path(dir) / "grf.mot").string(), p, s);
+    write_coordinates_mot((fs::path(dir) / "motion.mot").string(), p.dynamics_model(), s.time,
+                          mesh_coordinates(p, s));
+    write_ground_reactions_mot((fs::path(dir) / "grf.mot").string(), p.feet(), s.time,
+                               mesh_foot_loads(s));
     write_contact_spheres((fs::path(dir) / "contact_spheres.csv").string(), p, s);
     record.files.push_back("motion.mot — the mesh points, every model coordinate (OpenSim motion, "
                            "degrees): load it on " + section_.files.model + "'s .osim");
@@ -107,7 +110,8 @@ class Tracking3dSession : public ProblemSession {
     for (const auto& f : write_gait_plots(dir, plotted, record.notes, layout)) record.files.push_back(f);
     for (const auto& f : write_foot_plot(dir, p, s, record.notes)) record.files.push_back(f);
 
-    const auto [r2_mean, r2_sd] = r2_mean_sd(curves);
+    const MeanSd r2 = r2_mean_sd(curves);
+    const double r2_mean = r2.mean, r2_sd = r2.sd;
     std::string section = "## Tracking\n\n";
     section += fmt::format("R² over the {} curves of the paper's Fig 5: {:.3f} ± {:.3f} (mean ± "
                            "SD; the paper: 0.95 ± 0.17). Simulated mesh point k against tracking "

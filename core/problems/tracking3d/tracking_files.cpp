@@ -7,6 +7,7 @@
 #include "core/common/error.hpp"
 #include "core/io/motion_file.hpp"
 #include "core/ocp/radau_transcription.hpp"
+#include "core/problems/musculoskeletal/gait_cycle.hpp"
 #include "core/report/trajectory_files.hpp"
 
 namespace gaitopt {
@@ -15,13 +16,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kGravity = 9.81;
-constexpr double kContactThreshold = 20.0;  // N, FORMULATION §4.2
-
-double body_mass(const ModelFile& m) {
-  double mass = 0;
-  for (const Body& b : m.model.bodies) mass += b.mass;
-  return mass;
-}
 
 int dof_index(const Tracking3dProblem& p, const std::string& name) {
   const auto& names = p.trial().coordinates;
@@ -67,7 +61,7 @@ TrackingSolution evaluate_tracking_solution(const Tracking3dProblem& p, int inte
 std::vector<GaitCurve> tracking_curves(const Tracking3dProblem& p, const TrackingSolution& s) {
   const TrackedTrial& t = p.trial();
   const int N = static_cast<int>(t.time.size());
-  const double bw = body_mass(p.model()) * kGravity / 100.0;
+  const double bw = p.model().model.total_mass() * kGravity / 100.0;
   std::vector<GaitCurve> curves;
   auto add = [&](std::string id, std::string title, std::string unit, std::string group,
                  auto simulated, auto tracked) {
@@ -218,76 +212,35 @@ std::vector<GaitCurve> activation_curves(const Tracking3dProblem& p, const Track
   return curves;
 }
 
-std::pair<double, double> r2_mean_sd(const std::vector<GaitCurve>& curves) {
-  if (curves.empty()) return {0, 0};
-  double mean = 0;
-  for (const GaitCurve& c : curves) mean += c.r2 / curves.size();
-  double ss = 0;
-  for (const GaitCurve& c : curves) ss += (c.r2 - mean) * (c.r2 - mean);
-  return {mean, curves.size() > 1 ? std::sqrt(ss / (curves.size() - 1)) : 0.0};
+MeanSd r2_mean_sd(const std::vector<GaitCurve>& curves) {
+  std::vector<double> r2;
+  for (const GaitCurve& c : curves) r2.push_back(c.r2);
+  return mean_sd(r2);
 }
 
-void write_tracking_motion(const std::string& path, const Tracking3dProblem& p,
-                           const TrackingSolution& s) {
-  const MusculoskeletalDynamics& dyn = p.dynamics_model();
-  const MultibodyModel& model = p.model().model;
-  std::vector<MotColumn> columns;
-  for (std::size_t c = 0; c < model.coordinates.size(); ++c) {
-    const Coordinate& coord = model.coordinates[c];
-    const double unit = coord.rotational ? 180.0 / M_PI : 1.0;
-    MotColumn col{coord.name, {}};
-    const int k = dyn.dof_of(static_cast<int>(c));
-    for (const auto& x : s.states) col.values.push_back((k >= 0 ? x[p.x_q(k)] : coord.default_value) * unit);
-    columns.push_back(std::move(col));
+std::vector<std::vector<double>> mesh_coordinates(const Tracking3dProblem& p,
+                                                  const TrackingSolution& s) {
+  std::vector<std::vector<double>> q;
+  for (const auto& x : s.states) {
+    std::vector<double> row;
+    for (int k = 0; k < p.n_dof(); ++k) row.push_back(x[p.x_q(k)]);
+    q.push_back(std::move(row));
   }
-  write_mot(path, "motion", s.time, columns, true);
+  return q;
 }
 
-void write_tracking_grf(const std::string& path, const Tracking3dProblem&,
-                        const TrackingSolution& s) {
-  std::vector<MotColumn> columns;
-  const char* sides[] = {"r", "l"};
-  const char* axes[] = {"x", "y", "z"};
-  // Centre of pressure on the ground plane (y = 0) and free torque about y, from the total
-  // force F and moment M about the origin: M = p × F + (0, T_y, 0) with p_y = 0.
-  struct Load {
-    double point[3], torque[3];
-  };
-  std::vector<Load> loads[2];
-  for (int side = 0; side < 2; ++side) {
-    for (const auto& m : s.mesh) {
-      const double* F = m.grf + 3 * side;
-      const double* M = m.grm + 3 * side;
-      Load l{{0, 0, 0}, {M[0], M[1], M[2]}};
-      if (F[1] > 10.0) {
-        l.point[0] = M[2] / F[1];
-        l.point[2] = -M[0] / F[1];
-        l.torque[0] = l.torque[2] = 0;
-        l.torque[1] = M[1] - (l.point[2] * F[0] - l.point[0] * F[2]);
-      }
-      loads[side].push_back(l);
+std::vector<std::vector<FootLoad>> mesh_foot_loads(const TrackingSolution& s) {
+  std::vector<std::vector<FootLoad>> loads;
+  for (const auto& m : s.mesh) {
+    std::vector<FootLoad> feet;
+    for (int f = 0; f < 2; ++f) {
+      const double* F = m.grf + 3 * f;
+      const double* M = m.grm + 3 * f;
+      feet.push_back(foot_load({F[0], F[1], F[2]}, {M[0], M[1], M[2]}));
     }
+    loads.push_back(std::move(feet));
   }
-  for (int side = 0; side < 2; ++side) {
-    for (int a = 0; a < 3; ++a) {
-      MotColumn c{fmt::format("ground_force_{}_v{}", sides[side], axes[a]), {}};
-      for (const auto& m : s.mesh) c.values.push_back(m.grf[3 * side + a]);
-      columns.push_back(std::move(c));
-    }
-    for (int a = 0; a < 3; ++a) {
-      MotColumn c{fmt::format("ground_force_{}_p{}", sides[side], axes[a]), {}};
-      for (const Load& l : loads[side]) c.values.push_back(l.point[a]);
-      columns.push_back(std::move(c));
-    }
-  }
-  for (int side = 0; side < 2; ++side) {
-    for (int a = 0; a < 3; ++a) {
-      MotColumn c{fmt::format("ground_torque_{}_{}", sides[side], axes[a]), {}};
-      for (const Load& l : loads[side]) c.values.push_back(l.torque[a]);
-      columns.push_back(std::move(c));
-    }
-  }
-  write_mot(path, "grf", s.time, columns, false);
+  return loads;
 }
 
 void write_contact_spheres(const std::string& path, const Tracking3dProblem& p,

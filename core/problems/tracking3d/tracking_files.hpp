@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/statistics.hpp"
 #include "core/ocp/ocp.hpp"
 #include "core/problems/tracking3d/tracking3d_problem.hpp"
 #include "core/report/curves.hpp"
@@ -40,17 +41,13 @@ std::vector<GaitCurve> activation_curves(const Tracking3dProblem& problem, const
                                          const std::string& emg_file, std::vector<std::string>& notes);
 
 /// Mean and sample standard deviation (n − 1) of the curves' R².
-std::pair<double, double> r2_mean_sd(const std::vector<GaitCurve>& curves);
+MeanSd r2_mean_sd(const std::vector<GaitCurve>& curves);
 
-/// motion.mot: the N + 1 mesh points, every model coordinate (rotations in degrees).
-void write_tracking_motion(const std::string& path, const Tracking3dProblem& problem,
-                           const TrackingSolution& s);
-/// grf.mot: OpenSim external loads per foot (ground_force_{r,l}_v*, _p*, ground_torque_*): the
-/// spheres' total force applied at the centre of pressure on the ground plane with the free
-/// torque about the vertical (at the ground origin with the whole moment when a foot carries
-/// less than 10 N).
-void write_tracking_grf(const std::string& path, const Tracking3dProblem& problem,
-                        const TrackingSolution& s);
+/// The coordinates (per DOF) at the N + 1 mesh points, for write_coordinates_mot.
+std::vector<std::vector<double>> mesh_coordinates(const Tracking3dProblem& problem,
+                                                  const TrackingSolution& s);
+/// Each foot's load (right, left) at the mesh points, for write_ground_reactions_mot.
+std::vector<std::vector<FootLoad>> mesh_foot_loads(const TrackingSolution& s);
 /// contact_spheres.csv: sphere, body, x, y, z, radius (m, body frame) and the generic values.
 void write_contact_spheres(const std::string& path, const Tracking3dProblem& problem,
                            const TrackingSolution& s);
