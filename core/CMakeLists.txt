@@ -34,7 +34,8 @@ gaitopt_layer(muscle SOURCES muscle/surrogate.cpp DEPENDS gaitopt_ad gaitopt_dyn
 
 gaitopt_layer(io
   SOURCES io/data_dirs.cpp io/model_file.cpp io/motion_file.cpp io/option_emitter.cpp
-          io/option_reader.cpp io/osim_import.cpp io/surrogate_file.cpp io/yaml_reader.cpp
+          io/model_file_reader.cpp io/option_reader.cpp io/osim_import.cpp io/surrogate_file.cpp
+          io/yaml_reader.cpp
   DEPENDS gaitopt_muscle yaml-cpp)
 target_link_libraries(gaitopt_io PRIVATE pugixml::pugixml)
 target_compile_definitions(gaitopt_io PRIVATE GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -81,8 +82,18 @@ gaitopt_layer(run
   DEPENDS gaitopt_problems)
 
 gaitopt_layer(sweep
-  SOURCES sweep/slurm.cpp sweep/sweep_report.cpp sweep/sweep_runner.cpp sweep/sweep_spec.cpp
+  SOURCES sweep/slurm.cpp sweep/sweep_plots.cpp sweep/sweep_report.cpp sweep/sweep_runner.cpp
+          sweep/sweep_spec.cpp
   DEPENDS gaitopt_run)
+# The sweep report's gnuplot scripts, kept as files (core/sweep/plots/) and compiled in.
+set(plot_scripts ${CMAKE_CURRENT_SOURCE_DIR}/sweep/plots/runs.gp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/sweep/plots/ratios.gp)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${plot_scripts})
+file(READ sweep/plots/runs.gp GAITOPT_RUNS_GP)
+file(READ sweep/plots/ratios.gp GAITOPT_RATIOS_GP)
+configure_file(sweep/plot_templates.hpp.in
+               ${CMAKE_BINARY_DIR}/generated/sweep/core/sweep/plot_templates.hpp @ONLY)
+target_include_directories(gaitopt_sweep PRIVATE ${CMAKE_BINARY_DIR}/generated/sweep)
 
 # Every layer, for programs that use all of them (the tests, the benchmarks).
 add_library(gaitopt_core INTERFACE)

@@ -38,6 +38,7 @@ void CompilerOptions::visit(OptionVisitor& v) {
             .path = true,
             .empty_text = "default"});
 }
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -48,6 +49,7 @@ class CacheLock {
  public:
   explicit CacheLock(int fd) : fd_(fd) {}
   CacheLock(const CacheLock&) = delete;
+  CacheLock(CacheLock&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
   CacheLock& operator=(CacheLock&& other) noexcept {
     release();
     fd_ = other.fd_;
@@ -72,18 +74,30 @@ class CacheLock {
   int fd_;
 };
 
-// The library at `so`, if it loads and carries `hash`; else nullptr.
-void* load_if_valid(const fs::path& so, const std::string& hash) {
-  if (!fs::exists(so)) return nullptr;
+// A cache entry's library, loaded, or why it was not.
+struct Loaded {
+  void* handle = nullptr;
+  std::string why_not;  ///< when handle is null
+};
+
+// The library at `so`, if it loads and carries `hash`.
+Loaded load_if_valid(const fs::path& so, const std::string& hash) {
+  std::error_code ec;
+  if (!fs::exists(so, ec)) return {nullptr, "no library"};
   void* h = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (h == nullptr) return nullptr;
+  if (h == nullptr) {
+    const char* why = dlerror();  // read once: a second call returns null
+    return {nullptr, why != nullptr ? why : "dlopen failed"};
+  }
   using HashFn = const char* (*)();
   auto fn = reinterpret_cast<HashFn>(dlsym(h, "gaitopt_kernel_hash"));
   if (fn == nullptr || hash != fn()) {
+    const std::string why = fn == nullptr ? std::string("it has no gaitopt_kernel_hash")
+                                          : fmt::format("it is of kernel {}, not {}", fn(), hash);
     dlclose(h);
-    return nullptr;
+    return {nullptr, why};
   }
-  return h;
+  return {h, ""};
 }
 
 class DlLibrary : public CompiledLibrary {
@@ -164,6 +178,110 @@ bool compiler_available(const std::string& compiler) {
   return std::system(cmd.c_str()) == 0;
 }
 
+namespace {
+
+// A locked cache entry: its folder and library, and the lock that makes this process the one
+// that compiles it. One process compiles an entry; the others wait for its lock and load the
+// result. flock locks end with their process, so a killed compile never leaves it locked.
+struct LockedEntry {
+  fs::path dir, so;
+  CacheLock lock{-1};
+};
+
+// The lock file of an entry folder, created with the folder; -1 when it cannot be.
+int open_lock(const fs::path& entry_dir, std::error_code& ec) {
+  fs::create_directories(entry_dir, ec);
+  return ec ? -1 : ::open((entry_dir / "lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+}
+
+// The entry `entry` of `cache`, or of a private cache when `cache` cannot be written
+// (read-only, full, not creatable), locked.
+LockedEntry lock_entry(const std::string& cache, const std::string& entry) {
+  LockedEntry e;
+  e.dir = fs::path(cache) / "kernels" / entry;
+  e.so = e.dir / "kernel.so";
+  std::error_code ec;
+  e.lock = CacheLock(open_lock(e.dir, ec));
+  if (!e.lock.valid()) {
+    const fs::path private_cache = fs::temp_directory_path() / fmt::format("gaitopt-cache-{}", getpid());
+    fmt::print(stderr, "gaitopt: warning: cannot write the kernel cache {} ({}); compiling into "
+                       "the private cache {} for this run (set GAITOPT_CACHE_DIR or "
+                       "codegen.cache_dir)\n",
+               cache, ec ? ec.message() : std::string(std::strerror(errno)), private_cache.string());
+    e.dir = private_cache / "kernels" / entry;
+    e.so = e.dir / "kernel.so";
+    e.lock = CacheLock(open_lock(e.dir, ec));
+    if (!e.lock.valid()) {
+      throw Error(fmt::format("{}: cannot create a kernel cache folder; set GAITOPT_CACHE_DIR or "
+                              "codegen.cache_dir", e.dir.string()));
+    }
+  }
+  e.lock.acquire();
+  return e;
+}
+
+// Runs one compiler command, its output in `log`; "" when it succeeded or was stopped, else
+// the command and the start of its output. Called from several threads; a stop request ends
+// the compiler.
+std::string run_compiler(const std::string& cmd, const fs::path& log) {
+  std::error_code ignored;
+  fs::remove(log, ignored);
+  const CommandResult r = run_command(cmd, log.string(), true);
+  if (r.exit_code == 0 || r.stopped) {
+    fs::remove(log, ignored);
+    return std::string();
+  }
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  return fmt::format("{}\n{}", cmd, text.str().substr(0, 2000));
+}
+
+// Compiles the sources into the shared library `so`: one unit directly, several in parallel
+// (one compiler process per unit, `jobs` at a time) and then linked. Files carry `tag` (the
+// process id) until the library is renamed into place, so concurrent first runs never read
+// each other's half-written files. Returns the first failure ("" on success).
+std::string build_library(const std::vector<fs::path>& sources, const std::string& cc,
+                          const fs::path& dir, const std::string& tag, int jobs,
+                          const fs::path& so) {
+  if (sources.size() == 1) {
+    return run_compiler(fmt::format("{} -shared -o {} {} -lm", cc, shell_quoted(so.string()),
+                                    shell_quoted(sources[0].string())),
+                        dir / fmt::format("compile.{}.log", tag));
+  }
+  std::vector<fs::path> objects;
+  for (const fs::path& source : sources) {
+    objects.push_back(dir / fmt::format("{}.{}.o", source.stem().string(), tag));
+  }
+  std::vector<std::string> failures(sources.size());
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> workers;
+  for (int j = 0; j < std::min<int>(jobs, static_cast<int>(sources.size())); ++j) {
+    workers.emplace_back([&] {
+      for (std::size_t i = next++; i < sources.size() && !stop_requested(); i = next++) {
+        failures[i] = run_compiler(fmt::format("{} -c -o {} {}", cc, shell_quoted(objects[i].string()),
+                                               shell_quoted(sources[i].string())),
+                                   dir / fmt::format("compile_{}.{}.log", i, tag));
+      }
+    });
+  }
+  for (std::thread& w : workers) w.join();
+  std::string failure;
+  for (const std::string& f : failures) {
+    if (failure.empty()) failure = f;
+  }
+  if (failure.empty() && !stop_requested()) {
+    std::string link = fmt::format("{} -shared -o {}", cc, shell_quoted(so.string()));
+    for (const fs::path& o : objects) link += " " + shell_quoted(o.string());
+    failure = run_compiler(link + " -lm", dir / fmt::format("link.{}.log", tag));
+  }
+  std::error_code ec;
+  for (const fs::path& o : objects) fs::remove(o, ec);
+  return failure;
+}
+
+}  // namespace
+
 std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
                                                   const std::string& hash,
                                                   const CompilerOptions& options) {
@@ -177,100 +295,30 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
   }
   const std::string cache = options.cache_dir.empty() ? default_cache_dir() : options.cache_dir;
   const std::string entry = hash + "-" + fnv1a_hex(options.compiler + " " + options.flags);
-  fs::path dir = fs::path(cache) / "kernels" / entry;
-  fs::path so = dir / "kernel.so";
-  if (void* h = load_if_valid(so, hash)) {
-    return std::make_shared<DlLibrary>(h, so.string(), 0.0, true);
+  const fs::path cached = fs::path(cache) / "kernels" / entry / "kernel.so";
+  if (void* h = load_if_valid(cached, hash).handle) {
+    return std::make_shared<DlLibrary>(h, cached.string(), 0.0, true);
+  }
+  const LockedEntry e = lock_entry(cache, entry);
+  if (void* h = load_if_valid(e.so, hash).handle) {  // compiled by another process meanwhile
+    return std::make_shared<DlLibrary>(h, e.so.string(), 0.0, true);
   }
 
-  // One process compiles an entry; the others wait for its lock and load the result. flock
-  // locks end with their process, so a killed compile never leaves the entry locked.
-  std::error_code ec;
-  // The lock file of an entry folder, created with the folder; -1 when it cannot be.
-  auto open_lock = [&ec](const fs::path& entry_dir) {
-    fs::create_directories(entry_dir, ec);
-    return ec ? -1 : ::open((entry_dir / "lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  };
-  CacheLock lock(open_lock(dir));
-  if (!lock.valid()) {
-    // A cache that cannot be written (read-only, full, not creatable): a private one.
-    const fs::path private_cache = fs::temp_directory_path() / fmt::format("gaitopt-cache-{}", getpid());
-    fmt::print(stderr, "gaitopt: warning: cannot write the kernel cache {} ({}); compiling into "
-                       "the private cache {} for this run (set GAITOPT_CACHE_DIR or "
-                       "codegen.cache_dir)\n",
-               cache, ec ? ec.message() : std::string(std::strerror(errno)), private_cache.string());
-    dir = private_cache / "kernels" / entry;
-    so = dir / "kernel.so";
-    lock = CacheLock(open_lock(dir));
-    if (!lock.valid()) {
-      throw Error(fmt::format("{}: cannot create a kernel cache folder; set GAITOPT_CACHE_DIR or "
-                              "codegen.cache_dir", dir.string()));
-    }
-  }
-  lock.acquire();
-  if (void* h = load_if_valid(so, hash)) {  // compiled by another process meanwhile
-    return std::make_shared<DlLibrary>(h, so.string(), 0.0, true);
-  }
-  // Sources and objects carry the process id until the library is renamed into place, so
-  // concurrent first runs never read each other's half-written files.
   const std::string tag = fmt::format("{}", getpid());
-  std::vector<fs::path> sources, objects;
+  std::vector<fs::path> sources;
   for (std::size_t i = 0; i < code.units.size(); ++i) {
     const std::string stem = i == 0 ? "kernel" : fmt::format("kernel_{}", i);
-    sources.push_back(dir / (stem + ".c"));
-    objects.push_back(dir / fmt::format("{}.{}.o", stem, tag));
+    sources.push_back(e.dir / (stem + ".c"));
     write_file_atomically(sources.back().string(), code.units[i]);
   }
-  const fs::path tmp_so = so.string() + fmt::format(".{}.tmp", tag);
-  // Called from several threads; a stop request ends the compiler (Interrupted below).
-  auto run = [](const std::string& cmd, const fs::path& log) {
-    std::error_code ignored;
-    fs::remove(log, ignored);
-    const CommandResult r = run_command(cmd, log.string(), true);
-    if (r.exit_code == 0 || r.stopped) {
-      fs::remove(log, ignored);
-      return std::string();
-    }
-    std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    return fmt::format("{}\n{}", cmd, text.str().substr(0, 2000));
-  };
+  const fs::path tmp_so = e.so.string() + fmt::format(".{}.tmp", tag);
   const std::string cc = shell_quoted(options.compiler) + " " + options.flags + " -fPIC";
+  const int jobs = options.jobs > 0 ? options.jobs
+                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const double t0 = wall_seconds();
-  std::string failure;
-  if (code.units.size() == 1) {
-    failure = run(fmt::format("{} -shared -o {} {} -lm", cc, shell_quoted(tmp_so.string()),
-                              shell_quoted(sources[0].string())),
-                  dir / fmt::format("compile.{}.log", tag));
-  } else {
-    // One compiler process per unit, `jobs` at a time, then one link.
-    const int jobs = options.jobs > 0 ? options.jobs
-                                      : std::max(1u, std::thread::hardware_concurrency());
-    std::vector<std::string> failures(code.units.size());
-    std::atomic<std::size_t> next{0};
-    std::vector<std::thread> workers;
-    for (int j = 0; j < std::min<int>(jobs, static_cast<int>(code.units.size())); ++j) {
-      workers.emplace_back([&] {
-        for (std::size_t i = next++; i < code.units.size() && !stop_requested(); i = next++) {
-          failures[i] = run(fmt::format("{} -c -o {} {}", cc, shell_quoted(objects[i].string()),
-                                        shell_quoted(sources[i].string())),
-                            dir / fmt::format("compile_{}.{}.log", i, tag));
-        }
-      });
-    }
-    for (std::thread& w : workers) w.join();
-    for (const std::string& f : failures) {
-      if (failure.empty()) failure = f;
-    }
-    if (failure.empty() && !stop_requested()) {
-      std::string link = fmt::format("{} -shared -o {}", cc, shell_quoted(tmp_so.string()));
-      for (const fs::path& o : objects) link += " " + shell_quoted(o.string());
-      failure = run(link + " -lm", dir / fmt::format("link.{}.log", tag));
-    }
-    for (const fs::path& o : objects) fs::remove(o, ec);
-  }
+  const std::string failure = build_library(sources, cc, e.dir, tag, jobs, tmp_so);
   const double seconds = wall_seconds() - t0;
+  std::error_code ec;
   if (stop_requested()) {  // a compiler run_command ended, or units never started
     fs::remove(tmp_so, ec);
     throw Interrupted("compiling a kernel");
@@ -283,13 +331,12 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
                             "(codegen.compiler must accept cc's -c, -o, -shared and -fPIC)",
                             options.compiler, tmp_so.string()));
   }
-  fs::rename(tmp_so, so);
-  void* h = load_if_valid(so, hash);
-  if (h == nullptr) {
-    throw Error(fmt::format("{}: compiled kernel does not load: {}", so.string(),
-                            dlerror() ? dlerror() : "hash mismatch"));
+  fs::rename(tmp_so, e.so);
+  const Loaded loaded = load_if_valid(e.so, hash);
+  if (loaded.handle == nullptr) {
+    throw Error(fmt::format("{}: the compiled kernel does not load: {}", e.so.string(), loaded.why_not));
   }
-  return std::make_shared<DlLibrary>(h, so.string(), seconds, false);
+  return std::make_shared<DlLibrary>(loaded.handle, e.so.string(), seconds, false);
 }
 
 }  // namespace gaitopt::ad

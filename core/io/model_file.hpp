@@ -18,6 +18,10 @@ struct ModelFile {
   std::vector<CoordinateActuatorSpec> actuators;
 };
 
+/// The names of a joint's six axis slots, in TransformAxis order (the model YAML's `slot`).
+inline constexpr const char* kAxisSlots[6] = {"rotation1",    "rotation2",    "rotation3",
+                                              "translation1", "translation2", "translation3"};
+
 /// Writes the model (and muscles) as YAML; `origin` goes into the header comment.
 void write_model_yaml(const ModelFile& model, const std::string& path, const std::string& origin);
 std::string model_yaml(const ModelFile& model, const std::string& origin);

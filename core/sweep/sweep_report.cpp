@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/atomic_file.hpp"
-#include "core/report/curves.hpp"
+#include "core/sweep/sweep_plots.hpp"
 
 namespace gaitopt {
 namespace fs = std::filesystem;
@@ -200,10 +200,9 @@ std::vector<ComparisonGroup> compare_runs(const SweepSpec& sweep, const std::vec
   return groups;
 }
 
-std::vector<std::string> write_sweep_report(const SweepSpec& sweep, const std::vector<SweepRow>& rows,
-                                            const std::string& out_dir) {
-  std::vector<std::string> notes;
-  fs::create_directories(out_dir);
+namespace {
+
+std::string runs_csv(const SweepSpec& sweep, const std::vector<SweepRow>& rows) {
   std::vector<std::string> axes;
   for (const SweepAxis& a : sweep.grid) axes.push_back(a.key);
   const std::vector<std::string> base_metrics = sweep_metric_names();
@@ -213,8 +212,6 @@ std::vector<std::string> write_sweep_report(const SweepSpec& sweep, const std::v
       if (k.rfind("results.", 0) == 0) result_keys.insert(k);
     }
   }
-
-  // runs.csv
   std::string csv = "id,spec";
   for (const auto& a : axes) csv += "," + csv_cell(a);
   csv += ",repeat,state,status,success";
@@ -233,11 +230,12 @@ std::vector<std::string> write_sweep_report(const SweepSpec& sweep, const std::v
     for (const auto& k : result_keys) csv += "," + metric(k);
     csv += "\n";
   }
-  write_file_atomically((fs::path(out_dir) / "runs.csv").string(), csv);
+  return csv;
+}
 
-  const std::vector<ComparisonGroup> groups = compare_runs(sweep, rows);
-
-  // summary.md
+// summary.md without its closing lines (plots, notes).
+std::string summary_markdown(const SweepSpec& sweep, const std::vector<SweepRow>& rows,
+                             const std::vector<ComparisonGroup>& groups) {
   int solved = 0, reused = 0, not_solved = 0, succeeded = 0;
   for (const SweepRow& r : rows) {
     solved += r.state.state == "solved";
@@ -259,33 +257,35 @@ std::vector<std::string> write_sweep_report(const SweepSpec& sweep, const std::v
   }
   md += "\n\"beside\": how many other runs of the sweep ran at the same time (timings of runs that "
         "shared the machine are comparable only with each other).\n";
-  if (sweep.has_comparison) {
-    const SweepComparison& c = sweep.compare;
-    md += fmt::format("\n## Ratios of {} to {} = {}\n\nFormed per {} (repeats reduced to their median), "
-                      "then mean ± SD (n − 1) over the {} values; a run is excluded when its objective "
-                      "exceeds {} × the best of its setting (FORMULATION §4.3–4.4).\n",
-                      c.axis, c.axis, c.reference, c.per, c.per, c.exclusion);
-    for (const ComparisonGroup& g : groups) {
-      md += fmt::format("\n### {}\n\n| {} |", g.label, c.axis);
-      for (const auto& m : c.metrics) md += " " + m + " |";
-      md += "\n|---|";
-      for (std::size_t i = 0; i < c.metrics.size(); ++i) md += "---|";
+  if (!sweep.has_comparison) return md;
+  const SweepComparison& c = sweep.compare;
+  md += fmt::format("\n## Ratios of {} to {} = {}\n\nFormed per {} (repeats reduced to their median), "
+                    "then mean ± SD (n − 1) over the {} values; a run is excluded when its objective "
+                    "exceeds {} × the best of its setting (docs/formulation.md §4.3–4.4).\n",
+                    c.axis, c.axis, c.reference, c.per, c.per, c.exclusion);
+  for (const ComparisonGroup& g : groups) {
+    md += fmt::format("\n### {}\n\n| {} |", g.label, c.axis);
+    for (const auto& m : c.metrics) md += " " + m + " |";
+    md += "\n|---|";
+    for (std::size_t i = 0; i < c.metrics.size(); ++i) md += "---|";
+    md += "\n";
+    for (const auto& [v, per_metric] : g.ratios) {
+      md += fmt::format("| {} / {} |", v, c.reference);
+      for (const auto& m : c.metrics) md += " " + stats_text(mean_sd(per_metric.at(m))) + " |";
       md += "\n";
-      for (const auto& [v, per_metric] : g.ratios) {
-        md += fmt::format("| {} / {} |", v, c.reference);
-        for (const auto& m : c.metrics) md += " " + stats_text(mean_sd(per_metric.at(m))) + " |";
-        md += "\n";
-      }
-      md += "\nBest objective per setting: ";
-      std::vector<std::string> bests;
-      for (const auto& [v, best] : g.best_objective) bests.push_back(fmt::format("{} {}", v, number(best)));
-      md += fmt::format("{}.\n", fmt::join(bests, ", "));
-      if (!g.excluded.empty()) md += fmt::format("\nExcluded: {}.\n", fmt::join(g.excluded, "; "));
-      for (const auto& w : g.warnings) md += "\n**Warning:** " + w + ".\n";
     }
+    md += "\nBest objective per setting: ";
+    std::vector<std::string> bests;
+    for (const auto& [v, best] : g.best_objective) bests.push_back(fmt::format("{} {}", v, number(best)));
+    md += fmt::format("{}.\n", fmt::join(bests, ", "));
+    if (!g.excluded.empty()) md += fmt::format("\nExcluded: {}.\n", fmt::join(g.excluded, "; "));
+    for (const auto& w : g.warnings) md += "\n**Warning:** " + w + ".\n";
   }
+  return md;
+}
 
-  // sweep.json
+nlohmann::ordered_json sweep_json(const SweepSpec& sweep, const std::vector<SweepRow>& rows,
+                                  const std::vector<ComparisonGroup>& groups) {
   nlohmann::ordered_json j;
   j["name"] = sweep.name;
   j["file"] = sweep.file;
@@ -300,62 +300,37 @@ std::vector<std::string> write_sweep_report(const SweepSpec& sweep, const std::v
     }
     j["runs"].push_back(run);
   }
-  if (sweep.has_comparison) {
-    const SweepComparison& c = sweep.compare;
-    j["comparison"] = {{"axis", c.axis}, {"reference", c.reference}, {"per", c.per}, {"exclusion", c.exclusion}};
-    for (const ComparisonGroup& g : groups) {
-      nlohmann::ordered_json gj{{"label", g.label}, {"per_values", g.per_values}, {"excluded", g.excluded},
-                                {"warnings", g.warnings}};
-      for (const auto& [v, per_metric] : g.ratios) {
-        for (const auto& [m, ratios] : per_metric) {
-          const RatioStats s = mean_sd(ratios);
-          nlohmann::ordered_json values = nlohmann::ordered_json::array();
-          for (double x : ratios) values.push_back(std::isfinite(x) ? nlohmann::ordered_json(x) : nullptr);
-          gj["ratios"][v][m] = {{"mean", s.mean}, {"sd", s.sd}, {"n", s.n}, {"values", values}};
-        }
+  if (!sweep.has_comparison) return j;
+  const SweepComparison& c = sweep.compare;
+  j["comparison"] = {{"axis", c.axis}, {"reference", c.reference}, {"per", c.per}, {"exclusion", c.exclusion}};
+  for (const ComparisonGroup& g : groups) {
+    nlohmann::ordered_json gj{{"label", g.label}, {"per_values", g.per_values}, {"excluded", g.excluded},
+                              {"warnings", g.warnings}};
+    for (const auto& [v, per_metric] : g.ratios) {
+      for (const auto& [m, ratios] : per_metric) {
+        const RatioStats s = mean_sd(ratios);
+        nlohmann::ordered_json values = nlohmann::ordered_json::array();
+        for (double x : ratios) values.push_back(std::isfinite(x) ? nlohmann::ordered_json(x) : nullptr);
+        gj["ratios"][v][m] = {{"mean", s.mean}, {"sd", s.sd}, {"n", s.n}, {"values", values}};
       }
-      j["comparison"]["groups"].push_back(gj);
     }
+    j["comparison"]["groups"].push_back(gj);
   }
-  write_file_atomically((fs::path(out_dir) / "sweep.json").string(), j.dump(2) + "\n");
+  return j;
+}
 
-  // plots: the first compared metric's ratios as bars with ± SD, CPU time and iterations per run.
-  const fs::path plots = fs::path(out_dir) / "plots";
-  fs::create_directories(plots);
-  std::string runs_dat = "# run cpu_s iterations\n";
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const auto& m = rows[i].metrics;
-    runs_dat += fmt::format("{} \"{}\" {} {}\n", i, rows[i].run->id, m.count("total") ? number(m.at("total")) : "NaN",
-                            m.count("iterations") ? number(m.at("iterations")) : "NaN");
-  }
-  write_file_atomically((plots / "runs.dat").string(), runs_dat);
-  std::string script =
-      "set terminal pngcairo size 1200,800 font ',10'\nset output 'runs.png'\n"
-      "set multiplot layout 2,1\nset style fill solid 0.6\nset boxwidth 0.7\nset xtics rotate by 60 right font ',7'\n"
-      "set ylabel 'CPU time [s]'\nplot 'runs.dat' using 1:3:xtic(2) with boxes notitle\n"
-      "set ylabel 'iterations'\nplot 'runs.dat' using 1:4:xtic(2) with boxes notitle\nunset multiplot\n";
-  if (sweep.has_comparison && !sweep.compare.metrics.empty()) {
-    const std::string metric = sweep.compare.metrics.front();
-    std::string dat = "# bar label mean sd\n";
-    int k = 0;
-    for (const ComparisonGroup& g : groups) {
-      for (const auto& [v, per_metric] : g.ratios) {
-        const RatioStats s = mean_sd(per_metric.at(metric));
-        if (s.n > 0) dat += fmt::format("{} \"{} {}/{}\" {} {}\n", k++, g.label, v, sweep.compare.reference, s.mean, s.sd);
-      }
-    }
-    write_file_atomically((plots / "ratios.dat").string(), dat);
-    const std::string ratios = fmt::format(
-        "set style fill solid 0.6\nset boxwidth 0.7\nset xtics rotate by 45 right font ',8'\n"
-        "set ylabel '{} ratio (mean ± SD)'\nset yrange [0:*]\nset xrange [-0.6:{}]\nset grid ytics\n"
-        "plot 'ratios.dat' using 1:3:xtic(2) with boxes notitle, '' using 1:3:4 with yerrorbars "
-        "lc 'black' pt 0 notitle, 1 with lines lc 'black' dt 2 notitle\n",
-        metric, k - 0.4);
-    script += "set terminal pngcairo size 1000,600 font ',10'\nset output 'ratios.png'\n" + ratios +
-              "set terminal svg size 1000,600\nset output 'ratios.svg'\n" + ratios;
-  }
-  write_file_atomically((plots / "plots.gp").string(), script);
-  if (run_gnuplot(plots.string(), "plots.gp", notes)) {
+}  // namespace
+
+std::vector<std::string> write_sweep_report(const SweepSpec& sweep, const std::vector<SweepRow>& rows,
+                                            const std::string& out_dir) {
+  std::vector<std::string> notes;
+  fs::create_directories(out_dir);
+  write_file_atomically((fs::path(out_dir) / "runs.csv").string(), runs_csv(sweep, rows));
+  const std::vector<ComparisonGroup> groups = compare_runs(sweep, rows);
+  std::string md = summary_markdown(sweep, rows, groups);
+  write_file_atomically((fs::path(out_dir) / "sweep.json").string(),
+                        sweep_json(sweep, rows, groups).dump(2) + "\n");
+  if (write_sweep_plots(sweep, rows, groups, (fs::path(out_dir) / "plots").string(), notes)) {
     md += "\nPlots: `plots/runs.png` (CPU time and iterations per run)";
     md += sweep.has_comparison ? ", `plots/ratios.png` and `.svg` (the first metric's ratios).\n" : ".\n";
   }

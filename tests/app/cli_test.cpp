@@ -334,6 +334,21 @@ TEST(Cli, ACompilerThatWritesNothingIsAClearError) {
   EXPECT_THAT(r.output, HasSubstr("the C compiler '" + cc + "' reported success but wrote no library"));
 }
 
+// A "library" the loader cannot read: the error says why (the loader's own message), exit 2.
+TEST(Cli, AKernelThatDoesNotLoadSaysWhy) {
+  const std::string cc = tmp("garbage_cc.sh"), cache = tmp("garbage_cache");
+  fs::create_directories(fs::path(cc).parent_path());
+  fs::remove_all(cache);
+  std::ofstream(cc) << "#!/bin/sh\n"
+                       "while [ $# -gt 0 ]; do [ \"$1\" = -o ] && echo 'not a library' > \"$2\"; shift; done\n";
+  fs::permissions(cc, fs::perms::owner_all);
+  const CliRun r = gaitopt("solve " + spec(2) + " -q -o " + tmp("garbage") +
+                           " --set codegen.compiler=" + cc + " --set codegen.cache_dir=" + cache);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("the compiled kernel does not load: "));
+  EXPECT_THAT(r.output, HasSubstr("kernel.so"));
+}
+
 TEST(Cli, ASolveRemovesTheEarlierReportsFilesAndKeepsOthers) {
   const std::string out = tmp("rewritten");
   fs::remove_all(out);

@@ -5,6 +5,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/signal.hpp"
+#include "core/problems/musculoskeletal/gait_cycle.hpp"
 
 namespace gaitopt {
 namespace {
@@ -49,17 +50,6 @@ void require_window(const MotionTable& t, const std::vector<double>& time, doubl
 
 double round4(double t) { return std::round(t * 1e4) / 1e4; }
 
-constexpr double kHeelStrikeForce = 20.0;  // N, FORMULATION §4.1–4.2
-
-/// The other side's name (x_l ↔ x_r), or "" when the name has no side.
-std::string twin_of(const std::string& name) {
-  if (name.size() < 3) return "";
-  const std::string stem = name.substr(0, name.size() - 2);
-  if (name.ends_with("_l")) return stem + "_r";
-  if (name.ends_with("_r")) return stem + "_l";
-  return "";
-}
-
 /// [min, max] widened by its own width on both sides.
 std::pair<double, double> widened(double lo, double hi) {
   const double range = std::abs(hi - lo);
@@ -83,6 +73,155 @@ std::array<double, 3> moment_about_origin(const std::array<double, 3>& f,
           p[0] * f[1] - p[1] * f[0]};
 }
 
+namespace {
+
+// The IK over the whole trial, per coordinate: filtered (radians, m), and the not-a-knot
+// spline's q̇ and its q̈ filtered again.
+struct FilteredIk {
+  std::vector<double> time;
+  std::vector<std::vector<double>> q, qdot, qddot;  ///< per coordinate, per trial row
+};
+
+FilteredIk filter_ik(const MotionTable& ik, const std::vector<std::string>& coordinates,
+                     const std::vector<bool>& rotational, const TrialProcessing& o) {
+  const int n = static_cast<int>(coordinates.size());
+  FilteredIk f;
+  f.time = times_of(ik);
+  require_window(ik, f.time, o.window_start, o.window_end);
+  // OpenSim writes IK in degrees; only a header saying inDegrees=no means radians.
+  const double to_rad = ik.degrees_declared && !ik.in_degrees ? 1.0 : M_PI / 180.0;
+  const double rate = (f.time.size() - 1) / (f.time.back() - f.time.front());
+  const Biquad ik_filter = butterworth2_lowpass(o.ik_cutoff_hz, rate);
+  const Biquad acc_filter = butterworth2_lowpass(o.acceleration_cutoff_hz, rate);
+  f.q.resize(n);
+  f.qdot.resize(n);
+  f.qddot.resize(n);
+  for (int c = 0; c < n; ++c) {
+    std::vector<double> y = column_values(ik, require_column(ik, {coordinates[c]}, coordinates[c].c_str()));
+    if (rotational[c]) {
+      for (double& v : y) v *= to_rad;
+    }
+    f.q[c] = filtfilt(ik_filter, y);
+    const NotAKnotSpline spline(f.time, f.q[c]);
+    for (double at : f.time) {
+      f.qdot[c].push_back(spline.derivative(at));
+      f.qddot[c].push_back(spline.second_derivative(at));
+    }
+    f.qddot[c] = filtfilt(acc_filter, f.qddot[c]);
+  }
+  return f;
+}
+
+// §3.7: min/max over the trial (both sides for bilateral coordinates), widened by the range's
+// own width; scale = max(|lower|, |upper|).
+std::vector<TrackedCoordinateBounds> coordinate_bounds(const FilteredIk& ik,
+                                                       const std::vector<std::string>& coordinates) {
+  auto range_of = [&](const std::vector<std::vector<double>>& series, int c) {
+    const auto [lo, hi] = std::minmax_element(series[c].begin(), series[c].end());
+    std::pair<double, double> r{*lo, *hi};
+    const auto twin = std::find(coordinates.begin(), coordinates.end(), side_twin(coordinates[c]));
+    if (twin != coordinates.end()) {
+      const auto& other = series[twin - coordinates.begin()];
+      const auto [tlo, thi] = std::minmax_element(other.begin(), other.end());
+      r = {std::min(r.first, *tlo), std::max(r.second, *thi)};
+    }
+    return widened(r.first, r.second);
+  };
+  std::vector<TrackedCoordinateBounds> bounds(coordinates.size());
+  for (std::size_t c = 0; c < coordinates.size(); ++c) {
+    TrackedCoordinateBounds& b = bounds[c];
+    std::tie(b.q_lower, b.q_upper) = range_of(ik.q, static_cast<int>(c));
+    std::tie(b.qdot_lower, b.qdot_upper) = range_of(ik.qdot, static_cast<int>(c));
+    std::tie(b.qddot_lower, b.qddot_upper) = range_of(ik.qddot, static_cast<int>(c));
+    b.q_scale = std::max(std::abs(b.q_lower), std::abs(b.q_upper));
+    b.qdot_scale = std::max(std::abs(b.qdot_lower), std::abs(b.qdot_upper));
+    b.qddot_scale = std::max(std::abs(b.qddot_lower), std::abs(b.qddot_upper));
+  }
+  return bounds;
+}
+
+// The inverse dynamics at the samples: unfiltered, linearly interpolated.
+std::vector<std::vector<double>> generalized_forces(const MotionTable& id,
+                                                    const std::vector<std::string>& coordinates,
+                                                    const std::vector<bool>& rotational,
+                                                    const std::vector<double>& at,
+                                                    const TrialProcessing& o) {
+  const std::vector<double> id_time = times_of(id);
+  require_window(id, id_time, o.window_start, o.window_end);
+  std::vector<std::vector<double>> forces(at.size(), std::vector<double>(coordinates.size()));
+  for (std::size_t c = 0; c < coordinates.size(); ++c) {
+    const std::string& name = coordinates[c];
+    const int col = require_column(id, {name + (rotational[c] ? "_moment" : "_force"), name},
+                                   fmt::format("the generalized force of '{}'", name).c_str());
+    const std::vector<double> y = column_values(id, col);
+    for (std::size_t k = 0; k < at.size(); ++k) forces[k][c] = interpolate_linear(id_time, y, at[k]);
+  }
+  return forces;
+}
+
+// The ground reactions: per foot force, centre of pressure and free torque; GRM about the
+// ground origin; at the samples, with times rounded to 0.1 ms as the paper's code does; the
+// measured heel strikes; the scales (force from the whole file, moment from the samples).
+void process_ground_reactions(const MotionTable& grf, const TrialProcessing& o, TrackedTrial& t) {
+  const std::vector<double> grf_time_raw = times_of(grf);
+  require_window(grf, grf_time_raw, o.window_start, o.window_end);
+  std::vector<double> grf_time;
+  for (double v : grf_time_raw) grf_time.push_back(round4(v));
+  const std::string prefixes[2] = {o.grf_prefix_right, o.grf_prefix_left};
+  const char* axes[3] = {"x", "y", "z"};
+  std::array<std::vector<double>, 6> force, moment;
+  for (int side = 0; side < 2; ++side) {
+    std::array<std::vector<double>, 3> f, p;
+    for (int a = 0; a < 3; ++a) {
+      f[a] = column_values(grf, require_column(grf, {prefixes[side] + "force_v" + axes[a]}, "a ground reaction force"));
+      p[a] = column_values(grf, require_column(grf, {prefixes[side] + "force_p" + axes[a]}, "a centre of pressure"));
+    }
+    const std::vector<double> ty =
+        column_values(grf, require_column(grf, {prefixes[side] + "torque_y"}, "a free torque"));
+    for (int a = 0; a < 3; ++a) {
+      force[3 * side + a] = f[a];
+      moment[3 * side + a].resize(f[a].size());
+    }
+    for (std::size_t r = 0; r < ty.size(); ++r) {
+      const auto m = moment_about_origin({f[0][r], f[1][r], f[2][r]}, {p[0][r], p[1][r], p[2][r]}, ty[r]);
+      for (int a = 0; a < 3; ++a) moment[3 * side + a][r] = m[a];
+    }
+  }
+  for (int side = 0; side < 2; ++side) {
+    const std::vector<double>& fy = force[3 * side + 1];
+    for (std::size_t r = 1; r < fy.size(); ++r) {
+      if (fy[r - 1] < kContactThreshold && fy[r] >= kContactThreshold) {
+        const double w = (kContactThreshold - fy[r - 1]) / (fy[r] - fy[r - 1]);
+        t.heel_strikes[side].push_back(grf_time[r - 1] + w * (grf_time[r] - grf_time[r - 1]));
+      }
+    }
+  }
+  const std::size_t samples = t.time.size();
+  t.grf.resize(samples);
+  t.grm.resize(samples);
+  for (std::size_t k = 0; k < samples; ++k) {
+    const double at = round4(t.time[k]);
+    for (int i = 0; i < 6; ++i) {
+      t.grf[k][i] = interpolate_linear(grf_time, force[i], at);
+      t.grm[k][i] = interpolate_linear(grf_time, moment[i], at);
+    }
+  }
+  for (int i = 0; i < 6; ++i) {
+    const auto [flo, fhi] = std::minmax_element(force[i].begin(), force[i].end());
+    const auto fw = widened(*flo, *fhi);
+    t.grf_scale[i] = std::max(std::abs(fw.first), std::abs(fw.second));
+    double mlo = INFINITY, mhi = -INFINITY;
+    for (std::size_t k = 0; k < samples; ++k) {
+      mlo = std::min(mlo, t.grm[k][i]);
+      mhi = std::max(mhi, t.grm[k][i]);
+    }
+    const auto mw = widened(mlo, mhi);
+    t.grm_scale[i] = std::max(std::abs(mw.first), std::abs(mw.second));
+  }
+}
+
+}  // namespace
+
 TrackedTrial process_trial(const MotionTable& ik, const MotionTable& id, const MotionTable& grf,
                            const std::vector<std::string>& coordinates,
                            const std::vector<bool>& rotational, int samples,
@@ -102,129 +241,19 @@ TrackedTrial process_trial(const MotionTable& ik, const MotionTable& id, const M
   const double step = o.sampling == TrackingSampling::kPaper ? span / (samples - 1) : span / samples;
   for (int k = 0; k < samples; ++k) t.time.push_back(o.window_start + k * step);
 
-  // IK: radians, filtered over the whole trial; q̇, q̈ from the not-a-knot spline through it.
-  const std::vector<double> ik_time = times_of(ik);
-  require_window(ik, ik_time, o.window_start, o.window_end);
-  // OpenSim writes IK in degrees; only a header saying inDegrees=no means radians.
-  const double to_rad = ik.degrees_declared && !ik.in_degrees ? 1.0 : M_PI / 180.0;
-  const double ik_rate = (ik_time.size() - 1) / (ik_time.back() - ik_time.front());
-  const Biquad ik_filter = butterworth2_lowpass(o.ik_cutoff_hz, ik_rate);
-  const Biquad acc_filter = butterworth2_lowpass(o.acceleration_cutoff_hz, ik_rate);
-  t.trial_time = ik_time;
-  t.trial_q.assign(ik_time.size(), std::vector<double>(n));
-  std::vector<std::vector<double>> qdot(n), qddot(n), qf(n);
-  for (int c = 0; c < n; ++c) {
-    std::vector<double> y = column_values(ik, require_column(ik, {coordinates[c]}, coordinates[c].c_str()));
-    if (rotational[c]) {
-      for (double& v : y) v *= to_rad;
-    }
-    qf[c] = filtfilt(ik_filter, y);
-    const NotAKnotSpline spline(ik_time, qf[c]);
-    for (std::size_t r = 0; r < ik_time.size(); ++r) {
-      t.trial_q[r][c] = qf[c][r];
-      qdot[c].push_back(spline.derivative(ik_time[r]));
-      qddot[c].push_back(spline.second_derivative(ik_time[r]));
-    }
-    qddot[c] = filtfilt(acc_filter, qddot[c]);
+  const FilteredIk filtered = filter_ik(ik, coordinates, rotational, o);
+  t.trial_time = filtered.time;
+  t.trial_q.assign(filtered.time.size(), std::vector<double>(n));
+  for (std::size_t r = 0; r < filtered.time.size(); ++r) {
+    for (int c = 0; c < n; ++c) t.trial_q[r][c] = filtered.q[c][r];
   }
   t.q.assign(samples, std::vector<double>(n));
   for (int k = 0; k < samples; ++k) {
-    for (int c = 0; c < n; ++c) t.q[k][c] = interpolate_linear(ik_time, qf[c], t.time[k]);
+    for (int c = 0; c < n; ++c) t.q[k][c] = interpolate_linear(filtered.time, filtered.q[c], t.time[k]);
   }
-
-  // Bounds: min/max over the trial (both sides for bilateral coordinates), widened.
-  t.bounds.resize(n);
-  auto range_of = [&](const std::vector<std::vector<double>>& series, int c) {
-    const auto [lo, hi] = std::minmax_element(series[c].begin(), series[c].end());
-    std::pair<double, double> r{*lo, *hi};
-    const std::string twin = twin_of(coordinates[c]);
-    const auto it = std::find(coordinates.begin(), coordinates.end(), twin);
-    if (!twin.empty() && it != coordinates.end()) {
-      const auto [tlo, thi] = std::minmax_element(series[it - coordinates.begin()].begin(),
-                                                  series[it - coordinates.begin()].end());
-      r = {std::min(r.first, *tlo), std::max(r.second, *thi)};
-    }
-    return widened(r.first, r.second);
-  };
-  for (int c = 0; c < n; ++c) {
-    TrackedCoordinateBounds& b = t.bounds[c];
-    std::tie(b.q_lower, b.q_upper) = range_of(qf, c);
-    std::tie(b.qdot_lower, b.qdot_upper) = range_of(qdot, c);
-    std::tie(b.qddot_lower, b.qddot_upper) = range_of(qddot, c);
-    b.q_scale = std::max(std::abs(b.q_lower), std::abs(b.q_upper));
-    b.qdot_scale = std::max(std::abs(b.qdot_lower), std::abs(b.qdot_upper));
-    b.qddot_scale = std::max(std::abs(b.qddot_lower), std::abs(b.qddot_upper));
-  }
-
-  // ID: unfiltered, linear.
-  const std::vector<double> id_time = times_of(id);
-  require_window(id, id_time, o.window_start, o.window_end);
-  t.generalized_force.assign(samples, std::vector<double>(n));
-  for (int c = 0; c < n; ++c) {
-    const std::string& name = coordinates[c];
-    const int col = require_column(
-        id, {name + (rotational[c] ? "_moment" : "_force"), name},
-        fmt::format("the generalized force of '{}'", name).c_str());
-    const std::vector<double> y = column_values(id, col);
-    for (int k = 0; k < samples; ++k) t.generalized_force[k][c] = interpolate_linear(id_time, y, t.time[k]);
-  }
-
-  // GRF: per foot force, centre of pressure, free torque; GRM about the ground origin; times
-  // rounded to 0.1 ms as the paper's code does.
-  const std::vector<double> grf_time_raw = times_of(grf);
-  require_window(grf, grf_time_raw, o.window_start, o.window_end);
-  std::vector<double> grf_time;
-  for (double v : grf_time_raw) grf_time.push_back(round4(v));
-  const std::string prefixes[2] = {o.grf_prefix_right, o.grf_prefix_left};
-  const char* axes[3] = {"x", "y", "z"};
-  std::array<std::vector<double>, 6> force, moment;
-  for (int side = 0; side < 2; ++side) {
-    std::array<std::vector<double>, 3> f, p;
-    std::vector<double> ty;
-    for (int a = 0; a < 3; ++a) {
-      f[a] = column_values(grf, require_column(grf, {prefixes[side] + "force_v" + axes[a]}, "a ground reaction force"));
-      p[a] = column_values(grf, require_column(grf, {prefixes[side] + "force_p" + axes[a]}, "a centre of pressure"));
-    }
-    ty = column_values(grf, require_column(grf, {prefixes[side] + "torque_y"}, "a free torque"));
-    for (int a = 0; a < 3; ++a) {
-      force[3 * side + a] = f[a];
-      moment[3 * side + a].resize(f[a].size());
-    }
-    for (std::size_t r = 0; r < ty.size(); ++r) {
-      const auto m = moment_about_origin({f[0][r], f[1][r], f[2][r]}, {p[0][r], p[1][r], p[2][r]}, ty[r]);
-      for (int a = 0; a < 3; ++a) moment[3 * side + a][r] = m[a];
-    }
-  }
-  for (int side = 0; side < 2; ++side) {
-    const std::vector<double>& fy = force[3 * side + 1];
-    for (std::size_t r = 1; r < fy.size(); ++r) {
-      if (fy[r - 1] < kHeelStrikeForce && fy[r] >= kHeelStrikeForce) {
-        const double w = (kHeelStrikeForce - fy[r - 1]) / (fy[r] - fy[r - 1]);
-        t.heel_strikes[side].push_back(grf_time[r - 1] + w * (grf_time[r] - grf_time[r - 1]));
-      }
-    }
-  }
-  t.grf.resize(samples);
-  t.grm.resize(samples);
-  for (int k = 0; k < samples; ++k) {
-    const double at = round4(t.time[k]);
-    for (int i = 0; i < 6; ++i) {
-      t.grf[k][i] = interpolate_linear(grf_time, force[i], at);
-      t.grm[k][i] = interpolate_linear(grf_time, moment[i], at);
-    }
-  }
-  for (int i = 0; i < 6; ++i) {
-    const auto [flo, fhi] = std::minmax_element(force[i].begin(), force[i].end());
-    const auto fw = widened(*flo, *fhi);
-    t.grf_scale[i] = std::max(std::abs(fw.first), std::abs(fw.second));
-    double mlo = INFINITY, mhi = -INFINITY;
-    for (int k = 0; k < samples; ++k) {
-      mlo = std::min(mlo, t.grm[k][i]);
-      mhi = std::max(mhi, t.grm[k][i]);
-    }
-    const auto mw = widened(mlo, mhi);
-    t.grm_scale[i] = std::max(std::abs(mw.first), std::abs(mw.second));
-  }
+  t.bounds = coordinate_bounds(filtered, coordinates);
+  t.generalized_force = generalized_forces(id, coordinates, rotational, t.time, o);
+  process_ground_reactions(grf, o, t);
   return t;
 }
 

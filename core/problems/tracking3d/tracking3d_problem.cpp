@@ -68,15 +68,22 @@ Tracking3dProblem::Tracking3dProblem(const ModelFile& model,
     : o_(std::move(options)), model_(with_foot_spheres(model, o_)), feet_(feet_of(model_)),
       dyn_("tracking3d", model_, std::move(surrogates), o_.contact.paper_friction_min),
       trial_(std::move(trial)), n_dof_(dyn_.n_dof()), n_m_(dyn_.n_muscle()) {
-  const MultibodyModel& mb = model_.model;
-  const std::vector<int>& dofs = dyn_.dofs();
   if (trial_.coordinates != dof_names(model_)) {
     throw Error("tracking3d: the trial's coordinates are not the model's degrees of freedom in "
                 "model order (internal: process the trial with Tracking3dProblem::dof_names)");
   }
+  assign_dof_roles();
+  static_cast<MuscleDrivenLayout&>(*this) = MuscleDrivenLayout(n_m_, n_dof_, n_actuator());
+  describe_contact_parameters();
+  describe_variables_and_constraints();
+}
 
-  // Roles: the joint on ground is the floating base; a DOF no muscle spans gets an ideal torque
-  // actuator (the arms, §3.5); every other DOF is muscle-driven.
+// The joint on ground is the floating base; a DOF no muscle spans gets an ideal torque
+// actuator (the arms, §3.5); every other DOF is muscle-driven. Also which DOFs have passive
+// torques and which coordinates are tracked (every name the options give must be a DOF).
+void Tracking3dProblem::assign_dof_roles() {
+  const MultibodyModel& mb = model_.model;
+  const std::vector<int>& dofs = dyn_.dofs();
   std::vector<bool> floating(n_dof_, false), spanned(n_dof_, false);
   for (const Joint& j : mb.joints) {
     if (j.parent >= 0) continue;
@@ -114,26 +121,28 @@ Tracking3dProblem::Tracking3dProblem(const ModelFile& model,
     n_tracked_q_ += tracked_[k];
     n_tracked_torque_ += role_[k] != DofRole::kFloatingBase;
   }
+  const std::vector<std::string> names = dof_names(model_);
+  auto is_dof = [&](const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  };
   for (const auto& [name, torque] : o_.passive_torques) {
-    bool found = false;
-    for (int k = 0; k < n_dof_; ++k) found |= mb.coordinates[dofs[k]].name == name;
-    if (!found) {
+    if (!is_dof(name)) {
       throw Error(fmt::format("tracking3d: a passive torque is given for '{}', which is not a "
                               "degree of freedom of the model", name));
     }
   }
   for (const std::string& name : o_.untracked_coordinates) {
-    bool found = false;
-    for (int k = 0; k < n_dof_; ++k) found |= mb.coordinates[dofs[k]].name == name;
-    if (!found) {
+    if (!is_dof(name)) {
       throw Error(fmt::format("tracking3d: untracked coordinate '{}' is not a degree of freedom "
                               "of the model", name));
     }
   }
+}
 
-  static_cast<MuscleDrivenLayout&>(*this) = MuscleDrivenLayout(n_m_, n_dof_, n_actuator());
+// The static parameters: x and z of every sphere in turn, then the radii (docs/formulation.md
+// §3.2 order), each scaled to [−0.5, 0.5] over its bounds; both feet share them.
+void Tracking3dProblem::describe_contact_parameters() {
   OcpDescription& d = d_;
-  // Parameters: x and z of every sphere in turn, then the radii (FORMULATION §3.2 order).
   const ContactCalibration& cal = o_.calibration;
   const int n_spheres = static_cast<int>(o_.spheres.size());
   std::vector<int> px(n_spheres, -1), pz(n_spheres, -1), pr(n_spheres, -1);
@@ -168,7 +177,15 @@ Tracking3dProblem::Tracking3dProblem(const ModelFile& model,
     }
   }
   d.n_parameters = static_cast<int>(d.parameter_names.size());
+}
 
+// States, controls and path constraints: the muscles' (MuscleDrivenLayout), each DOF's q, q̇
+// and q̈ with the trial's bounds and scales, the arm actuators'; the DOF balances and the muscle
+// rows of the path.
+void Tracking3dProblem::describe_variables_and_constraints() {
+  const MultibodyModel& mb = model_.model;
+  const std::vector<int>& dofs = dyn_.dofs();
+  OcpDescription& d = d_;
   d.n_path = n_dof_ + 3 * n_m_;
   d.n_boundary = 0;
   d.n_data = 2 * n_dof_ + 12;
@@ -179,7 +196,6 @@ Tracking3dProblem::Tracking3dProblem(const ModelFile& model,
   describe_muscles(d, model_.muscles, o_.muscle_variables);
   const auto set_x = &MuscleDrivenLayout::set_state;
   const auto set_u = &MuscleDrivenLayout::set_control;
-  const ActivationDynamics& act = o_.muscle_variables.activation;
   for (int k = 0; k < n_dof_; ++k) {
     const Coordinate& c = mb.coordinates[dofs[k]];
     const TrackedCoordinateBounds& b = trial_.bounds[k];
@@ -194,13 +210,10 @@ Tracking3dProblem::Tracking3dProblem(const ModelFile& model,
     set_x(d, x_actuator(j), -1, 1, 1, "a_" + name + "_actuator", "-");
     set_u(d, u_excitation(j), -1, 1, 1, "e_" + name + "_actuator", "-");
   }
-
-  std::vector<std::string> dof_names;
-  for (int k = 0; k < n_dof_; ++k) dof_names.push_back(mb.coordinates[dofs[k]].name);
-  name_path_constraints(d, dof_names, model_.muscles);
+  name_path_constraints(d, dof_names(model_), model_.muscles);
   d.path_bounds.lower.assign(d.n_path, 0.0);
   d.path_bounds.upper.assign(d.n_path, 0.0);
-  set_activation_rate_bounds(d, n_dof_ + n_m_, act);
+  set_activation_rate_bounds(d, n_dof_ + n_m_, o_.muscle_variables.activation);
 }
 
 std::vector<double> Tracking3dProblem::interval_data(int k, double) const {

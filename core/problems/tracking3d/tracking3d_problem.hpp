@@ -153,6 +153,10 @@ class Tracking3dProblem : public MuscleDrivenLayout {
   int data_grm(int i) const { return 2 * n_dof_ + 6 + i; }
 
  private:
+  void assign_dof_roles();
+  void describe_contact_parameters();
+  void describe_variables_and_constraints();
+
   Tracking3dOptions o_;
   ModelFile model_;
   Feet feet_;
