@@ -16,7 +16,7 @@
 #include "core/report/option_listing.hpp"
 #include "core/run/check_derivatives.hpp"
 #include "core/run/memory_estimate.hpp"
-#include "core/run/solve_spec.hpp"
+#include "core/run/solve.hpp"
 
 namespace gaitopt_app {
 namespace {

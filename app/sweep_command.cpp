@@ -10,7 +10,7 @@
 #include "core/common/error.hpp"
 #include "core/sweep/sweep_report.hpp"
 #include "core/sweep/sweep_runner.hpp"
-#include "core/sweep/sweep_spec.hpp"
+#include "core/sweep/sweep_definition.hpp"
 
 namespace gaitopt_app {
 namespace fs = std::filesystem;

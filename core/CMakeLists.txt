@@ -64,26 +64,26 @@ gaitopt_layer(problems
           problems/musculoskeletal/musculoskeletal_files.cpp
           problems/pendulum/pendulum_guess.cpp problems/pendulum/pendulum_osim.cpp
           problems/pendulum/pendulum_problem.cpp problems/pendulum/pendulum_session.cpp
-          problems/pendulum/pendulum_spec.cpp
+          problems/pendulum/pendulum_section.cpp
           problems/predictive2d/gait_files.cpp problems/predictive2d/gait_samples.cpp
           problems/predictive2d/predictive2d_guess.cpp
           problems/predictive2d/predictive2d_problem.cpp
           problems/predictive2d/predictive2d_session.cpp
-          problems/predictive2d/predictive2d_spec.cpp
+          problems/predictive2d/predictive2d_section.cpp
           problems/tracking3d/tracked_trial.cpp problems/tracking3d/tracking3d_guess.cpp
           problems/tracking3d/tracking3d_problem.cpp problems/tracking3d/tracking3d_session.cpp
-          problems/tracking3d/tracking3d_spec.cpp problems/tracking3d/tracking_files.cpp
+          problems/tracking3d/tracking3d_section.cpp problems/tracking3d/tracking_files.cpp
           problems/registry.cpp
   DEPENDS gaitopt_report gaitopt_io)
 
 gaitopt_layer(run
   SOURCES run/check_derivatives.cpp run/eval_paths.cpp run/fit_surrogates.cpp
-          run/memory_estimate.cpp run/solve_spec.cpp run/spec.cpp
+          run/memory_estimate.cpp run/solve.cpp run/spec.cpp
   DEPENDS gaitopt_problems)
 
 gaitopt_layer(sweep
   SOURCES sweep/slurm.cpp sweep/sweep_plots.cpp sweep/sweep_report.cpp sweep/sweep_runner.cpp
-          sweep/sweep_spec.cpp
+          sweep/sweep_definition.cpp
   DEPENDS gaitopt_run)
 # The sweep report's gnuplot scripts, kept as files (core/sweep/plots/) and compiled in.
 set(plot_scripts ${CMAKE_CURRENT_SOURCE_DIR}/sweep/plots/runs.gp

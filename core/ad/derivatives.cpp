@@ -10,8 +10,8 @@
 namespace gaitopt::ad {
 namespace {
 
-int add(Graph& g, int a, int b) { return g.make(Op::ADD, a, b); }
-int mul(Graph& g, int a, int b) { return g.make(Op::MUL, a, b); }
+int add(Graph& g, int a, int b) { return g.make(Op::kAdd, a, b); }
+int mul(Graph& g, int a, int b) { return g.make(Op::kMul, a, b); }
 
 // ∂ node / ∂ operand k, as a node.
 int partial_node(const Graph& g, int id, int k) {

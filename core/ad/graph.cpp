@@ -80,32 +80,32 @@ int Graph::make(Op op, int a, int b, int c) {
   }
   // Identities. (x·0 → 0 assumes finite x, as CasADi's SX does.)
   switch (op) {
-    case Op::ADD:
+    case Op::kAdd:
       if (is_constant(a, 0)) return b;
       if (is_constant(b, 0)) return a;
       if (a > b) std::swap(a, b);  // commutative: one canonical order
       break;
-    case Op::SUB:
+    case Op::kSub:
       if (is_constant(b, 0)) return a;
-      if (is_constant(a, 0)) return make(Op::NEG, b);
+      if (is_constant(a, 0)) return make(Op::kNeg, b);
       if (a == b) return zero_;
       break;
-    case Op::MUL:
+    case Op::kMul:
       if (is_constant(a, 0) || is_constant(b, 0)) return zero_;
       if (is_constant(a, 1)) return b;
       if (is_constant(b, 1)) return a;
-      if (is_constant(a, -1)) return make(Op::NEG, b);
-      if (is_constant(b, -1)) return make(Op::NEG, a);
+      if (is_constant(a, -1)) return make(Op::kNeg, b);
+      if (is_constant(b, -1)) return make(Op::kNeg, a);
       if (a > b) std::swap(a, b);
       break;
-    case Op::DIV:
+    case Op::kDiv:
       if (is_constant(b, 1)) return a;
       if (is_constant(a, 0)) return zero_;
       break;
-    case Op::NEG:
-      if (node(a).op == Op::NEG) return node(a).a;
+    case Op::kNeg:
+      if (node(a).op == Op::kNeg) return node(a).a;
       break;
-    case Op::IF_ELSE:
+    case Op::kIfElse:
       if (is_constant(a)) return node(a).value != 0 ? b : c;
       if (b == c) return b;
       break;

@@ -4,7 +4,7 @@ namespace gaitopt::ad {
 
 int arity(Op op) {
   switch (op) {
-#define GAITOPT_OP(NAME, ARITY, C, VALUE, D0, D1, D2) \
+#define GAITOPT_OP(NAME, SPELLING, ARITY, C, VALUE, D0, D1, D2) \
   case Op::NAME:                                     \
     return ARITY;
 #include "core/ad/ops.def"
@@ -20,9 +20,9 @@ const char* op_name(Op op) {
       return "const";
     case Op::kInput:
       return "input";
-#define GAITOPT_OP(NAME, ARITY, C, VALUE, D0, D1, D2) \
+#define GAITOPT_OP(NAME, SPELLING, ARITY, C, VALUE, D0, D1, D2) \
   case Op::NAME:                                     \
-    return #NAME;
+    return SPELLING;
 #include "core/ad/ops.def"
 #undef GAITOPT_OP
     default:
@@ -32,7 +32,7 @@ const char* op_name(Op op) {
 
 const char* op_c_pattern(Op op) {
   switch (op) {
-#define GAITOPT_OP(NAME, ARITY, C, VALUE, D0, D1, D2) \
+#define GAITOPT_OP(NAME, SPELLING, ARITY, C, VALUE, D0, D1, D2) \
   case Op::NAME:                                     \
     return C;
 #include "core/ad/ops.def"

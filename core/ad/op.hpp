@@ -9,7 +9,7 @@ namespace gaitopt::ad {
 enum class Op : std::uint8_t {
   kConst,  ///< a constant (Node::value)
   kInput,  ///< an input (Node::value holds its input number)
-#define GAITOPT_OP(NAME, ARITY, C, VALUE, D0, D1, D2) NAME,
+#define GAITOPT_OP(NAME, SPELLING, ARITY, C, VALUE, D0, D1, D2) NAME,
 #include "core/ad/ops.def"
 #undef GAITOPT_OP
   kCount
@@ -37,7 +37,7 @@ inline double eval_op(Op op, double x, double y, double z) {
   (void)y;
   (void)z;
   switch (op) {
-#define GAITOPT_OP(NAME, ARITY, C, VALUE, D0, D1, D2) \
+#define GAITOPT_OP(NAME, SPELLING, ARITY, C, VALUE, D0, D1, D2) \
   case Op::NAME:                                     \
     return VALUE;
 #include "core/ad/ops.def"

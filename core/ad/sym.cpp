@@ -9,7 +9,7 @@ Sym partial(Op op, int k, const Sym& x, const Sym& y, const Sym& z, const Sym& r
   (void)z;
   (void)r;
   switch (op) {
-#define GAITOPT_OP(NAME, ARITY, C, VALUE, D0, D1, D2) \
+#define GAITOPT_OP(NAME, SPELLING, ARITY, C, VALUE, D0, D1, D2) \
   case Op::NAME:                                     \
     return k == 0 ? T(D0) : (k == 1 ? T(D1) : T(D2));
 #include "core/ad/ops.def"

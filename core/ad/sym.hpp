@@ -38,11 +38,11 @@ inline Sym make_sym(Op op, const Sym& a, const Sym& b, const Sym& c) {
   return Sym::from_id(current_graph().make(op, a.id(), b.id(), c.id()));
 }
 
-inline Sym operator+(const Sym& a, const Sym& b) { return make_sym(Op::ADD, a, b); }
-inline Sym operator-(const Sym& a, const Sym& b) { return make_sym(Op::SUB, a, b); }
-inline Sym operator*(const Sym& a, const Sym& b) { return make_sym(Op::MUL, a, b); }
-inline Sym operator/(const Sym& a, const Sym& b) { return make_sym(Op::DIV, a, b); }
-inline Sym operator-(const Sym& a) { return make_sym(Op::NEG, a); }
+inline Sym operator+(const Sym& a, const Sym& b) { return make_sym(Op::kAdd, a, b); }
+inline Sym operator-(const Sym& a, const Sym& b) { return make_sym(Op::kSub, a, b); }
+inline Sym operator*(const Sym& a, const Sym& b) { return make_sym(Op::kMul, a, b); }
+inline Sym operator/(const Sym& a, const Sym& b) { return make_sym(Op::kDiv, a, b); }
+inline Sym operator-(const Sym& a) { return make_sym(Op::kNeg, a); }
 inline Sym operator+(const Sym& a) { return a; }
 inline Sym& Sym::operator+=(const Sym& o) { return *this = *this + o; }
 inline Sym& Sym::operator-=(const Sym& o) { return *this = *this - o; }
@@ -50,38 +50,38 @@ inline Sym& Sym::operator*=(const Sym& o) { return *this = *this * o; }
 inline Sym& Sym::operator/=(const Sym& o) { return *this = *this / o; }
 
 // Comparisons are recorded too: they return 1 or 0 as a Sym, for if_else.
-inline Sym operator<(const Sym& a, const Sym& b) { return make_sym(Op::LT, a, b); }
-inline Sym operator<=(const Sym& a, const Sym& b) { return make_sym(Op::LE, a, b); }
-inline Sym operator>(const Sym& a, const Sym& b) { return make_sym(Op::GT, a, b); }
-inline Sym operator>=(const Sym& a, const Sym& b) { return make_sym(Op::GE, a, b); }
-inline Sym operator==(const Sym& a, const Sym& b) { return make_sym(Op::EQ, a, b); }
-inline Sym operator!=(const Sym& a, const Sym& b) { return make_sym(Op::NE, a, b); }
+inline Sym operator<(const Sym& a, const Sym& b) { return make_sym(Op::kLt, a, b); }
+inline Sym operator<=(const Sym& a, const Sym& b) { return make_sym(Op::kLe, a, b); }
+inline Sym operator>(const Sym& a, const Sym& b) { return make_sym(Op::kGt, a, b); }
+inline Sym operator>=(const Sym& a, const Sym& b) { return make_sym(Op::kGe, a, b); }
+inline Sym operator==(const Sym& a, const Sym& b) { return make_sym(Op::kEq, a, b); }
+inline Sym operator!=(const Sym& a, const Sym& b) { return make_sym(Op::kNe, a, b); }
 
 #define GAITOPT_SYM_UNARY(fn, OP) \
   inline Sym fn(const Sym& a) { return make_sym(Op::OP, a); }
-GAITOPT_SYM_UNARY(sin, SIN)
-GAITOPT_SYM_UNARY(cos, COS)
-GAITOPT_SYM_UNARY(tan, TAN)
-GAITOPT_SYM_UNARY(asin, ASIN)
-GAITOPT_SYM_UNARY(acos, ACOS)
-GAITOPT_SYM_UNARY(atan, ATAN)
-GAITOPT_SYM_UNARY(exp, EXP)
-GAITOPT_SYM_UNARY(log, LOG)
-GAITOPT_SYM_UNARY(sqrt, SQRT)
-GAITOPT_SYM_UNARY(tanh, TANH)
-GAITOPT_SYM_UNARY(sinh, SINH)
-GAITOPT_SYM_UNARY(cosh, COSH)
-GAITOPT_SYM_UNARY(abs, ABS)
-GAITOPT_SYM_UNARY(fabs, ABS)
-GAITOPT_SYM_UNARY(square, SQUARE)
-GAITOPT_SYM_UNARY(sign_of, SIGN)
+GAITOPT_SYM_UNARY(sin, kSin)
+GAITOPT_SYM_UNARY(cos, kCos)
+GAITOPT_SYM_UNARY(tan, kTan)
+GAITOPT_SYM_UNARY(asin, kAsin)
+GAITOPT_SYM_UNARY(acos, kAcos)
+GAITOPT_SYM_UNARY(atan, kAtan)
+GAITOPT_SYM_UNARY(exp, kExp)
+GAITOPT_SYM_UNARY(log, kLog)
+GAITOPT_SYM_UNARY(sqrt, kSqrt)
+GAITOPT_SYM_UNARY(tanh, kTanh)
+GAITOPT_SYM_UNARY(sinh, kSinh)
+GAITOPT_SYM_UNARY(cosh, kCosh)
+GAITOPT_SYM_UNARY(abs, kAbs)
+GAITOPT_SYM_UNARY(fabs, kAbs)
+GAITOPT_SYM_UNARY(square, kSquare)
+GAITOPT_SYM_UNARY(sign_of, kSign)
 #undef GAITOPT_SYM_UNARY
 
-inline Sym pow(const Sym& a, const Sym& b) { return make_sym(Op::POW, a, b); }
-inline Sym atan2(const Sym& a, const Sym& b) { return make_sym(Op::ATAN2, a, b); }
-inline Sym fmin(const Sym& a, const Sym& b) { return make_sym(Op::FMIN, a, b); }
-inline Sym fmax(const Sym& a, const Sym& b) { return make_sym(Op::FMAX, a, b); }
-inline Sym if_else(const Sym& c, const Sym& a, const Sym& b) { return make_sym(Op::IF_ELSE, c, a, b); }
+inline Sym pow(const Sym& a, const Sym& b) { return make_sym(Op::kPow, a, b); }
+inline Sym atan2(const Sym& a, const Sym& b) { return make_sym(Op::kAtan2, a, b); }
+inline Sym fmin(const Sym& a, const Sym& b) { return make_sym(Op::kFmin, a, b); }
+inline Sym fmax(const Sym& a, const Sym& b) { return make_sym(Op::kFmax, a, b); }
+inline Sym if_else(const Sym& c, const Sym& a, const Sym& b) { return make_sym(Op::kIfElse, c, a, b); }
 inline Sym cmp_lt(const Sym& a, const Sym& b) { return a < b; }
 inline Sym cmp_le(const Sym& a, const Sym& b) { return a <= b; }
 inline Sym cmp_ge(const Sym& a, const Sym& b) { return a >= b; }

@@ -87,48 +87,48 @@ template <OcpProblem Problem>
 class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
  public:
   explicit RadauIntervalKernel(const Problem& problem)
-      : problem_(problem), d_(problem.description()) {}
+      : problem_(problem), description_(problem.description()) {}
 
   std::string name() const override { return problem_.name() + "_interval"; }
   int n_in() const override {
-    return 5 * d_.nx + d_.nu + TrailingInputs<double>::count(d_) +
-           2 * static_cast<int>(d_.objective_endpoint_states.size());
+    return 5 * description_.nx + description_.nu + TrailingInputs<double>::count(description_) +
+           2 * static_cast<int>(description_.objective_endpoint_states.size());
   }
-  int n_param() const override { return 1 + d_.n_data; }
-  int n_out() const override { return 4 * d_.nx + d_.n_path; }
+  int n_param() const override { return 1 + description_.n_data; }
+  int n_out() const override { return 4 * description_.nx + description_.n_path; }
   bool has_objective() const override { return true; }
 
   std::string input_name(int i) const override {
-    const int nx = d_.nx, nu = d_.nu;
-    if (i < nx) return "x_k " + detail::entry_name(d_.state_names, "state", i);
-    if (i < nx + nu) return "u_k " + detail::entry_name(d_.control_names, "control", i - nx);
+    const int nx = description_.nx, nu = description_.nu;
+    if (i < nx) return "x_k " + detail::entry_name(description_.state_names, "state", i);
+    if (i < nx + nu) return "u_k " + detail::entry_name(description_.control_names, "control", i - nx);
     if (i < 4 * nx + nu) {
       const int j = (i - nx - nu) / nx + 1;
-      return "x_k," + std::to_string(j) + " " + detail::entry_name(d_.state_names, "state", (i - nx - nu) % nx);
+      return "x_k," + std::to_string(j) + " " + detail::entry_name(description_.state_names, "state", (i - nx - nu) % nx);
     }
-    if (i < 5 * nx + nu) return "x_k+1 " + detail::entry_name(d_.state_names, "state", i - 4 * nx - nu);
-    return detail::trailing_input_name(d_, i - 5 * nx - nu);
+    if (i < 5 * nx + nu) return "x_k+1 " + detail::entry_name(description_.state_names, "state", i - 4 * nx - nu);
+    return detail::trailing_input_name(description_, i - 5 * nx - nu);
   }
   std::string output_name(int k) const override {
-    const int nx = d_.nx;
+    const int nx = description_.nx;
     if (k < 3 * nx) {
-      return "collocation of " + detail::entry_name(d_.state_names, "state", k % nx) +
+      return "collocation of " + detail::entry_name(description_.state_names, "state", k % nx) +
              " at point " + std::to_string(k / nx + 1);
     }
-    if (k < 3 * nx + d_.n_path) return detail::entry_name(d_.path_names, "path constraint", k - 3 * nx);
-    return "continuity of " + detail::entry_name(d_.state_names, "state", k - 3 * nx - d_.n_path);
+    if (k < 3 * nx + description_.n_path) return detail::entry_name(description_.path_names, "path constraint", k - 3 * nx);
+    return "continuity of " + detail::entry_name(description_.state_names, "state", k - 3 * nx - description_.n_path);
   }
   double input_scale(int i) const override {
-    const int nx = d_.nx, nu = d_.nu;
-    if (i < nx) return d_.x_scale[i];
-    if (i < nx + nu) return d_.u_scale[i - nx];
-    if (i < 5 * nx + nu) return d_.x_scale[(i - nx - nu) % nx];
-    return detail::trailing_input_scale(d_, i - 5 * nx - nu);
+    const int nx = description_.nx, nu = description_.nu;
+    if (i < nx) return description_.x_scale[i];
+    if (i < nx + nu) return description_.u_scale[i - nx];
+    if (i < 5 * nx + nu) return description_.x_scale[(i - nx - nu) % nx];
+    return detail::trailing_input_scale(description_, i - 5 * nx - nu);
   }
 
   template <class S>
   void compute(const S* in, const S* param, S* out, S* objective) const {
-    const int nx = d_.nx, nu = d_.nu;
+    const int nx = description_.nx, nu = description_.nu;
     const RadauScheme& rs = radau3();
     // Physical values: X[r] for r = 0..3 (mesh start + collocation points), U, X_next.
     Scratch<S> scratch;
@@ -140,14 +140,14 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
     const S* in_u = in + nx;
     const S* in_xc = in + nx + nu;  // X_{k,1..3}
     const S* in_xn = in + 4 * nx + nu;
-    const TrailingInputs<S> trailing(d_, in + 5 * nx + nu, scratch);
+    const TrailingInputs<S> trailing(description_, in + 5 * nx + nu, scratch);
     const S* p = trailing.p;
     for (int i = 0; i < nx; ++i) {
-      X[i] = in_x0[i] * d_.x_scale[i];
-      for (int j = 1; j <= 3; ++j) X[j * nx + i] = in_xc[(j - 1) * nx + i] * d_.x_scale[i];
-      X_next[i] = in_xn[i] * d_.x_scale[i];
+      X[i] = in_x0[i] * description_.x_scale[i];
+      for (int j = 1; j <= 3; ++j) X[j * nx + i] = in_xc[(j - 1) * nx + i] * description_.x_scale[i];
+      X_next[i] = in_xn[i] * description_.x_scale[i];
     }
-    for (int i = 0; i < nu; ++i) U[i] = in_u[i] * d_.u_scale[i];
+    for (int i = 0; i < nu; ++i) U[i] = in_u[i] * description_.u_scale[i];
     const S h = trailing.final_time * param[0];
     const S* data = param + 1;
 
@@ -157,7 +157,7 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
       for (int i = 0; i < nx; ++i) {
         S slope = rs.C[0][j] * X[i];
         for (int b = 1; b < RadauScheme::kNodes; ++b) slope += rs.C[b][j] * X[b * nx + i];
-        out[(j - 1) * nx + i] = (h * f[i] - slope) / d_.x_scale[i];
+        out[(j - 1) * nx + i] = (h * f[i] - slope) / description_.x_scale[i];
       }
       integral += rs.B[j] * h * problem_.lagrange(&X[j * nx], U, p, data);
     }
@@ -169,13 +169,13 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
     } else if constexpr (requires { problem_.mesh_lagrange(X, U, p, data); }) {
       integral += h * problem_.mesh_lagrange(X, U, p, data);
     }
-    const int n_ends = static_cast<int>(d_.objective_endpoint_states.size());
+    const int n_ends = static_cast<int>(description_.objective_endpoint_states.size());
     if (n_ends > 0) {
       if constexpr (requires { problem_.objective_factor(X, X, p, h); }) {
-        const S* in_ends = in + 5 * nx + nu + TrailingInputs<S>::count(d_);
+        const S* in_ends = in + 5 * nx + nu + TrailingInputs<S>::count(description_);
         S* ends = scratch.take(2 * n_ends);
         for (int e = 0; e < 2 * n_ends; ++e) {
-          ends[e] = in_ends[e] * d_.x_scale[d_.objective_endpoint_states[e % n_ends]];
+          ends[e] = in_ends[e] * description_.x_scale[description_.objective_endpoint_states[e % n_ends]];
         }
         integral *= problem_.objective_factor(ends, ends + n_ends, p, trailing.final_time);
       } else {
@@ -184,16 +184,16 @@ class RadauIntervalKernel : public KernelFor<RadauIntervalKernel<Problem>> {
     }
     *objective += integral;
     if constexpr (!combined) problem_.path(X, U, p, data, path);
-    S* continuity = out + 3 * nx + d_.n_path;
+    S* continuity = out + 3 * nx + description_.n_path;
     for (int i = 0; i < nx; ++i) {
-      continuity[i] = d_.continuity_in_scaled_units ? in_xc[2 * nx + i] - in_xn[i]
+      continuity[i] = description_.continuity_in_scaled_units ? in_xc[2 * nx + i] - in_xn[i]
                                                     : X[3 * nx + i] - X_next[i];
     }
   }
 
  private:
   const Problem& problem_;
-  const OcpDescription& d_;
+  const OcpDescription& description_;
 };
 
 /// The boundary kernel: inputs [X_0, X_N, P, T?] (scaled), outputs problem.boundary(...).
@@ -201,43 +201,43 @@ template <OcpProblem Problem>
 class RadauBoundaryKernel : public KernelFor<RadauBoundaryKernel<Problem>> {
  public:
   explicit RadauBoundaryKernel(const Problem& problem)
-      : problem_(problem), d_(problem.description()) {}
+      : problem_(problem), description_(problem.description()) {}
 
   std::string name() const override { return problem_.name() + "_boundary"; }
-  int n_in() const override { return 2 * d_.nx + TrailingInputs<double>::count(d_); }
+  int n_in() const override { return 2 * description_.nx + TrailingInputs<double>::count(description_); }
   int n_param() const override { return 0; }
-  int n_out() const override { return d_.n_boundary; }
+  int n_out() const override { return description_.n_boundary; }
   bool has_objective() const override { return false; }
 
   std::string input_name(int i) const override {
-    if (i < d_.nx) return "x_0 " + detail::entry_name(d_.state_names, "state", i);
-    if (i < 2 * d_.nx) return "x_N " + detail::entry_name(d_.state_names, "state", i - d_.nx);
-    return detail::trailing_input_name(d_, i - 2 * d_.nx);
+    if (i < description_.nx) return "x_0 " + detail::entry_name(description_.state_names, "state", i);
+    if (i < 2 * description_.nx) return "x_N " + detail::entry_name(description_.state_names, "state", i - description_.nx);
+    return detail::trailing_input_name(description_, i - 2 * description_.nx);
   }
   std::string output_name(int k) const override {
-    return detail::entry_name(d_.boundary_names, "boundary constraint", k);
+    return detail::entry_name(description_.boundary_names, "boundary constraint", k);
   }
   double input_scale(int i) const override {
-    if (i < 2 * d_.nx) return d_.x_scale[i % d_.nx];
-    return detail::trailing_input_scale(d_, i - 2 * d_.nx);
+    if (i < 2 * description_.nx) return description_.x_scale[i % description_.nx];
+    return detail::trailing_input_scale(description_, i - 2 * description_.nx);
   }
 
   template <class S>
   void compute(const S* in, const S*, S* out, S*) const {
     Scratch<S> scratch;
-    S* x0 = scratch.take(d_.nx);
-    S* xN = scratch.take(d_.nx);
-    for (int i = 0; i < d_.nx; ++i) {
-      x0[i] = in[i] * d_.x_scale[i];
-      xN[i] = in[d_.nx + i] * d_.x_scale[i];
+    S* x0 = scratch.take(description_.nx);
+    S* xN = scratch.take(description_.nx);
+    for (int i = 0; i < description_.nx; ++i) {
+      x0[i] = in[i] * description_.x_scale[i];
+      xN[i] = in[description_.nx + i] * description_.x_scale[i];
     }
-    const TrailingInputs<S> trailing(d_, in + 2 * d_.nx, scratch);
+    const TrailingInputs<S> trailing(description_, in + 2 * description_.nx, scratch);
     problem_.boundary(x0, xN, trailing.p, trailing.final_time, out);
   }
 
  private:
   const Problem& problem_;
-  const OcpDescription& d_;
+  const OcpDescription& description_;
 };
 
 namespace detail {

@@ -11,17 +11,17 @@
 
 #include "core/ocp/transcription_options.hpp"
 #include "core/problems/problem_session.hpp"
-#include "core/problems/problem_spec.hpp"
+#include "core/problems/problem_section.hpp"
 
 namespace gaitopt {
 
 struct ProblemType {
   std::string name;     ///< the spec's `problem:` value
   std::string summary;  ///< one line for --help and docs
-  std::function<std::unique_ptr<ProblemSpec>()> make_spec;
+  std::function<std::unique_ptr<ProblemSection>()> make_spec;
   /// Builds the model, the guess and the NLP of a spec whose problem sections are `section`
   /// (made by make_spec) on the mesh `transcription`.
-  std::function<std::unique_ptr<ProblemSession>(const ProblemSpec& section,
+  std::function<std::unique_ptr<ProblemSession>(const ProblemSection& section,
                                                 const TranscriptionOptions& transcription)>
       make_session;
 };

@@ -167,7 +167,7 @@ class RunComparer {
  public:
   RunComparer(const CompareOptions& o, const std::string& id, std::vector<MetricDiff>& out,
               RunComparison& run)
-      : o_(o), id_(id), out_(out), run_(run) {}
+      : options_(o), id_(id), out_(out), run_(run) {}
 
   void compare(const Metrics& a, const Metrics& b) {
     compare_status(a, b);
@@ -179,7 +179,7 @@ class RunComparer {
     compare_objective(a, b);
     compare_iterations(a, b);
     compare_results(find(a.json, "results"), find(b.json, "results"), {"results"});
-    if (o_.timing) compare_timing(a, b);
+    if (options_.timing) compare_timing(a, b);
     for (const char* key : kContextKeys) {
       const std::string ta = text(find(a.json, key)), tb = text(find(b.json, key));
       if (ta != tb) add(key, ta, tb, std::nullopt, "—", Verdict::kNote);
@@ -227,13 +227,13 @@ class RunComparer {
   void compare_objective(const Metrics& a, const Metrics& b) {
     const std::string key = "solver.objective";
     const auto x = number(a, key), y = number(b, key);
-    const std::string tol = fmt::format("within ±{:g}", o_.objective);
+    const std::string tol = fmt::format("within ±{:g}", options_.objective);
     if (x && y) {
       if (*x == *y) return;
       const double rel = relative_change(*x, *y);
       // Either direction: a lower objective is another optimum too, to be looked at.
       add(key, text(find(a.json, key)), text(find(b.json, key)), rel, tol,
-          std::abs(rel) <= o_.objective ? Verdict::kOk : Verdict::kRegressed);
+          std::abs(rel) <= options_.objective ? Verdict::kOk : Verdict::kRegressed);
     } else if (x || y) {
       add(key, text(find(a.json, key)), text(find(b.json, key)), std::nullopt, tol,
           x ? Verdict::kRegressed : Verdict::kNote);
@@ -243,12 +243,12 @@ class RunComparer {
   void compare_iterations(const Metrics& a, const Metrics& b) {
     const std::string key = "solver.iterations";
     const auto x = number(a, key), y = number(b, key);
-    const std::string tol = fmt::format("increase ≤ {:g}", o_.iterations);
+    const std::string tol = fmt::format("increase ≤ {:g}", options_.iterations);
     if (x && y) {
       if (*x == *y) return;
       const double rel = relative_change(*x, *y);
       add(key, text(find(a.json, key)), text(find(b.json, key)), rel, tol,
-          rel <= o_.iterations ? Verdict::kOk : Verdict::kRegressed);
+          rel <= options_.iterations ? Verdict::kOk : Verdict::kRegressed);
     } else if (x || y) {
       add(key, text(find(a.json, key)), text(find(b.json, key)), std::nullopt, tol,
           x ? Verdict::kRegressed : Verdict::kNote);
@@ -282,8 +282,8 @@ class RunComparer {
       return;
     }
     // An R² is within [0, 1], so its tolerance is absolute; a higher R² never regresses.
-    const std::string tol = fmt::format("drop ≤ {:g} (absolute)", o_.r2);
-    const bool dropped = !num_b || a->get<double>() - b->get<double>() > o_.r2;
+    const std::string tol = fmt::format("drop ≤ {:g} (absolute)", options_.r2);
+    const bool dropped = !num_b || a->get<double>() - b->get<double>() > options_.r2;
     add(key, ta, tb, rel, tol, dropped ? Verdict::kRegressed : Verdict::kOk);
   }
 
@@ -304,13 +304,13 @@ class RunComparer {
         add(key, va, vb, rel, "—", Verdict::kNote);  // the columns explain; the total decides
         continue;
       }
-      const bool slower = x && (!y || *y > *o_.timing * *x);
-      add(key, va, vb, rel, fmt::format("B ≤ {:g} × A", *o_.timing),
+      const bool slower = x && (!y || *y > *options_.timing * *x);
+      add(key, va, vb, rel, fmt::format("B ≤ {:g} × A", *options_.timing),
           slower ? Verdict::kRegressed : Verdict::kOk);
     }
   }
 
-  const CompareOptions& o_;
+  const CompareOptions& options_;
   const std::string& id_;
   std::vector<MetricDiff>& out_;
   RunComparison& run_;

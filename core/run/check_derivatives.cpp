@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/ocp/kernel_structure.hpp"
-#include "core/run/solve_spec.hpp"
+#include "core/run/solve.hpp"
 #include "core/solve/derivative_backend.hpp"
 
 namespace gaitopt {

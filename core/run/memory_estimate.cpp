@@ -56,7 +56,7 @@ std::string gib(double bytes) { return fmt::format("{:.1f} GiB", bytes / (1024.0
 }  // namespace
 
 MemoryEstimate estimate_solve_memory(const Spec& spec) {
-  const int n1 = std::max(spec.problem_spec->min_intervals(), 10);
+  const int n1 = std::max(spec.problem_section->min_intervals(), 10);
   const int n2 = 2 * n1;
   const Sizes a = sizes_at(spec, n1), b = sizes_at(spec, n2);
   const double t = static_cast<double>(spec.transcription.intervals - n1) / (n2 - n1);
@@ -95,7 +95,7 @@ std::optional<double> available_memory_bytes() {
 }
 
 void refuse_if_too_large(const Spec& spec) {
-  if (spec.transcription.intervals <= 4 * spec.problem_spec->default_intervals()) return;
+  if (spec.transcription.intervals <= 4 * spec.problem_section->default_intervals()) return;
   const std::optional<double> available = available_memory_bytes();
   if (!available) return;
   const MemoryEstimate e = estimate_solve_memory(spec);
@@ -105,7 +105,7 @@ void refuse_if_too_large(const Spec& spec) {
       "would need about {} of memory and {} is available. Use fewer intervals (the problem's "
       "default is {}) or a machine (or Slurm --mem) with more memory",
       spec.file, spec.transcription.intervals, e.variables, e.constraints, gib(e.bytes), gib(*available),
-      spec.problem_spec->default_intervals()));
+      spec.problem_section->default_intervals()));
 }
 
 }  // namespace gaitopt

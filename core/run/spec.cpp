@@ -112,9 +112,9 @@ Spec load_spec(const std::string& file, const std::vector<std::string>& override
     top.fail("problem", fmt::format("required key missing; valid choices: {}", fmt::join(names, ", ")));
   }
   spec.problem = top.choice("problem", "", names);
-  std::shared_ptr<ProblemSpec> section = problem_type(spec.problem).make_spec();
+  std::shared_ptr<ProblemSection> section = problem_type(spec.problem).make_spec();
   section->read_problem(top);
-  spec.problem_spec = section;
+  spec.problem_section = section;
 
   // The shared keys' defaults that the problem decides.
   spec.transcription.intervals = section->default_intervals();
@@ -135,18 +135,18 @@ std::string effective_spec_yaml(const Spec& s) {
   e.SetDoublePrecision(10);
   e << YAML::BeginMap;
   e << YAML::Key << "problem" << YAML::Value << s.problem;
-  s.problem_spec->emit_problem(e);
+  s.problem_section->emit_problem(e);
   SharedOptions shared = s;  // visiting needs a mutable object; the copy is not changed
   OptionEmitter emitter(e);
   shared.visit(emitter);
-  s.problem_spec->emit_guess(e);
+  s.problem_section->emit_guess(e);
   shared.visit_output(emitter);
   e << YAML::EndMap;
   return e.c_str();
 }
 
 std::unique_ptr<ProblemSession> make_session(const Spec& spec) {
-  return problem_type(spec.problem).make_session(*spec.problem_spec, spec.transcription);
+  return problem_type(spec.problem).make_session(*spec.problem_section, spec.transcription);
 }
 
 }  // namespace gaitopt

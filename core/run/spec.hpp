@@ -5,7 +5,7 @@
 // A spec names its problem (`problem: pendulum`); everything else in it is either shared
 // (transcription, derivatives, codegen, solver, output), declared in SharedOptions::visit and
 // read here, or the problem's own (model, ocp, initial_guess) and read by the problem's
-// ProblemSpec (core/problems/registry.hpp lists the problems).
+// ProblemSection (core/problems/registry.hpp lists the problems).
 
 #include <memory>
 #include <string>
@@ -15,7 +15,7 @@
 #include "core/common/error.hpp"
 #include "core/ocp/transcription_options.hpp"
 #include "core/problems/problem_session.hpp"
-#include "core/problems/problem_spec.hpp"
+#include "core/problems/problem_section.hpp"
 #include "core/solve/derivative_backend.hpp"
 #include "core/solve/solver_options.hpp"
 
@@ -52,13 +52,13 @@ struct Spec : SharedOptions {
   std::string name;     ///< its stem, e.g. "pendulum3"
   std::string problem;  ///< the problem's registered name, e.g. "pendulum"
   /// The problem's own sections; its type is the problem's (see `section<T>()`).
-  std::shared_ptr<const ProblemSpec> problem_spec;
+  std::shared_ptr<const ProblemSection> problem_section;
 
   /// The problem's sections as the problem's own type. Throws InternalError when the spec is
   /// of another problem.
   template <class T>
   const T& section() const {
-    return section_as<T>(*problem_spec);
+    return section_as<T>(*problem_section);
   }
 };
 

@@ -23,7 +23,7 @@ void SolverOptions::visit(OptionVisitor& v) {
   v.option("tol", tol, "IPOPT's convergence tolerance on the scaled NLP error",
            {.min = 1e-16, .max = 1e3});
   // The seed paper ran IPOPT's default 3000 for the pendulums and 10000 for walking: the
-  // problem says (ProblemSpec::default_max_iter).
+  // problem says (ProblemSection::default_max_iter).
   v.option("max_iter", max_iter, "IPOPT's iteration limit",
            {.min = 0, .max = 100000000,
             .default_text = "the problem's: 3000 for pendulum, 10000 otherwise"});

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/sweep/sweep_spec.hpp"
+#include "core/sweep/sweep_definition.hpp"
 
 namespace gaitopt {
 

@@ -9,7 +9,7 @@
 
 #include "core/common/statistics.hpp"
 #include "core/sweep/sweep_runner.hpp"
-#include "core/sweep/sweep_spec.hpp"
+#include "core/sweep/sweep_definition.hpp"
 
 namespace gaitopt {
 

@@ -134,7 +134,7 @@ TEST(Graph, HashConsingSharesIdenticalSubexpressions) {
   EXPECT_EQ(after_one - before, 2);  // one MUL, one SIN
   const Sym c = a + b;
   const Function f("f", g, {x.id(), y.id()}, {c.id()});
-  EXPECT_EQ(f.op_counts().at("SIN"), 1);
+  EXPECT_EQ(f.op_counts().at("sin"), 1);
 }
 
 TEST(Graph, ConstantFoldingAndIdentities) {

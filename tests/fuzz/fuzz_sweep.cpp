@@ -2,7 +2,7 @@
 // shipped problem specs' folders and gaitopt's data/, so the shipped sweeps' relative paths
 // resolve; every run's spec is loaded as `gaitopt sweep` does before solving.
 
-#include "core/sweep/sweep_spec.hpp"
+#include "core/sweep/sweep_definition.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/problems/pendulum/pendulum_spec.hpp"
-#include "core/run/solve_spec.hpp"
+#include "core/problems/pendulum/pendulum_section.hpp"
+#include "core/run/solve.hpp"
 #include "tests/test_support.hpp"
 
 namespace gaitopt {
@@ -78,7 +78,7 @@ TEST(PaperOptimum, SameOptimumFromThePapersRandomGuesses) {
   GAITOPT_REQUIRE_SHARED(table);
   for (int guess : {2, 7}) {
     const Spec spec = load_spec(spec_path(2), {"initial_guess.number=" + std::to_string(guess)});
-    ASSERT_EQ(spec.section<PendulumSpec>().guess.file, fs::path(table).lexically_normal().string());
+    ASSERT_EQ(spec.section<PendulumSection>().guess.file, fs::path(table).lexically_normal().string());
     const RunOutcome o = solve_spec(spec, out_dir("ig" + std::to_string(guess)), {});
     ASSERT_TRUE(o.record.result.success);
     EXPECT_NEAR(o.record.result.objective, kTable1[0].optimum, 1e-5 * kTable1[0].optimum);

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <set>
 
-#include "core/problems/pendulum/pendulum_spec.hpp"
+#include "core/problems/pendulum/pendulum_section.hpp"
 #include "core/io/option_emitter.hpp"
 #include "core/io/option_reader.hpp"
 #include "core/report/option_listing.hpp"
@@ -45,7 +45,7 @@ const char* kMinimal = "problem: pendulum\nmodel:\n  dofs: 3\n";
 TEST(Spec, DefaultsFollowThePaper) {
   const Spec s = load_spec(write_spec("minimal", kMinimal));
   EXPECT_EQ(s.problem, "pendulum");
-  EXPECT_EQ(s.section<PendulumSpec>().options.dofs, 3);
+  EXPECT_EQ(s.section<PendulumSection>().options.dofs, 3);
   EXPECT_EQ(s.transcription.intervals, 25);
   EXPECT_EQ(s.derivatives, DerivativeMethod::kCodegen);
   EXPECT_EQ(s.solver.linear_solver, LinearSolver::kMumps);
@@ -53,8 +53,8 @@ TEST(Spec, DefaultsFollowThePaper) {
   EXPECT_DOUBLE_EQ(s.solver.tol, 1e-6);
   EXPECT_EQ(s.solver.mu_strategy, MuStrategy::kAdaptive);
   EXPECT_EQ(s.solver.lbfgs_system, LbfgsSystem::kExtended);  // gaitopt's; the paper's specs pin IPOPT's
-  EXPECT_EQ(s.section<PendulumSpec>().options.perturbation_time.size(), 100u);
-  EXPECT_DOUBLE_EQ(s.section<PendulumSpec>().options.links[1].mass, 46.0);
+  EXPECT_EQ(s.section<PendulumSection>().options.perturbation_time.size(), 100u);
+  EXPECT_DOUBLE_EQ(s.section<PendulumSection>().options.links[1].mass, 46.0);
   EXPECT_EQ(s.output.dir, "reports/minimal");
 }
 
@@ -64,8 +64,8 @@ TEST(Spec, SetOverridesAnyKey) {
                             "initial_guess.number=4", "ocp.bounds.q=1.0"});
   EXPECT_DOUBLE_EQ(s.solver.tol, 1e-8);
   EXPECT_EQ(s.transcription.intervals, 10);
-  EXPECT_EQ(s.section<PendulumSpec>().guess.number, 4);
-  EXPECT_DOUBLE_EQ(s.section<PendulumSpec>().options.q_max, 1.0);
+  EXPECT_EQ(s.section<PendulumSection>().guess.number, 4);
+  EXPECT_DOUBLE_EQ(s.section<PendulumSection>().options.q_max, 1.0);
 }
 
 TEST(SpecErrors, UnknownKeyNamesLineColumnPathAndSuggestion) {
@@ -236,8 +236,8 @@ TEST(Spec, ShippedPerturbationMatchesTheSharedData) {
   GAITOPT_REQUIRE_SHARED(shared);
   const Spec ours = load_spec(write_spec("pert", kMinimal));
   const Spec theirs = load_spec(write_spec("pert2", std::string(kMinimal) + "  perturbation: " + shared + "\n"));
-  const PendulumOptions& a = ours.section<PendulumSpec>().options;
-  const PendulumOptions& b = theirs.section<PendulumSpec>().options;
+  const PendulumOptions& a = ours.section<PendulumSection>().options;
+  const PendulumOptions& b = theirs.section<PendulumSection>().options;
   ASSERT_EQ(a.perturbation_value.size(), b.perturbation_value.size());
   for (std::size_t i = 0; i < a.perturbation_value.size(); ++i) {
     EXPECT_DOUBLE_EQ(a.perturbation_value[i], b.perturbation_value[i]);
@@ -249,7 +249,7 @@ TEST(Spec, PaperSpecsValidate) {
   for (int n = 2; n <= 10; ++n) {
     const std::string file = testing::source_dir() + "/specs/pendulum/pendulum" + std::to_string(n) + ".yaml";
     const Spec s = load_spec(file);
-    const PendulumOptions& p = s.section<PendulumSpec>().options;
+    const PendulumOptions& p = s.section<PendulumSection>().options;
     EXPECT_EQ(p.dofs, n);
     EXPECT_EQ(p.scaling, PendulumScaling::kPaper);
     EXPECT_NEAR(p.q_max, n == 3 ? 3 * M_PI : M_PI / 2, 1e-12);

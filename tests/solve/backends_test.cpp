@@ -6,7 +6,7 @@
 
 #include "core/run/spec.hpp"
 #include "core/ocp/kernel_structure.hpp"
-#include "core/run/solve_spec.hpp"
+#include "core/run/solve.hpp"
 #include "tests/test_support.hpp"
 
 #include "core/solve/adolc_backend.hpp"

@@ -21,13 +21,13 @@ PendulumProblem::PendulumProblem(PendulumOptions options)
                      options_.perturbation_time.size() == options_.perturbation_value.size(),
                  "perturbation table");
   const int nx = 2 * n_;
-  d_.nx = nx;
-  d_.nu = 2 * n_;
-  d_.n_path = n_;
-  d_.n_boundary = 2 * nx;
-  d_.n_data = 1;
-  d_.duration = options_.duration;
-  d_.continuity_in_scaled_units = false;  // the paper's pendulum imposes it in physical units
+  description_.nx = nx;
+  description_.nu = 2 * n_;
+  description_.n_path = n_;
+  description_.n_boundary = 2 * nx;
+  description_.n_data = 1;
+  description_.duration = options_.duration;
+  description_.continuity_in_scaled_units = false;  // the paper's pendulum imposes it in physical units
 
   const double sq = options_.q_scale, sv = options_.qdot_scale;
   for (int j = 0; j < nx; ++j) {
@@ -35,35 +35,35 @@ PendulumProblem::PendulumProblem(PendulumOptions options)
     double scale = is_angle ? sq : sv;
     // Quirk 1: the vector [s_q ×n, s_v ×n] is applied element-wise to the interleaved state.
     if (options_.scaling == PendulumScaling::kPaper) scale = j < n_ ? sq : sv;
-    d_.x_scale.push_back(scale);
+    description_.x_scale.push_back(scale);
     // Bounds are stated in scaled units as [q_max/s_q, v_max/s_v] repeated, so the physical
     // bound is that times the scale actually applied (equal to q_max, v_max when intended).
     const double bound = (is_angle ? options_.q_max / sq : options_.qdot_max / sv) * scale;
-    d_.x_bounds.lower.push_back(-bound);
-    d_.x_bounds.upper.push_back(bound);
+    description_.x_bounds.lower.push_back(-bound);
+    description_.x_bounds.upper.push_back(bound);
     const int i = j / 2 + 1;
-    d_.state_names.push_back(is_angle ? "q" + std::to_string(i) : "qdot" + std::to_string(i));
-    d_.state_units.push_back(is_angle ? "rad" : "rad/s");
+    description_.state_names.push_back(is_angle ? "q" + std::to_string(i) : "qdot" + std::to_string(i));
+    description_.state_units.push_back(is_angle ? "rad" : "rad/s");
   }
   for (int i = 0; i < n_; ++i) {
-    d_.u_scale.push_back(options_.torque_scale);
-    d_.u_bounds.lower.push_back(-options_.torque_max);
-    d_.u_bounds.upper.push_back(options_.torque_max);
-    d_.control_names.push_back("torque" + std::to_string(i + 1));
-    d_.control_units.push_back("N*m");
+    description_.u_scale.push_back(options_.torque_scale);
+    description_.u_bounds.lower.push_back(-options_.torque_max);
+    description_.u_bounds.upper.push_back(options_.torque_max);
+    description_.control_names.push_back("torque" + std::to_string(i + 1));
+    description_.control_units.push_back("N*m");
   }
   for (int i = 0; i < n_; ++i) {
-    d_.u_scale.push_back(options_.qddot_scale);
-    d_.u_bounds.lower.push_back(-options_.qddot_max);
-    d_.u_bounds.upper.push_back(options_.qddot_max);
-    d_.control_names.push_back("qddot" + std::to_string(i + 1));
-    d_.control_units.push_back("rad/s^2");
+    description_.u_scale.push_back(options_.qddot_scale);
+    description_.u_bounds.lower.push_back(-options_.qddot_max);
+    description_.u_bounds.upper.push_back(options_.qddot_max);
+    description_.control_names.push_back("qddot" + std::to_string(i + 1));
+    description_.control_units.push_back("rad/s^2");
   }
-  for (int i = 0; i < n_; ++i) d_.path_names.push_back("torque_balance joint " + std::to_string(i + 1));
-  d_.path_bounds.lower.assign(n_, 0.0);
-  d_.path_bounds.upper.assign(n_, 0.0);
-  d_.boundary_bounds.lower.assign(d_.n_boundary, 0.0);
-  d_.boundary_bounds.upper.assign(d_.n_boundary, 0.0);
+  for (int i = 0; i < n_; ++i) description_.path_names.push_back("torque_balance joint " + std::to_string(i + 1));
+  description_.path_bounds.lower.assign(n_, 0.0);
+  description_.path_bounds.upper.assign(n_, 0.0);
+  description_.boundary_bounds.lower.assign(description_.n_boundary, 0.0);
+  description_.boundary_bounds.upper.assign(description_.n_boundary, 0.0);
 }
 
 double PendulumProblem::perturbation(double t) const {

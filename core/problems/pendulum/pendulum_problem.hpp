@@ -47,7 +47,7 @@ class PendulumProblem {
   explicit PendulumProblem(PendulumOptions options);
 
   std::string name() const { return "pendulum" + std::to_string(n_); }
-  const OcpDescription& description() const { return d_; }
+  const OcpDescription& description() const { return description_; }
   const PendulumOptions& options() const { return options_; }
 
   /// Joint torques from q, q̇, q̈ and the perturbation p (gravity plus −9.81·m·p along x on
@@ -96,9 +96,9 @@ class PendulumProblem {
   /// Start and end upright at rest: X_0 = 0 and X_N = 0, in scaled units.
   template <class S>
   void boundary(const S* x0, const S* xN, const S*, const S&, S* c) const {
-    for (int i = 0; i < d_.nx; ++i) {
-      c[i] = x0[i] / d_.x_scale[i];
-      c[d_.nx + i] = xN[i] / d_.x_scale[i];
+    for (int i = 0; i < description_.nx; ++i) {
+      c[i] = x0[i] / description_.x_scale[i];
+      c[description_.nx + i] = xN[i] / description_.x_scale[i];
     }
   }
 
@@ -110,7 +110,7 @@ class PendulumProblem {
  private:
   PendulumOptions options_;
   int n_;
-  OcpDescription d_;
+  OcpDescription description_;
 };
 
 }  // namespace gaitopt

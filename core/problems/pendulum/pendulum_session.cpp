@@ -8,7 +8,7 @@
 #include "core/problems/pendulum/pendulum_guess.hpp"
 #include "core/problems/pendulum/pendulum_osim.hpp"
 #include "core/problems/pendulum/pendulum_problem.hpp"
-#include "core/problems/pendulum/pendulum_spec.hpp"
+#include "core/problems/pendulum/pendulum_section.hpp"
 #include "core/problems/pendulum/pendulum_type.hpp"
 #include "core/report/trajectory_files.hpp"
 
@@ -17,9 +17,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-JointTrajectories pendulum_joint_guess(const PendulumSpec& section, int intervals,
+JointTrajectories pendulum_joint_guess(const PendulumSection& section, int intervals,
                                       std::vector<std::string>& notes) {
-  const PendulumGuessSpec& g = section.guess;
+  const PendulumGuessOptions& g = section.guess;
   const int n = section.options.dofs;
   if (g.number == 1) return zero_trajectories(n, intervals);
   std::string why = fmt::format("the paper's frozen guesses were not found under {}",
@@ -44,7 +44,7 @@ JointTrajectories pendulum_joint_guess(const PendulumSpec& section, int interval
 
 class PendulumSession : public ProblemSession {
  public:
-  PendulumSession(const PendulumSpec& section, int intervals)
+  PendulumSession(const PendulumSection& section, int intervals)
       : intervals_(intervals), problem_(section.options) {
     const OcpGuess guess = pendulum_guess(problem_, pendulum_joint_guess(section, intervals, notes_));
     nlp_ = transcribe_radau(problem_, intervals, guess);
@@ -82,9 +82,9 @@ class PendulumSession : public ProblemSession {
 ProblemType pendulum_type() {
   return {"pendulum",
           "balance of an n-link inverted pendulum on a perturbed base (the paper's example 1)",
-          [] { return std::make_unique<PendulumSpec>(); },
-          [](const ProblemSpec& section, const TranscriptionOptions& t) {
-            return std::make_unique<PendulumSession>(section_as<PendulumSpec>(section), t.intervals);
+          [] { return std::make_unique<PendulumSection>(); },
+          [](const ProblemSection& section, const TranscriptionOptions& t) {
+            return std::make_unique<PendulumSession>(section_as<PendulumSection>(section), t.intervals);
           }};
 }
 

@@ -34,9 +34,9 @@ CoordinateBounds paper_coordinate_bounds_2d(const std::string& name) {
 Predictive2dProblem::Predictive2dProblem(const ModelFile& model,
                                          std::vector<MuscleSurrogate> surrogates,
                                          Predictive2dOptions options)
-    : o_(std::move(options)),
-      dyn_("predictive2d", model, std::move(surrogates), o_.paper_friction_min),
-      n_dof_(dyn_.n_dof()), n_m_(dyn_.n_muscle()) {
+    : options_(std::move(options)),
+      dyn_("predictive2d", model, std::move(surrogates), options_.paper_friction_min),
+      n_dof_(dyn_.n_dof()), n_muscle_(dyn_.n_muscle()) {
   const auto& coords = model.model.coordinates;
   const std::vector<int>& dofs = dyn_.dofs();
   std::vector<std::string> dof_names, muscle_names;
@@ -46,12 +46,12 @@ Predictive2dProblem::Predictive2dProblem(const ModelFile& model,
   mirror_muscle_ = twin_indices(muscle_names, "muscle", "predictive2d");
   feet_ = feet_of(model);
   for (int k = 0; k < n_dof_; ++k) {
-    if (coords[dofs[k]].name == o_.forward_coordinate) forward_dof_ = k;
+    if (coords[dofs[k]].name == options_.forward_coordinate) forward_dof_ = k;
   }
   if (forward_dof_ < 0) {
     throw Error(fmt::format("predictive2d: the model has no unlocked coordinate '{}' (the forward "
                             "position whose rate is the walking speed)",
-                            o_.forward_coordinate));
+                            options_.forward_coordinate));
   }
   for (const CoordinateActuatorSpec& act : model.actuators) {
     const int k = dyn_.dof_of(act.coordinate);
@@ -60,34 +60,34 @@ Predictive2dProblem::Predictive2dProblem(const ModelFile& model,
     // Torque = optimal force · control, control = gain-normalized activation in [−1, 1].
     actuator_gain_.push_back(act.optimal_force * std::max(std::abs(act.min_control), std::abs(act.max_control)));
   }
-  if (o_.weights.metabolic > 0 || !o_.metabolics.empty()) {
-    if (static_cast<int>(o_.metabolics.size()) != n_m_) {
+  if (options_.weights.metabolic > 0 || !options_.metabolics.empty()) {
+    if (static_cast<int>(options_.metabolics.size()) != n_muscle_) {
       throw Error(fmt::format("predictive2d: metabolic data for {} muscles, the model has {}",
-                              o_.metabolics.size(), n_m_));
+                              options_.metabolics.size(), n_muscle_));
     }
-    for (int m = 0; m < n_m_; ++m) {
+    for (int m = 0; m < n_muscle_; ++m) {
       const MuscleParameters& p = model.muscles[m].parameters;
       muscle_mass_.push_back(gaitopt::muscle_mass(p.max_isometric_force, p.optimal_fiber_length,
-                                                  o_.metabolics[m].specific_tension_mpa));
+                                                  options_.metabolics[m].specific_tension_mpa));
     }
   }
 
-  static_cast<MuscleDrivenLayout&>(*this) = MuscleDrivenLayout(n_m_, n_dof_, n_actuator());
-  OcpDescription& d = d_;
-  d.n_path = n_dof_ + 3 * n_m_;
-  d.n_boundary = (2 * n_dof_ - 1) + 2 * n_m_ + n_actuator() + 1;
-  d.duration = o_.duration_guess;
+  static_cast<MuscleDrivenLayout&>(*this) = MuscleDrivenLayout(n_muscle_, n_dof_, n_actuator());
+  OcpDescription& d = description_;
+  d.n_path = n_dof_ + 3 * n_muscle_;
+  d.n_boundary = (2 * n_dof_ - 1) + 2 * n_muscle_ + n_actuator() + 1;
+  d.duration = options_.duration_guess;
   d.free_final_time = true;
-  d.final_time_lower = o_.duration_lower;
-  d.final_time_upper = o_.duration_upper;
+  d.final_time_lower = options_.duration_lower;
+  d.final_time_upper = options_.duration_upper;
   d.final_time_scale = 1.0;
   d.continuity_in_scaled_units = true;
   d.objective_endpoint_states = {x_q(forward_dof_)};
 
-  describe_muscles(d, model.muscles, o_.muscle_variables);
+  describe_muscles(d, model.muscles, options_.muscle_variables);
   const auto set_x = &MuscleDrivenLayout::set_state;
   const auto set_u = &MuscleDrivenLayout::set_control;
-  const ActivationDynamics& act = o_.muscle_variables.activation;
+  const ActivationDynamics& act = options_.muscle_variables.activation;
   for (int k = 0; k < n_dof_; ++k) {
     const Coordinate& c = coords[dofs[k]];
     const CoordinateBounds b = paper_coordinate_bounds_2d(c.name);
@@ -108,7 +108,7 @@ Predictive2dProblem::Predictive2dProblem(const ModelFile& model,
   // Path: generalized-force residuals and Hill equilibria = 0; activation-rate inequalities.
   d.path_bounds.lower.assign(d.n_path, 0.0);
   d.path_bounds.upper.assign(d.n_path, 0.0);
-  set_activation_rate_bounds(d, n_dof_ + n_m_, act);
+  set_activation_rate_bounds(d, n_dof_ + n_muscle_, act);
   d.boundary_bounds.lower.assign(d.n_boundary, 0.0);
   d.boundary_bounds.upper.assign(d.n_boundary, 0.0);
 }

@@ -73,12 +73,12 @@ class Predictive2dProblem : public MuscleDrivenLayout {
                       Predictive2dOptions options);
 
   std::string name() const { return "predictive2d"; }
-  const OcpDescription& description() const { return d_; }
-  const Predictive2dOptions& options() const { return o_; }
+  const OcpDescription& description() const { return description_; }
+  const Predictive2dOptions& options() const { return options_; }
   const MusculoskeletalDynamics& dynamics_model() const { return dyn_; }
 
   int n_dof() const { return n_dof_; }
-  int n_muscle() const { return n_m_; }
+  int n_muscle() const { return n_muscle_; }
   int n_actuator() const { return static_cast<int>(actuator_dof_.size()); }
   // State and control indices: MuscleDrivenLayout's x_activation … u_excitation.
   /// The twin on the other side (itself for pelvis, trunk, …).
@@ -117,14 +117,14 @@ class Predictive2dProblem : public MuscleDrivenLayout {
   template <class S>
   void muscle_inputs(const S* x, const S* u, S* q, S* qd, S* qdd) const;
 
-  Predictive2dOptions o_;
+  Predictive2dOptions options_;
   MusculoskeletalDynamics dyn_;
-  int n_dof_, n_m_;
+  int n_dof_, n_muscle_;
   std::vector<int> mirror_dof_, mirror_muscle_, actuator_dof_;
   std::vector<double> actuator_gain_, muscle_mass_;
   int forward_dof_ = -1;
   Feet feet_;
-  OcpDescription d_;
+  OcpDescription description_;
 };
 
 template <class S>
@@ -138,7 +138,7 @@ void Predictive2dProblem::muscle_inputs(const S* x, const S* u, S* q, S* qd, S* 
 
 template <class S>
 void Predictive2dProblem::dynamics(const S* x, const S* u, const S*, const S*, S* xdot) const {
-  muscle_driven_dynamics(x, u, o_.actuator_time_constant, xdot);
+  muscle_driven_dynamics(x, u, options_.actuator_time_constant, xdot);
 }
 
 template <class S>
@@ -153,27 +153,27 @@ void Predictive2dProblem::path(const S* x, const S* u, const S*, const S*, S* c)
     const int k = actuator_dof_[j];
     residual[k] = residual[k] / S(actuator_gain_[j]) - x[x_actuator(j)];
   }
-  S* lower = hill + n_m_;
-  S* upper = lower + n_m_;
-  for (int m = 0; m < n_m_; ++m) {
-    o_.muscle_variables.activation.bounds_residuals(x[x_activation(m)], u[u_activation_rate(m)], lower[m], upper[m]);
+  S* lower = hill + n_muscle_;
+  S* upper = lower + n_muscle_;
+  for (int m = 0; m < n_muscle_; ++m) {
+    options_.muscle_variables.activation.bounds_residuals(x[x_activation(m)], u[u_activation_rate(m)], lower[m], upper[m]);
   }
 }
 
 template <class S>
 S Predictive2dProblem::lagrange(const S* x, const S* u, const S*, const S*) const {
-  const Predictive2dWeights& w = o_.weights;
+  const Predictive2dWeights& w = options_.weights;
   S effort(0.0), actuator(0.0), acceleration(0.0), rates(0.0);
-  for (int m = 0; m < n_m_; ++m) {
+  for (int m = 0; m < n_muscle_; ++m) {
     const S& a = x[x_activation(m)];
     effort += a * a * a;
-    const S da = u[u_activation_rate(m)] / S(d_.u_scale[u_activation_rate(m)]);
-    const S dft = u[u_tendon_force_rate(m)] / S(d_.u_scale[u_tendon_force_rate(m)]);
+    const S da = u[u_activation_rate(m)] / S(description_.u_scale[u_activation_rate(m)]);
+    const S dft = u[u_tendon_force_rate(m)] / S(description_.u_scale[u_tendon_force_rate(m)]);
     rates += da * da + dft * dft;
   }
   for (int j = 0; j < n_actuator(); ++j) actuator += u[u_excitation(j)] * u[u_excitation(j)];
   for (int k = 0; k < n_dof_; ++k) {
-    const S qdd = u[u_qddot(k)] / S(d_.u_scale[u_qddot(k)]);
+    const S qdd = u[u_qddot(k)] / S(description_.u_scale[u_qddot(k)]);
     acceleration += qdd * qdd;
   }
   return S(w.activation) * effort + S(w.actuator) * actuator + S(w.acceleration) * acceleration +
@@ -182,13 +182,13 @@ S Predictive2dProblem::lagrange(const S* x, const S* u, const S*, const S*) cons
 
 template <class S>
 void Predictive2dProblem::metabolic_rates(const S* x, const S* u, MetabolicRate<S>* rates) const {
-  std::vector<S> q(n_dof_), qd(n_dof_), qdd(n_dof_), residual(n_dof_), hill(n_m_);
+  std::vector<S> q(n_dof_), qd(n_dof_), qdd(n_dof_), residual(n_dof_), hill(n_muscle_);
   muscle_inputs(x, u, q.data(), qd.data(), qdd.data());
   MusculoskeletalDetails<S> details;
   dyn_.evaluate(q.data(), qd.data(), qdd.data(), x + x_activation(0), x + x_tendon_force(0),
                 u + u_tendon_force_rate(0), residual.data(), hill.data(), &details);
   const DeGroote2016Curves curves;
-  for (int m = 0; m < n_m_; ++m) {
+  for (int m = 0; m < n_muscle_; ++m) {
     const HillState<S>& h = details.hill[m];
     const MuscleParameters& p = dyn_.model().muscles[m].parameters;
     const S& a = x[x_activation(m)];
@@ -199,34 +199,34 @@ void Predictive2dProblem::metabolic_rates(const S* x, const S* u, MetabolicRate<
     // The seed paper evaluates the model with excitation := activation (FORMULATION §2.8).
     rates[m] = bhargava2004_smooth(a, a, h.fiber_length_normalized, h.fiber_velocity, active,
                                    passive, h.active_force_length, p.max_isometric_force,
-                                   muscle_mass_[m], o_.metabolics[m].slow_twitch_fraction);
+                                   muscle_mass_[m], options_.metabolics[m].slow_twitch_fraction);
   }
 }
 
 template <class S>
 S Predictive2dProblem::mesh_lagrange(const S* x, const S* u, const S*, const S*) const {
-  if (o_.weights.metabolic == 0.0) return S(0.0);
-  std::vector<MetabolicRate<S>> rates(n_m_);
+  if (options_.weights.metabolic == 0.0) return S(0.0);
+  std::vector<MetabolicRate<S>> rates(n_muscle_);
   metabolic_rates(x, u, rates.data());
   S total(0.0);
   for (const auto& r : rates) total += r.total;
-  return S(o_.weights.metabolic) * total;
+  return S(options_.weights.metabolic) * total;
 }
 
 template <class S>
 void Predictive2dProblem::boundary(const S* x0, const S* xN, const S*, const S& T, S* c) const {
   int i = 0;
   auto periodic = [&](int end_index, int start_index) {
-    c[i++] = xN[end_index] / S(d_.x_scale[end_index]) - x0[start_index] / S(d_.x_scale[start_index]);
+    c[i++] = xN[end_index] / S(description_.x_scale[end_index]) - x0[start_index] / S(description_.x_scale[start_index]);
   };
   for (int k = 0; k < n_dof_; ++k) {
     if (k != forward_dof_) periodic(x_q(k), x_q(mirror_dof_[k]));
     periodic(x_qdot(k), x_qdot(mirror_dof_[k]));
   }
-  for (int m = 0; m < n_m_; ++m) periodic(x_activation(m), x_activation(mirror_muscle_[m]));
-  for (int m = 0; m < n_m_; ++m) periodic(x_tendon_force(m), x_tendon_force(mirror_muscle_[m]));
+  for (int m = 0; m < n_muscle_; ++m) periodic(x_activation(m), x_activation(mirror_muscle_[m]));
+  for (int m = 0; m < n_muscle_; ++m) periodic(x_tendon_force(m), x_tendon_force(mirror_muscle_[m]));
   for (int j = 0; j < n_actuator(); ++j) periodic(x_actuator(j), x_actuator(j));
-  c[i++] = (xN[x_q(forward_dof_)] - x0[x_q(forward_dof_)]) / T - S(o_.speed);
+  c[i++] = (xN[x_q(forward_dof_)] - x0[x_q(forward_dof_)]) / T - S(options_.speed);
 }
 
 }  // namespace gaitopt

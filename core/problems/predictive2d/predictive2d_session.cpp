@@ -14,7 +14,7 @@
 #include "core/problems/predictive2d/gait_samples.hpp"
 #include "core/problems/predictive2d/predictive2d_guess.hpp"
 #include "core/problems/predictive2d/predictive2d_problem.hpp"
-#include "core/problems/predictive2d/predictive2d_spec.hpp"
+#include "core/problems/predictive2d/predictive2d_section.hpp"
 #include "core/problems/predictive2d/predictive2d_type.hpp"
 #include "core/report/trajectory_files.hpp"
 
@@ -25,7 +25,7 @@ namespace {
 
 class Predictive2dSession : public ProblemSession {
  public:
-  Predictive2dSession(const Predictive2dSpec& section, int intervals)
+  Predictive2dSession(const Predictive2dSection& section, int intervals)
       : intervals_(intervals), section_(section),
         model_(load_model(section_.model_file)),
         problem_(model_, read_surrogates_yaml(section_.surrogate_file, model_.model, model_.muscles),
@@ -135,7 +135,7 @@ class Predictive2dSession : public ProblemSession {
 
  private:
   int intervals_;
-  const Predictive2dSpec& section_;
+  const Predictive2dSection& section_;
   ModelFile model_;
   Predictive2dProblem problem_;
 };
@@ -145,9 +145,9 @@ class Predictive2dSession : public ProblemSession {
 ProblemType predictive2d_type() {
   return {"predictive2d",
           "2D muscle-driven predictive simulation of walking (the paper's example 2)",
-          [] { return std::make_unique<Predictive2dSpec>(); },
-          [](const ProblemSpec& section, const TranscriptionOptions& t) {
-            return std::make_unique<Predictive2dSession>(section_as<Predictive2dSpec>(section),
+          [] { return std::make_unique<Predictive2dSection>(); },
+          [](const ProblemSection& section, const TranscriptionOptions& t) {
+            return std::make_unique<Predictive2dSession>(section_as<Predictive2dSection>(section),
                                                          t.intervals);
           }};
 }

@@ -65,15 +65,15 @@ std::vector<bool> Tracking3dProblem::dof_rotational(const ModelFile& model) {
 Tracking3dProblem::Tracking3dProblem(const ModelFile& model,
                                      std::vector<MuscleSurrogate> surrogates, TrackedTrial trial,
                                      Tracking3dOptions options)
-    : o_(std::move(options)), model_(with_foot_spheres(model, o_)), feet_(feet_of(model_)),
-      dyn_("tracking3d", model_, std::move(surrogates), o_.contact.paper_friction_min),
-      trial_(std::move(trial)), n_dof_(dyn_.n_dof()), n_m_(dyn_.n_muscle()) {
+    : options_(std::move(options)), model_(with_foot_spheres(model, options_)), feet_(feet_of(model_)),
+      dyn_("tracking3d", model_, std::move(surrogates), options_.contact.paper_friction_min),
+      trial_(std::move(trial)), n_dof_(dyn_.n_dof()), n_muscle_(dyn_.n_muscle()) {
   if (trial_.coordinates != dof_names(model_)) {
     throw Error("tracking3d: the trial's coordinates are not the model's degrees of freedom in "
                 "model order (internal: process the trial with Tracking3dProblem::dof_names)");
   }
   assign_dof_roles();
-  static_cast<MuscleDrivenLayout&>(*this) = MuscleDrivenLayout(n_m_, n_dof_, n_actuator());
+  static_cast<MuscleDrivenLayout&>(*this) = MuscleDrivenLayout(n_muscle_, n_dof_, n_actuator());
   describe_contact_parameters();
   describe_variables_and_constraints();
 }
@@ -111,12 +111,12 @@ void Tracking3dProblem::assign_dof_roles() {
     } else {
       role_.push_back(DofRole::kMuscle);
     }
-    const auto passive = o_.passive_torques.find(name);
-    if (passive != o_.passive_torques.end()) {
+    const auto passive = options_.passive_torques.find(name);
+    if (passive != options_.passive_torques.end()) {
       passive_[k] = passive->second;
       has_passive_[k] = true;
     }
-    const auto& untracked = o_.untracked_coordinates;
+    const auto& untracked = options_.untracked_coordinates;
     tracked_[k] = std::find(untracked.begin(), untracked.end(), name) == untracked.end();
     n_tracked_q_ += tracked_[k];
     n_tracked_torque_ += role_[k] != DofRole::kFloatingBase;
@@ -125,13 +125,13 @@ void Tracking3dProblem::assign_dof_roles() {
   auto is_dof = [&](const std::string& name) {
     return std::find(names.begin(), names.end(), name) != names.end();
   };
-  for (const auto& [name, torque] : o_.passive_torques) {
+  for (const auto& [name, torque] : options_.passive_torques) {
     if (!is_dof(name)) {
       throw Error(fmt::format("tracking3d: a passive torque is given for '{}', which is not a "
                               "degree of freedom of the model", name));
     }
   }
-  for (const std::string& name : o_.untracked_coordinates) {
+  for (const std::string& name : options_.untracked_coordinates) {
     if (!is_dof(name)) {
       throw Error(fmt::format("tracking3d: untracked coordinate '{}' is not a degree of freedom "
                               "of the model", name));
@@ -142,9 +142,9 @@ void Tracking3dProblem::assign_dof_roles() {
 // The static parameters: x and z of every sphere in turn, then the radii (docs/formulation.md
 // §3.2 order), each scaled to [−0.5, 0.5] over its bounds; both feet share them.
 void Tracking3dProblem::describe_contact_parameters() {
-  OcpDescription& d = d_;
-  const ContactCalibration& cal = o_.calibration;
-  const int n_spheres = static_cast<int>(o_.spheres.size());
+  OcpDescription& d = description_;
+  const ContactCalibration& cal = options_.calibration;
+  const int n_spheres = static_cast<int>(options_.spheres.size());
   std::vector<int> px(n_spheres, -1), pz(n_spheres, -1), pr(n_spheres, -1);
   auto add_parameter = [&](const std::string& name, double generic, double lo, double hi) {
     generic_parameters_.push_back(generic);
@@ -158,13 +158,13 @@ void Tracking3dProblem::describe_contact_parameters() {
     return static_cast<int>(d.parameter_names.size()) - 1;
   };
   for (int s = 0; s < n_spheres; ++s) {
-    const FootSphere& f = o_.spheres[s];
+    const FootSphere& f = options_.spheres[s];
     const double dev = cal.location_deviation;
     if (cal.x) px[s] = add_parameter(f.name + "_x", f.location.x, f.location.x - dev, f.location.x + dev);
     if (cal.z) pz[s] = add_parameter(f.name + "_z", f.location.z, f.location.z - dev, f.location.z + dev);
   }
   for (int s = 0; s < n_spheres && cal.radius; ++s) {
-    pr[s] = add_parameter(o_.spheres[s].name + "_radius", o_.spheres[s].radius, cal.radius_lower,
+    pr[s] = add_parameter(options_.spheres[s].name + "_radius", options_.spheres[s].radius, cal.radius_lower,
                           cal.radius_upper);
   }
   for (int side = 0; side < 2; ++side) {
@@ -185,15 +185,15 @@ void Tracking3dProblem::describe_contact_parameters() {
 void Tracking3dProblem::describe_variables_and_constraints() {
   const MultibodyModel& mb = model_.model;
   const std::vector<int>& dofs = dyn_.dofs();
-  OcpDescription& d = d_;
-  d.n_path = n_dof_ + 3 * n_m_;
+  OcpDescription& d = description_;
+  d.n_path = n_dof_ + 3 * n_muscle_;
   d.n_boundary = 0;
   d.n_data = 2 * n_dof_ + 12;
   d.duration = trial_.window_end - trial_.window_start;
   d.free_final_time = false;
   d.continuity_in_scaled_units = true;
 
-  describe_muscles(d, model_.muscles, o_.muscle_variables);
+  describe_muscles(d, model_.muscles, options_.muscle_variables);
   const auto set_x = &MuscleDrivenLayout::set_state;
   const auto set_u = &MuscleDrivenLayout::set_control;
   for (int k = 0; k < n_dof_; ++k) {
@@ -213,13 +213,13 @@ void Tracking3dProblem::describe_variables_and_constraints() {
   name_path_constraints(d, dof_names(model_), model_.muscles);
   d.path_bounds.lower.assign(d.n_path, 0.0);
   d.path_bounds.upper.assign(d.n_path, 0.0);
-  set_activation_rate_bounds(d, n_dof_ + n_m_, o_.muscle_variables.activation);
+  set_activation_rate_bounds(d, n_dof_ + n_muscle_, options_.muscle_variables.activation);
 }
 
 std::vector<double> Tracking3dProblem::interval_data(int k, double) const {
   GAITOPT_ASSERT(k >= 0 && k < static_cast<int>(trial_.time.size()),
                  "interval {} has no tracking sample ({} samples)", k, trial_.time.size());
-  std::vector<double> data(d_.n_data);
+  std::vector<double> data(description_.n_data);
   for (int i = 0; i < n_dof_; ++i) {
     data[data_q(i)] = trial_.q[k][i];
     data[data_force(i)] = trial_.generalized_force[k][i];

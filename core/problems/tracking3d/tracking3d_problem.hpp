@@ -97,8 +97,8 @@ class Tracking3dProblem : public MuscleDrivenLayout {
   static std::vector<bool> dof_rotational(const ModelFile& model);
 
   std::string name() const { return "tracking3d"; }
-  const OcpDescription& description() const { return d_; }
-  const Tracking3dOptions& options() const { return o_; }
+  const OcpDescription& description() const { return description_; }
+  const Tracking3dOptions& options() const { return options_; }
   const MusculoskeletalDynamics& dynamics_model() const { return dyn_; }
   const TrackedTrial& trial() const { return trial_; }
   /// The model with both feet's contact spheres, as solved (contact spheres s1_r … s6_l).
@@ -107,7 +107,7 @@ class Tracking3dProblem : public MuscleDrivenLayout {
   const Feet& feet() const { return feet_; }
 
   int n_dof() const { return n_dof_; }
-  int n_muscle() const { return n_m_; }
+  int n_muscle() const { return n_muscle_; }
   int n_actuator() const { return static_cast<int>(actuator_dof_.size()); }
   DofRole dof_role(int k) const { return role_[k]; }
   int actuator_dof(int j) const { return actuator_dof_[j]; }
@@ -157,12 +157,12 @@ class Tracking3dProblem : public MuscleDrivenLayout {
   void describe_contact_parameters();
   void describe_variables_and_constraints();
 
-  Tracking3dOptions o_;
+  Tracking3dOptions options_;
   ModelFile model_;
   Feet feet_;
   MusculoskeletalDynamics dyn_;
   TrackedTrial trial_;
-  int n_dof_, n_m_;
+  int n_dof_, n_muscle_;
   std::vector<DofRole> role_;
   std::vector<int> actuator_dof_, actuator_of_dof_;
   std::vector<bool> tracked_;
@@ -173,7 +173,7 @@ class Tracking3dProblem : public MuscleDrivenLayout {
   // parameter index of its x, z and radius (−1 = fixed).
   std::vector<int> sphere_side_, sphere_source_, param_x_, param_z_, param_radius_;
   std::vector<double> generic_parameters_;
-  OcpDescription d_;
+  OcpDescription description_;
 };
 
 template <class S>
@@ -195,7 +195,7 @@ std::vector<SphereGeometry<S>> Tracking3dProblem::sphere_geometry(const S* p) co
 template <class S>
 TrackingMeshOutputs<S> Tracking3dProblem::evaluate_mesh(const S* x, const S* u, const S* p,
                                                         const S* data, S* c) const {
-  std::vector<S> q(n_dof_), qd(n_dof_), qdd(n_dof_), residual(n_dof_), hill(n_m_);
+  std::vector<S> q(n_dof_), qd(n_dof_), qdd(n_dof_), residual(n_dof_), hill(n_muscle_);
   for (int k = 0; k < n_dof_; ++k) {
     q[k] = x[x_q(k)];
     qd[k] = x[x_qdot(k)];
@@ -218,14 +218,14 @@ TrackingMeshOutputs<S> Tracking3dProblem::evaluate_mesh(const S* x, const S* u, 
     if (has_passive_[k]) out.passive_torques[k] = passive_[k](q[k], qd[k]);
   }
   if (c == nullptr) return out;
-  const S s_T(o_.torque_scale);
+  const S s_T(options_.torque_scale);
   for (int k = 0; k < n_dof_; ++k) {
     switch (role_[k]) {
       case DofRole::kFloatingBase:
         c[k] = (data[data_force(k)] - out.generalized_forces[k]) / s_T;
         break;
       case DofRole::kActuated:
-        c[k] = out.generalized_forces[k] / S(o_.actuator_optimal_force) -
+        c[k] = out.generalized_forces[k] / S(options_.actuator_optimal_force) -
                x[x_actuator(actuator_of_dof_[k])];
         break;
       case DofRole::kMuscle:
@@ -234,40 +234,40 @@ TrackingMeshOutputs<S> Tracking3dProblem::evaluate_mesh(const S* x, const S* u, 
     }
   }
   S* hill_out = c + n_dof_;
-  S* lower = hill_out + n_m_;
-  S* upper = lower + n_m_;
-  for (int m = 0; m < n_m_; ++m) {
+  S* lower = hill_out + n_muscle_;
+  S* upper = lower + n_muscle_;
+  for (int m = 0; m < n_muscle_; ++m) {
     hill_out[m] = hill[m];
-    o_.muscle_variables.activation.bounds_residuals(x[x_activation(m)], u[u_activation_rate(m)], lower[m], upper[m]);
+    options_.muscle_variables.activation.bounds_residuals(x[x_activation(m)], u[u_activation_rate(m)], lower[m], upper[m]);
   }
   return out;
 }
 
 template <class S>
 void Tracking3dProblem::dynamics(const S* x, const S* u, const S*, const S*, S* xdot) const {
-  muscle_driven_dynamics(x, u, o_.actuator_time_constant, xdot);
+  muscle_driven_dynamics(x, u, options_.actuator_time_constant, xdot);
 }
 
 template <class S>
 S Tracking3dProblem::lagrange(const S* x, const S*, const S*, const S*) const {
   S sum(0.0);
-  for (int m = 0; m < n_m_; ++m) sum += x[x_activation(m)] * x[x_activation(m)];
-  return S(o_.weights.activations / n_m_) * sum;
+  for (int m = 0; m < n_muscle_; ++m) sum += x[x_activation(m)] * x[x_activation(m)];
+  return S(options_.weights.activations / n_muscle_) * sum;
 }
 
 template <class S>
 S Tracking3dProblem::path_and_mesh_lagrange(const S* x, const S* u, const S* p, const S* data,
                                             S* c) const {
   const TrackingMeshOutputs<S> out = evaluate_mesh(x, u, p, data, c);
-  const Tracking3dWeights& w = o_.weights;
+  const Tracking3dWeights& w = options_.weights;
   auto squared = [](const S& v) { return v * v; };
   S coordinates(0.0), torques(0.0), grf(0.0), grm(0.0);
   for (int k = 0; k < n_dof_; ++k) {
     if (tracked_[k]) {
-      coordinates += squared((x[x_q(k)] - data[data_q(k)]) / S(d_.x_scale[x_q(k)]));
+      coordinates += squared((x[x_q(k)] - data[data_q(k)]) / S(description_.x_scale[x_q(k)]));
     }
     if (role_[k] != DofRole::kFloatingBase) {
-      torques += squared((out.generalized_forces[k] - data[data_force(k)]) / S(o_.torque_scale));
+      torques += squared((out.generalized_forces[k] - data[data_force(k)]) / S(options_.torque_scale));
     }
   }
   for (int i = 0; i < 6; ++i) {
@@ -275,13 +275,13 @@ S Tracking3dProblem::path_and_mesh_lagrange(const S* x, const S* u, const S* p, 
     grm += squared((out.grm[i] - data[data_grm(i)]) / S(trial_.grm_scale[i]));
   }
   S qdd(0.0), da(0.0), dft(0.0);
-  for (int k = 0; k < n_dof_; ++k) qdd += squared(u[u_qddot(k)] / S(d_.u_scale[u_qddot(k)]));
-  for (int m = 0; m < n_m_; ++m) {
-    da += squared(u[u_activation_rate(m)] / S(d_.u_scale[u_activation_rate(m)]));
-    dft += squared(u[u_tendon_force_rate(m)] / S(d_.u_scale[u_tendon_force_rate(m)]));
+  for (int k = 0; k < n_dof_; ++k) qdd += squared(u[u_qddot(k)] / S(description_.u_scale[u_qddot(k)]));
+  for (int m = 0; m < n_muscle_; ++m) {
+    da += squared(u[u_activation_rate(m)] / S(description_.u_scale[u_activation_rate(m)]));
+    dft += squared(u[u_tendon_force_rate(m)] / S(description_.u_scale[u_tendon_force_rate(m)]));
   }
   S cost = S(w.grf / 6.0) * grf + S(w.grm / 6.0) * grm +
-           S(w.controls / n_dof_) * qdd + S(w.controls / n_m_) * (da + dft);
+           S(w.controls / n_dof_) * qdd + S(w.controls / n_muscle_) * (da + dft);
   if (n_tracked_q_ > 0) cost += S(w.coordinates / n_tracked_q_) * coordinates;
   if (n_tracked_torque_ > 0) cost += S(w.torques / n_tracked_torque_) * torques;
   return cost;

@@ -13,7 +13,7 @@
 #include "core/problems/musculoskeletal/musculoskeletal_files.hpp"
 #include "core/problems/tracking3d/tracking3d_guess.hpp"
 #include "core/problems/tracking3d/tracking3d_problem.hpp"
-#include "core/problems/tracking3d/tracking3d_spec.hpp"
+#include "core/problems/tracking3d/tracking3d_section.hpp"
 #include "core/problems/tracking3d/tracking3d_type.hpp"
 #include "core/problems/tracking3d/tracking_files.hpp"
 #include "core/report/trajectory_files.hpp"
@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::unique_ptr<Tracking3dProblem> make_problem(const Tracking3dSpec& s, int intervals) {
+std::unique_ptr<Tracking3dProblem> make_problem(const Tracking3dSection& s, int intervals) {
   const ModelFile model = load_model(s.files.model);
   TrackedTrial trial = process_trial(
       read_motion_table(s.files.ik), read_motion_table(s.files.id), read_motion_table(s.files.grf),
@@ -35,7 +35,7 @@ std::unique_ptr<Tracking3dProblem> make_problem(const Tracking3dSpec& s, int int
 
 class Tracking3dSession : public ProblemSession {
  public:
-  Tracking3dSession(const Tracking3dSpec& section, int intervals)
+  Tracking3dSession(const Tracking3dSection& section, int intervals)
       : intervals_(intervals), section_(section), problem_(make_problem(section_, intervals)) {
     std::unique_ptr<MuscleRedundancyGuess> muscles;
     if (section_.guess.number == 3) {
@@ -156,7 +156,7 @@ class Tracking3dSession : public ProblemSession {
 
  private:
   int intervals_;
-  const Tracking3dSpec& section_;
+  const Tracking3dSection& section_;
   std::unique_ptr<Tracking3dProblem> problem_;
 };
 
@@ -166,9 +166,9 @@ ProblemType tracking3d_type() {
   return {"tracking3d",
           "3D muscle-driven tracking of walking with contact-model calibration (the paper's "
           "example 3)",
-          [] { return std::make_unique<Tracking3dSpec>(); },
-          [](const ProblemSpec& section, const TranscriptionOptions& t) {
-            return std::make_unique<Tracking3dSession>(section_as<Tracking3dSpec>(section),
+          [] { return std::make_unique<Tracking3dSection>(); },
+          [](const ProblemSection& section, const TranscriptionOptions& t) {
+            return std::make_unique<Tracking3dSession>(section_as<Tracking3dSection>(section),
                                                        t.intervals);
           }};
 }

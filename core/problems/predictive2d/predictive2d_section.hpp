@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/io/data_dirs.hpp"
-#include "core/problems/problem_spec.hpp"
+#include "core/problems/problem_section.hpp"
 #include "core/problems/predictive2d/predictive2d_guess.hpp"
 #include "core/problems/predictive2d/predictive2d_problem.hpp"
 
@@ -19,7 +19,7 @@ struct Predictive2dGuessSpec {
   MotionGuessOptions motion;
 };
 
-class Predictive2dSpec : public ProblemSpec {
+class Predictive2dSection : public ProblemSection {
  public:
   std::string model_file, surrogate_file;
   std::string metabolics_file;  ///< specific tensions and slow-twitch fractions per muscle type

@@ -1,4 +1,4 @@
-#include "core/problems/predictive2d/predictive2d_spec.hpp"
+#include "core/problems/predictive2d/predictive2d_section.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -51,7 +51,7 @@ std::vector<MetabolicMuscle> read_metabolic_table(const std::string& file, const
 
 }  // namespace
 
-void Predictive2dSpec::read_problem(MapReader& top) {
+void Predictive2dSection::read_problem(MapReader& top) {
   Predictive2dOptions& o = options;
   const fs::path data = gaitopt_data_dir();
   MapReader model = top.map("model");
@@ -89,7 +89,7 @@ void Predictive2dSpec::read_problem(MapReader& top) {
   ocp.finish();
 }
 
-void Predictive2dSpec::read_guess(MapReader& top, const TranscriptionOptions&) {
+void Predictive2dSection::read_guess(MapReader& top, const TranscriptionOptions&) {
   MapReader g = top.map("initial_guess");
   guess.number = g.integer("number", 2, 1, 3);
   const char* motions[] = {"", "ik_walking_half_cycle.mot", "ik_running_half_cycle.mot"};
@@ -110,7 +110,7 @@ void Predictive2dSpec::read_guess(MapReader& top, const TranscriptionOptions&) {
   g.finish();
 }
 
-void Predictive2dSpec::emit_problem(YAML::Emitter& e) const {
+void Predictive2dSection::emit_problem(YAML::Emitter& e) const {
   const Predictive2dOptions& o = options;
   e << YAML::Key << "model" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "file" << YAML::Value << model_file;
@@ -135,7 +135,7 @@ void Predictive2dSpec::emit_problem(YAML::Emitter& e) const {
   e << YAML::EndMap;
 }
 
-void Predictive2dSpec::emit_guess(YAML::Emitter& e) const {
+void Predictive2dSection::emit_guess(YAML::Emitter& e) const {
   e << YAML::Key << "initial_guess" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "number" << YAML::Value << guess.number;
   if (guess.number > 1) {

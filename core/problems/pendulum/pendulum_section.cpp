@@ -1,4 +1,4 @@
-#include "core/problems/pendulum/pendulum_spec.hpp"
+#include "core/problems/pendulum/pendulum_section.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -8,11 +8,11 @@
 namespace gaitopt {
 namespace fs = std::filesystem;
 
-int PendulumSpec::default_intervals() const {
+int PendulumSection::default_intervals() const {
   return options.dofs <= 6 ? 25 : (options.dofs <= 9 ? 50 : 100);
 }
 
-void PendulumSpec::read_problem(MapReader& top) {
+void PendulumSection::read_problem(MapReader& top) {
   MapReader model = top.map("model");
   PendulumOptions& p = options;
   p.dofs = model.required_integer("dofs", 1, 50);
@@ -77,7 +77,7 @@ void PendulumSpec::read_problem(MapReader& top) {
   ocp.finish();
 }
 
-void PendulumSpec::read_guess(MapReader& top, const TranscriptionOptions&) {
+void PendulumSection::read_guess(MapReader& top, const TranscriptionOptions&) {
   MapReader g = top.map("initial_guess");
   guess.number = g.integer("number", 1, 1, 1000000);
   guess.seed = static_cast<unsigned>(g.integer("seed", guess.number, 0, 2147483647));
@@ -96,7 +96,7 @@ void PendulumSpec::read_guess(MapReader& top, const TranscriptionOptions&) {
   g.finish();
 }
 
-void PendulumSpec::emit_problem(YAML::Emitter& e) const {
+void PendulumSection::emit_problem(YAML::Emitter& e) const {
   e << YAML::Key << "model" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "dofs" << YAML::Value << options.dofs;
   e << YAML::Key << "links" << YAML::Value << YAML::BeginSeq;
@@ -124,7 +124,7 @@ void PendulumSpec::emit_problem(YAML::Emitter& e) const {
   e << YAML::EndMap;
 }
 
-void PendulumSpec::emit_guess(YAML::Emitter& e) const {
+void PendulumSection::emit_guess(YAML::Emitter& e) const {
   e << YAML::Key << "initial_guess" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "number" << YAML::Value << guess.number;
   e << YAML::Key << "file" << YAML::Value << (guess.file.empty() ? "none" : guess.file);

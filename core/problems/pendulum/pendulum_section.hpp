@@ -5,12 +5,12 @@
 #include <string>
 
 #include "core/io/data_dirs.hpp"
-#include "core/problems/problem_spec.hpp"
+#include "core/problems/problem_section.hpp"
 #include "core/problems/pendulum/pendulum_problem.hpp"
 
 namespace gaitopt {
 
-struct PendulumGuessSpec {
+struct PendulumGuessOptions {
   int number = 1;          ///< 1 = zeros, 2..10 = the paper's frozen random guesses
   std::string file;        ///< the guess table; "" = none found (regenerate)
   bool file_was_default = true;
@@ -18,11 +18,11 @@ struct PendulumGuessSpec {
   double amplitude_deg = 20.0;
 };
 
-class PendulumSpec : public ProblemSpec {
+class PendulumSection : public ProblemSection {
  public:
   PendulumOptions options;  ///< the perturbation filled from perturbation_file
   std::string perturbation_file;
-  PendulumGuessSpec guess;
+  PendulumGuessOptions guess;
 
   void read_problem(MapReader& top) override;
   void read_guess(MapReader& top, const TranscriptionOptions& transcription) override;

@@ -1,4 +1,4 @@
-#include "core/sweep/sweep_spec.hpp"
+#include "core/sweep/sweep_definition.hpp"
 
 #include <algorithm>
 #include <filesystem>

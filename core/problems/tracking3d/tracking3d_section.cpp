@@ -1,4 +1,4 @@
-#include "core/problems/tracking3d/tracking3d_spec.hpp"
+#include "core/problems/tracking3d/tracking3d_section.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -91,7 +91,7 @@ void read_passive(MapReader& model_keys, const ModelFile& model, Tracking3dOptio
 
 }  // namespace
 
-void Tracking3dSpec::read_problem(MapReader& top) {
+void Tracking3dSection::read_problem(MapReader& top) {
   const fs::path data = gaitopt_data_dir();
   Tracking3dOptions& o = options;
 
@@ -215,7 +215,7 @@ void Tracking3dSpec::read_problem(MapReader& top) {
   ocp.finish();
 }
 
-void Tracking3dSpec::read_guess(MapReader& top, const TranscriptionOptions& transcription) {
+void Tracking3dSection::read_guess(MapReader& top, const TranscriptionOptions& transcription) {
   MapReader g = top.map("initial_guess");
   guess.number = g.integer("number", 2, 1, 3);
   guess.acceleration_cutoff_hz = processing.acceleration_cutoff_hz;
@@ -240,7 +240,7 @@ void Tracking3dSpec::read_guess(MapReader& top, const TranscriptionOptions& tran
   g.finish();
 }
 
-void Tracking3dSpec::emit_problem(YAML::Emitter& e) const {
+void Tracking3dSection::emit_problem(YAML::Emitter& e) const {
   const Tracking3dOptions& o = options;
   e << YAML::Key << "model" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "file" << YAML::Value << files.model;
@@ -315,7 +315,7 @@ void Tracking3dSpec::emit_problem(YAML::Emitter& e) const {
   e << YAML::EndMap << YAML::EndMap;
 }
 
-void Tracking3dSpec::emit_guess(YAML::Emitter& e) const {
+void Tracking3dSection::emit_guess(YAML::Emitter& e) const {
   e << YAML::Key << "initial_guess" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "number" << YAML::Value << guess.number;
   e << YAML::Key << "pelvis_height" << YAML::Value << guess.pelvis_height;

@@ -1,4 +1,4 @@
-#include "core/run/solve_spec.hpp"
+#include "core/run/solve.hpp"
 
 #include <algorithm>
 #include <cmath>

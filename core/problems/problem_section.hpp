@@ -12,9 +12,9 @@ namespace gaitopt {
 
 /// One subclass per problem; it reads, defaults, validates and echoes its keys, and sets the
 /// defaults of the shared keys that depend on it.
-class ProblemSpec {
+class ProblemSection {
  public:
-  virtual ~ProblemSpec() = default;
+  virtual ~ProblemSection() = default;
 
   /// Reads the problem's sections that precede the shared ones (`model:`, `ocp:`). Called
   /// once, right after `problem:`, before the shared keys (whose defaults it may decide).
@@ -36,7 +36,7 @@ class ProblemSpec {
 
 /// The problem's sections as its own type; InternalError when they are another problem's.
 template <class T>
-const T& section_as(const ProblemSpec& section) {
+const T& section_as(const ProblemSection& section) {
   const T* s = dynamic_cast<const T*>(&section);
   if (s == nullptr) {
     throw InternalError("internal error: the sections of one problem's spec were read as another's");

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/io/data_dirs.hpp"
-#include "core/problems/problem_spec.hpp"
+#include "core/problems/problem_section.hpp"
 #include "core/problems/tracking3d/tracked_trial.hpp"
 #include "core/problems/tracking3d/tracking3d_guess.hpp"
 #include "core/problems/tracking3d/tracking3d_problem.hpp"
@@ -22,7 +22,7 @@ struct Tracking3dFiles {
   std::string activation, tendon_force, activation_rate, tendon_force_rate;
 };
 
-class Tracking3dSpec : public ProblemSpec {
+class Tracking3dSection : public ProblemSection {
  public:
   Tracking3dFiles files;
   Tracking3dOptions options;  ///< spheres, contact, passive torques, weights, calibration
