@@ -19,4 +19,7 @@ target_compile_definitions(gaitopt_cli PRIVATE GAITOPT_VERSION="${PROJECT_VERSIO
 
 add_executable(gaitopt main.cpp)
 target_link_libraries(gaitopt PRIVATE gaitopt_cli gaitopt_kkt_interposer)
+# `cmake --install build/release --prefix ~/.local` puts gaitopt on PATH (PREFIX/bin) with its
+# data and the shipped specs under PREFIX/share/gaitopt (the specs find the data as in the tree).
 install(TARGETS gaitopt RUNTIME DESTINATION bin)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/specs DESTINATION share/gaitopt)

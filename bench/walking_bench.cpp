@@ -1,4 +1,4 @@
-// Per-call cost of the 2D walking problem's interval kernel (FORMULATION §2: skeleton, contact,
+// Per-call cost of the 2D walking problem's interval kernel (docs/formulation.md §2: skeleton, contact,
 // 18 muscles, collocation, path constraints) with every derivative backend: values, Jacobian,
 // objective gradient (what one L-BFGS iteration needs) and the Lagrangian Hessian. Reports only.
 // Run: build/release/bench/walking_bench [--benchmark_filter=...]

@@ -5,7 +5,7 @@
 # each repeated R times. Writes reports/tracking3d_runs/table.md: per run the iterations,
 # objective, CPU time with its breakdown, the R² of the 36 tracked curves (mean ± SD); the
 # calibrated contact parameters against the generic ones; the FD/codegen and ADOL-C/codegen
-# CPU ratios per guess with the exclusion rule of FORMULATION §4.4.
+# CPU ratios per guess with the exclusion rule of docs/formulation.md §4.4.
 #
 # Usage: scripts/tracking3d_runs.sh [REPEATS] [RUNS]
 #   RUNS: space-separated GUESS:BACKEND:HESSIAN (default
@@ -72,7 +72,7 @@ for (g, s), ms in sorted(runs.items()):
     if ok: med[(g, s)] = {"cpu": T("total"), "iter": it, "obj": obj}
     print(f"| {g} | {s} | {len(ms)} | {status} | {it:.0f} | {obj:.6g} | {T('total'):.1f} | {T('ipopt_other'):.1f} | {T('nlp_f'):.2f} | {T('nlp_g'):.2f} |"
           f" {T('grad_f'):.2f} | {T('jac_g'):.2f} | {T('total') / max(1, it):.2f} | {T('setup'):.1f} | {r2} |")
-print("\nExclusion rule (FORMULATION §4.4) per setting:\n")
+print("\nExclusion rule (docs/formulation.md §4.4) per setting:\n")
 excluded = set()
 for s in sorted({s for _, s in med}):
     costs = {g: v["obj"] for (g, t), v in med.items() if t == s}

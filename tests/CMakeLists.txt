@@ -125,3 +125,7 @@ add_test(NAME Ocp.AProblemWithoutDynamicsIsRefusedByName
 set_tests_properties(Ocp.AProblemWithoutDynamicsIsRefusedByName PROPERTIES
                      RESOURCE_LOCK build_tree
                      PASS_REGULAR_EXPRESSION "required expression [^ ]*problem.dynamics")
+
+# The documentation's references: formulation citations and relative links resolve.
+add_test(NAME Docs.ReferencesResolve
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.sh ${PROJECT_SOURCE_DIR})

@@ -1,6 +1,6 @@
 #pragma once
 // An immutable multibody tree: bodies, and one joint per body connecting it to its parent
-// (ground = -1). Every joint is the general OpenSim CustomJoint (FORMULATION §3.1): three
+// (ground = -1). Every joint is the general OpenSim CustomJoint (docs/formulation.md §3.1): three
 // rotations about given axes, successive and body-fixed, then three translations along axes
 // of the parent-side joint frame F, each a function of the coordinates. PinJoint, PlanarJoint,
 // WeldJoint and FreeJoint are special cases.

@@ -2,7 +2,7 @@
 // Inverse dynamics of a planar serial chain of rigid links on pin joints (rotations about +z),
 // templated on the scalar type so it can be evaluated, differentiated and traced.
 //
-// Conventions (FORMULATION.md §1.1): joint 1 connects ground at the origin to link 1; joint i
+// Conventions (docs/formulation.md §1.1): joint 1 connects ground at the origin to link 1; joint i
 // sits on link i-1 at distance L_{i-1} along its axis. q_i is the relative angle of link i
 // with respect to link i-1; the absolute angle is θ_i = Σ_{j≤i} q_j, and q = 0 puts every
 // link along +y. The unit vector along link i, expressed in ground, is

@@ -1,5 +1,5 @@
 #pragma once
-// Smooth sphere–half-space contact (Hunt–Crossley with tanh transitions), FORMULATION.md §2.2
+// Smooth sphere–half-space contact (Hunt–Crossley with tanh transitions), docs/formulation.md §2.2
 // and Simbody's SmoothSphereHalfSpaceForce (Serrancolí, Falisse et al.), templated on the
 // scalar.
 //

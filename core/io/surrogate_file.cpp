@@ -34,7 +34,7 @@ void write_surrogates_yaml(const std::string& path, const std::string& origin,
   if (!parent.empty()) std::filesystem::create_directories(parent);
   std::ofstream out(path);
   if (!out) throw Error(fmt::format("{}: cannot write the surrogate file", path));
-  out << fmt::format("# gaitopt muscle-path surrogates (FORMULATION §2.7 basis: total degree ≤ order,\n"
+  out << fmt::format("# gaitopt muscle-path surrogates (docs/formulation.md §2.7 basis: total degree ≤ order,\n"
                      "# nested-loop order over the listed coordinates), fitted by gaitopt fit-surrogates "
                      "from {}\n{}\n", origin, e.c_str());
 }

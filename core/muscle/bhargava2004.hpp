@@ -1,6 +1,6 @@
 #pragma once
 // Smoothed Bhargava et al. (2004) muscle metabolic energy rate, as the seed paper's 2D
-// "metabolic" cases use it (FORMULATION §2.8; Falisse's smooth form with tanh switches).
+// "metabolic" cases use it (docs/formulation.md §2.8; Falisse's smooth form with tanh switches).
 //
 // Bhargava LJ, Pandy MG, Anderson FC (2004) A phenomenological model for estimating metabolic
 // energy consumption in muscle contraction. J Biomech 37:81–88. The constants below are the
@@ -22,7 +22,7 @@ struct Bhargava2004Constants {
   double lengthening_total = 0.157;
   double minimum_heat_rate = 1.0;   ///< W/kg
   double smoothing = 10.0;          ///< b of the tanh switches
-  double muscle_density = 1059.7;   ///< kg/m³ (FORMULATION §2.5)
+  double muscle_density = 1059.7;   ///< kg/m³ (docs/formulation.md §2.5)
 };
 
 /// Muscle mass [kg] from max isometric force [N], optimal fiber length [m] and specific tension

@@ -1,6 +1,6 @@
 #pragma once
 // De Groote et al. 2016 (Ann Biomed Eng 44:2922) Hill-type muscle with the normalized tendon
-// force F̃_T as state and the implicit equilibrium residual, as FORMULATION.md §2.5 states the
+// force F̃_T as state and the implicit equilibrium residual, as docs/formulation.md §2.5 states the
 // seed paper's code; activation dynamics bounds and Raasch's excitation (§2.6); passive joint
 // torques of Anderson & Pandy 2001 (§3.4). Templated on the scalar.
 
@@ -74,7 +74,7 @@ S tendon_length_normalized(const S& ft, const DeGroote2016Curves& c = {}) {
   return log(S(5.0) * (ft + S(0.25))) / S(c.tendon_stiffness) + S(c.tendon_shift);
 }
 
-/// The Hill equilibrium of FORMULATION §2.5 for activation a, muscle–tendon length and
+/// The Hill equilibrium of docs/formulation.md §2.5 for activation a, muscle–tendon length and
 /// lengthening velocity, normalized tendon force and its time derivative.
 template <class S>
 HillState<S> de_groote_2016(const MuscleParameters& p, const S& a, const S& l_mt, const S& v_mt,
@@ -106,7 +106,7 @@ HillState<S> de_groote_2016(const MuscleParameters& p, const S& a, const S& l_mt
 }
 
 /// Activation dynamics of De Groote et al. 2009 (Raasch's model, implicit): with ȧ free,
-/// −a/τ_d ≤ ȧ ≤ (1 − a)/τ_a keeps the implied excitation in [0, 1] (FORMULATION §2.6).
+/// −a/τ_d ≤ ȧ ≤ (1 − a)/τ_a keeps the implied excitation in [0, 1] (docs/formulation.md §2.6).
 struct ActivationDynamics {
   double activation_time = 0.015;    ///< τ_a [s]
   double deactivation_time = 0.060;  ///< τ_d [s]
@@ -128,7 +128,7 @@ struct ActivationDynamics {
 };
 
 /// Passive joint torque, Anderson & Pandy 2001 form as the seed paper's code uses it:
-/// k1 exp(k2 (q − θ_up)) + k3 exp(k4 (q − θ_low)) − damping q̇ (FORMULATION §3.4).
+/// k1 exp(k2 (q − θ_up)) + k3 exp(k4 (q − θ_low)) − damping q̇ (docs/formulation.md §3.4).
 struct PassiveJointTorque {
   double k1 = 0, k2 = 0, k3 = 0, k4 = 0, theta_low = 0, theta_up = 0;
   double damping = 0.001;  ///< [N·m·s/rad]

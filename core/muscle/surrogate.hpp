@@ -1,5 +1,5 @@
 #pragma once
-// Polynomial surrogates of muscle–tendon length and moment arms (FORMULATION.md §2.7):
+// Polynomial surrogates of muscle–tendon length and moment arms (docs/formulation.md §2.7):
 // l_MT(q) = Σ_k c_k Π_i q_i^{e_ki} over the coordinates a muscle spans, with all monomials of
 // total degree ≤ p enumerated by nested loops (e1 = 0..p, e2 = 0..p−e1, …); moment arms are
 // the exact derivatives −∂l_MT/∂q_i of the same polynomial. Fitting raises p from 3 to at most

@@ -20,7 +20,7 @@
 //       parameters and the final time T (periodicity, average speed, …)
 //   template <class S> S mesh_lagrange(const S* x, const S* u, const S* p, const S* data) const;
 //       optional: an integrand evaluated at the mesh point that starts each interval (terms of
-//       mesh states and controls; it enters the objective as h·L, FORMULATION §0.1)
+//       mesh states and controls; it enters the objective as h·L, docs/formulation.md §0.1)
 //   template <class S> S path_and_mesh_lagrange(const S* x, const S* u, const S* p,
 //                                                const S* data, S* c) const;
 //       optional, replaces path and mesh_lagrange: both from one evaluation, for objectives

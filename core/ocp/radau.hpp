@@ -1,5 +1,5 @@
 #pragma once
-// Legendre–Radau (right Radau) collocation coefficients, FORMULATION.md §0.1.
+// Legendre–Radau (right Radau) collocation coefficients, docs/formulation.md §0.1.
 
 #include <array>
 
@@ -17,7 +17,7 @@ struct RadauScheme {
   std::array<double, kNodes> B{};                        ///< B[j] = ∫_0^1 l_j (quadrature)
 };
 
-/// The scheme computed from its nodes (so the tables in FORMULATION §0.1 are a test, not an input).
+/// The scheme computed from its nodes (so the tables in docs/formulation.md §0.1 are a test, not an input).
 const RadauScheme& radau3();
 
 }  // namespace gaitopt

@@ -1,5 +1,5 @@
 #pragma once
-// Direct collocation with 3rd-order Radau, FORMULATION.md §0.1, for any problem that follows
+// Direct collocation with 3rd-order Radau, docs/formulation.md §0.1, for any problem that follows
 // the interface in ocp.hpp.
 //
 // NLP variables (all scaled), in this order: X_0 (nx); then for each interval k:

@@ -1,5 +1,5 @@
 #pragma once
-// Curves of a simulation against measurements: R² and RMSE (FORMULATION §4.2), a Markdown
+// Curves of a simulation against measurements: R² and RMSE (docs/formulation.md §4.2), a Markdown
 // table, and plots drawn by gnuplot against the measured mean ± 2 SD.
 
 #include <string>
@@ -18,7 +18,7 @@ struct GaitCurve {
   std::vector<double> percent;
   std::vector<double> mean, sd;   ///< measured; empty when not available
   std::string measured_label;     ///< e.g. "EMG Soleus (scaled to the simulated peak)"
-  double r2 = 0, rmse = 0;        ///< FORMULATION §4.2: R² = max(0, 1 − SS_res/SS_tot)
+  double r2 = 0, rmse = 0;        ///< docs/formulation.md §4.2: R² = max(0, 1 − SS_res/SS_tot)
   bool has_measurement() const { return !mean.empty(); }
 };
 

@@ -45,7 +45,7 @@ void SolverOptions::visit(OptionVisitor& v) {
   v.default_from(finish.tol, tol / 100);
   // Absent from the effective spec when off, so that reports from before it keep their hashes.
   v.section("finish", finish,
-            "the exact-Hessian finish of an L-BFGS solve (docs/design.md, \"The walking solve\")",
+            "the exact-Hessian finish of an L-BFGS solve (docs/design.md, \"walking settings\")",
             {.flow = true, .in_effective_spec = finish.enabled()});
   v.check(!finish.enabled() || hessian == HessianMode::kLimitedMemory, "finish.hessian", [&] {
     return fmt::format("a finish with the exact Hessian follows an L-BFGS solve; solver.hessian "

@@ -103,7 +103,7 @@ struct EnumTable<FinishHessian> {
 /// An IPOPT option passed through from the spec (`solver.ipopt: {name: value}`).
 using IpoptOption = NamedText;
 
-/// The Newton finish of an L-BFGS solve (`solver.finish`, docs/design.md "The walking solve"):
+/// The Newton finish of an L-BFGS solve (`solver.finish`, docs/design.md, "walking settings"):
 /// once IPOPT's barrier parameter is at most `mu` and its scaled optimality error at most
 /// `error`, the L-BFGS solve stops and IPOPT restarts from that primal–dual point with the
 /// exact Hessian, whose few Newton steps replace L-BFGS's long tail.

@@ -16,7 +16,7 @@ struct SweepAxis {
   std::vector<std::string> values;  ///< YAML scalar texts
 };
 
-/// How runs are compared (FORMULATION §4.3–4.4): ratios of `axis`'s other values to
+/// How runs are compared (docs/formulation.md §4.3–4.4): ratios of `axis`'s other values to
 /// `reference`, formed per value of `per` (and per spec and every other axis), then mean ± SD.
 struct SweepComparison {
   std::string axis, reference, per;

@@ -1,6 +1,6 @@
 #pragma once
 // A sweep's results across runs: runs.csv, sweep.json, summary.md (tables per setting and the
-// paper-style ratio tables of FORMULATION §4.3–4.4) and plots/.
+// paper-style ratio tables of docs/formulation.md §4.3–4.4) and plots/.
 
 #include <map>
 #include <optional>
@@ -43,7 +43,7 @@ struct ComparisonGroup {
   std::vector<std::string> warnings;  ///< best objectives of two settings > 1 % apart
 };
 
-/// The comparison of FORMULATION §4.3–4.4: repeats reduced to their median first; a run
+/// The comparison of docs/formulation.md §4.3–4.4: repeats reduced to their median first; a run
 /// is excluded when its objective exceeds exclusion × the best of its setting in its group;
 /// failed runs count as missing.
 std::vector<ComparisonGroup> compare_runs(const SweepSpec& sweep, const std::vector<SweepRow>& rows);

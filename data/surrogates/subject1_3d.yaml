@@ -1,4 +1,4 @@
-# gaitopt muscle-path surrogates (FORMULATION §2.7 basis: total degree ≤ order,
+# gaitopt muscle-path surrogates (docs/formulation.md §2.7 basis: total degree ≤ order,
 # nested-loop order over the listed coordinates), fitted by gaitopt fit-surrogates from subject1_3d.osim
 muscles:
   - muscle: glut_med1_r

@@ -2,7 +2,7 @@
 # Falisse et al. 2019 (PLoS ONE 14(10): e0217730), exactly as the paper's code states it.
 # Paper Table 1: 1008 variables, 916 equality constraints; optimum J* = 0.053808532.
 #
-# scaling: paper reproduces the code's quirk (FORMULATION.md §1.5): the scale vector
+# scaling: paper reproduces the code's quirk (docs/formulation.md §1.5): the scale vector
 # [3 x4, 15 x4] is applied element-wise to the INTERLEAVED state [q1, qdot1, q2, qdot2, ...],
 # so state element j is divided by 3 if j <= 4 and by 15 otherwise. Bounds are stated in
 # scaled units ([q/3, qdot/15] repeated), which makes the effective physical bounds differ from
@@ -10,7 +10,7 @@
 
 problem: pendulum
 model:
-  dofs: 4                 # links as FORMULATION.md §1.1 (the default)
+  dofs: 4                 # links as docs/formulation.md §1.1 (the default)
 ocp:
   duration: 1.0
   scaling: paper

@@ -1,4 +1,4 @@
-# 2D predictive simulation of walking (FORMULATION §2): the 10-DOF, 18-muscle model walks
+# 2D predictive simulation of walking (docs/formulation.md §2): the 10-DOF, 18-muscle model walks
 # half a gait cycle at 1.33 m/s, with left–right symmetry, minimizing effort per distance.
 # The full gait cycle, its plots against measured gait and the OpenSim files are in the
 # report. This default uses the smooth contact friction; walk_ig{1,2,3}.yaml reproduce the
@@ -22,21 +22,21 @@ solver:
   tol: 1e-6
   # From the first iteration with barrier parameter ≤ 1e-7 and scaled error ≤ 1e-2 (about 0.3 %
   # above the optimum), IPOPT goes on from that primal–dual point with the exact Hessian: 21 /
-  # 32 / 26 Newton-like iterations replace L-BFGS's last 65 / 64 / 67 (docs/design.md, "The
-  # walking solve"); the exact stage's tol is 1e-8 (solver.tol / 100), which takes it to the
+  # 32 / 26 Newton-like iterations replace L-BFGS's last 65 / 64 / 67 (docs/measurements/
+  # 2026-12-18-walking-solve.md); the exact stage's tol is 1e-8 (solver.tol / 100), which takes it to the
   # same objective digits as the L-BFGS runs.
   finish:
     hessian: exact
   ipopt:
     # The equality-constraint multipliers take the bound multipliers' (dual) step instead of
     # the primal one (IPOPT's default): with it all three initial guesses reach the same
-    # optimum (docs/design.md, "local optima"); with the default guess 3 ends in another gait.
+    # optimum (docs/design.md, "walking settings"); with the default guess 3 ends in another gait.
     alpha_for_y: bound-mult
     # The barrier parameter's quality function also weighs how far the iterate is from the
     # central path (log), and each step gets the affine-scaling (Mehrotra-type) corrector.
     # Together they take the three guesses to the same optimum in 350 / 191 / 197 iterations
     # instead of 513 / 191 / 367 (on OpenBLAS's round-off path 260 / 174 / 202), 0.55–0.62 of
-    # the CPU time before gaitopt's dgemm and these two (docs/design.md, "The walking solve").
+    # the CPU time before gaitopt's dgemm and these two (docs/measurements/2026-12-18-walking-solve.md).
     # At 25 intervals they end in other gaits; the coarse test and regression runs keep
     # IPOPT's defaults for both (none).
     quality_function_centrality: log

@@ -1,4 +1,4 @@
-# The seed paper's 2D predictive walking problem (Falisse et al. 2019, Table 2; FORMULATION §2)
+# The seed paper's 2D predictive walking problem (Falisse et al. 2019, Table 2; docs/formulation.md §2)
 # from initial guess 3, data-informed: the measured average running half cycle.
 # Exactly the paper's formulation, including the plain min() in the contact friction law.
 problem: predictive2d

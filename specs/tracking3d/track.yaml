@@ -1,5 +1,5 @@
 # 3D muscle-driven tracking of walking with calibration of the foot-contact model
-# (FORMULATION §3): the 29-DOF, 92-muscle subject follows its measured joint angles, joint
+# (docs/formulation.md §3): the 29-DOF, 92-muscle subject follows its measured joint angles, joint
 # torques and ground reactions over 0.8 s of a walking trial with the least muscle effort,
 # while the optimizer places and sizes the six contact spheres of each foot (x, z within
 # 25 mm of the generic positions, radii 16–48 mm, both feet alike). The report holds the R²

@@ -1,5 +1,5 @@
 # The seed paper's 3D tracking simulation with contact-model calibration (Falisse et al. 2019,
-# Table 3; FORMULATION §3) from initial guess 1, quasi-random (standing straight, moving forward at the trial's mean speed).
+# Table 3; docs/formulation.md §3) from initial guess 1, quasi-random (standing straight, moving forward at the trial's mean speed).
 # Exactly the paper's formulation: the plain min() in the contact friction law, tracking
 # samples spaced window/(N − 1) and paired with the mesh points by index. 61 318 variables,
 # 56 050 equality and 9 200 inequality constraints. One departure, in the linear algebra

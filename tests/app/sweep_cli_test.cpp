@@ -65,7 +65,7 @@ TEST(SweepCli, SolvesEveryRunAndWritesTheTables) {
   const std::string csv = read_text(out + "/runs.csv");
   EXPECT_THAT(csv, HasSubstr("id,spec,initial_guess.number,repeat,state,status,success,total,"));
   EXPECT_THAT(csv, HasSubstr("pendulum3__initial_guess.number=2__r1,pendulum3,2,1,solved,Solve_Succeeded,true,"));
-  // Both pendulum optima (FORMULATION §1.8: J* = 0.00513 for n = 2, 0.01746 for n = 3).
+  // Both pendulum optima (docs/formulation.md §1.8: J* = 0.00513 for n = 2, 0.01746 for n = 3).
   EXPECT_THAT(csv, HasSubstr(",0.00513092,"));
   EXPECT_THAT(csv, HasSubstr(",0.0174566,"));
   const nlohmann::json sweep = nlohmann::json::parse(read_text(out + "/sweep.json"));

@@ -11,7 +11,7 @@
 namespace gaitopt {
 namespace {
 
-// The pendulum of FORMULATION §1.1 built in Simbody: pin joints about z, gravity and the
+// The pendulum of docs/formulation.md §1.1 built in Simbody: pin joints about z, gravity and the
 // perturbation applied as explicit forces at each COM (as the paper's external function).
 class SimbodyPendulum {
  public:

@@ -14,7 +14,7 @@ namespace {
 
 TEST(SmoothContactVsSimbody, FreeBall) {
   SmoothContactParameters k;
-  k.stiffness = 3067776;  // the 2D model's spheres (FORMULATION §2.2)
+  k.stiffness = 3067776;  // the 2D model's spheres (docs/formulation.md §2.2)
   k.dissipation = 2.0;
   k.static_friction = 0.8;
   k.dynamic_friction = 0.6;

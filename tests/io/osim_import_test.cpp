@@ -1,5 +1,5 @@
 // Importing the OpenSim models of the shared data: sizes, mass properties and joint frames
-// against FORMULATION.md §2.1 and §3.1, and messages for what is not imported.
+// against docs/formulation.md §2.1 and §3.1, and messages for what is not imported.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -48,14 +48,14 @@ TEST(OsimImport, Gait2dMatchesTheFormulation) {
   const Joint& pelvis = joint(m, "groundPelvis");
   EXPECT_EQ(pelvis.parent, -1);
   EXPECT_FALSE(m.coordinates[pelvis.axes[3].function.coordinate].rotational);  // pelvis_tx
-  // Muscles are imported (FORMULATION §2.5 parameters); contacts are reported, not dropped.
+  // Muscles are imported (docs/formulation.md §2.5 parameters); contacts are reported, not dropped.
   ASSERT_EQ(imp.muscles.size(), 18u);
   const auto soleus = std::find_if(imp.muscles.begin(), imp.muscles.end(), [](const Muscle& mu) { return mu.name == "soleus_r"; });
   ASSERT_NE(soleus, imp.muscles.end());
   EXPECT_NEAR(soleus->parameters.max_isometric_force, 5137, 1e-9);
   EXPECT_NEAR(soleus->parameters.tendon_slack_length, 0.24085275562, 1e-6);
   EXPECT_NEAR(soleus->parameters.max_contraction_velocity, 10 * soleus->parameters.optimal_fiber_length, 1e-12);
-  // Contacts (FORMULATION §2.2) and the lumbar actuator.
+  // Contacts (docs/formulation.md §2.2) and the lumbar actuator.
   ASSERT_EQ(imp.contacts.size(), 4u);
   const ContactSphere& heel = imp.contacts[0];
   EXPECT_EQ(heel.name, "contactHeel_r");
@@ -81,7 +81,7 @@ TEST(OsimImport, Subject3dHas29DegreesOfFreedom) {
   EXPECT_EQ(imp.model.body_index("ground"), -1);
   EXPECT_NEAR(total_mass(imp.model), 62.0, 1e-3);
   const Joint& ankle_l = joint(imp.model, "ankle_l");
-  EXPECT_NEAR(ankle_l.axes[0].axis.x, 0.10501355, 1e-8);  // FORMULATION §3.1
+  EXPECT_NEAR(ankle_l.axes[0].axis.x, 0.10501355, 1e-8);  // docs/formulation.md §3.1
   const Joint& hip_l = joint(imp.model, "hip_l");
   EXPECT_NEAR(hip_l.axes[1].axis.x, -1.0, 1e-12);
 }

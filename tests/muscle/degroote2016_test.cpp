@@ -27,7 +27,7 @@ TEST(DeGroote2016, CurvesHaveThePublishedProperties) {
   EXPECT_NEAR(best_l, 1.0, 5e-2);
   EXPECT_LT(active_force_length(0.4), 0.1);
   // Pointwise: De Groote et al. 2016's three Gaussians, b1·exp(−½(l − b2)²/(b3 + b4·l)²), with
-  // the published constants (FORMULATION §2.5), typed here independently of the code's table.
+  // the published constants (docs/formulation.md §2.5), typed here independently of the code's table.
   const double g[3][4] = {{0.814483478343008, 1.05503342897057, 0.162384573599574, 0.0633034484654646},
                           {0.433004984392647, 0.716775413397760, -0.0299471169706956, 0.200356847296188},
                           {0.1, 1.0, 0.353553390593274, 0.0}};
@@ -46,7 +46,7 @@ TEST(DeGroote2016, CurvesHaveThePublishedProperties) {
 }
 
 TEST(DeGroote2016, EquilibriumAtAnIsometricState) {
-  // Soleus (FORMULATION §2.5). Pick the fiber state, build l_MT from it, and the residual must
+  // Soleus (docs/formulation.md §2.5). Pick the fiber state, build l_MT from it, and the residual must
   // vanish for the tendon force that state implies.
   const MuscleParameters soleus{5137, 0.048170551125, 0.24085275562, 0.43633231, 0.48170551125};
   const double a = 0.6, l_norm = 1.05;

@@ -19,7 +19,7 @@ namespace gaitopt {
 namespace {
 
 TEST(Surrogate, BasisSizesAndOrderMatchThePaper) {
-  // FORMULATION §2.7: 2D orders/#coefficients: 1 DOF order 3 → 4, 2 DOFs order 3 → 10,
+  // docs/formulation.md §2.7: 2D orders/#coefficients: 1 DOF order 3 → 4, 2 DOFs order 3 → 10,
   // 1 DOF order 4 → 5, 2 DOFs order 5 → 21.
   EXPECT_EQ(polynomial_exponents(1, 3).size(), 4u);
   EXPECT_EQ(polynomial_exponents(2, 3).size(), 10u);

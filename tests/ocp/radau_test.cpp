@@ -1,4 +1,4 @@
-// The Radau-3 coefficients computed from their nodes against FORMULATION.md §0.1's tables.
+// The Radau-3 coefficients computed from their nodes against docs/formulation.md §0.1's tables.
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // shares none of its assembly: inverse dynamics with the foot contacts from Simbody, each
 // muscle's length from its path polynomial alone, moment arms and lengthening velocity by
 // central differences of that length (along each coordinate, and along the trajectory
-// q + t·q̇), and De Groote's equations written out below from FORMULATION §2.5. Checked for
+// q + t·q̇), and De Groote's equations written out below from docs/formulation.md §2.5. Checked for
 // MusculoskeletalDynamics (every kernel's muscle part), the walking problem's path constraints
 // (with the trunk actuator and the activation-rate bounds) and the walking interval kernel's
 // path outputs, from its scaled inputs. A swapped muscle, a flipped velocity sign or a 1 %
@@ -25,7 +25,7 @@
 namespace gaitopt {
 namespace {
 
-// FORMULATION §2.5, one muscle: the Hill equilibrium residual
+// docs/formulation.md §2.5, one muscle: the Hill equilibrium residual
 // (a·f_l·f_v + 0.01·ṽ_M + f_pe)·cos α − F̃_T.
 double hill_written_out(const MuscleParameters& p, double a, double l_mt, double v_mt, double ft,
                         double ft_dot) {

@@ -1,4 +1,4 @@
-// The seed paper's Table 1 and optima (FORMULATION.md §1.8), reproduced by solving the shipped
+// The seed paper's Table 1 and optima (docs/formulation.md §1.8), reproduced by solving the shipped
 // specs: sizes for n = 2..10, optimum J* for n = 2..5 (6..10 in scripts/pendulum_table.sh).
 
 #include <gtest/gtest.h>
@@ -97,7 +97,7 @@ TEST(PaperOptimum, GuessIsRegeneratedWhenThePapersTableDoesNotFitTheMesh) {
 }
 
 TEST(PaperOptimum, IntendedScalingReachesTheSameOptimumWhenBoundsAreInactive) {
-  // For n <= 8 the quirky bounds are inactive (FORMULATION §1.5): scaling changes only the
+  // For n <= 8 the quirky bounds are inactive (docs/formulation.md §1.5): scaling changes only the
   // conditioning, so the optimum is the same.
   const Spec spec = load_spec(spec_path(4), {"ocp.scaling=intended"});
   const RunOutcome o = solve_spec(spec, out_dir("intended4"), {});

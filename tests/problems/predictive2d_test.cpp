@@ -28,7 +28,7 @@ struct Gait2d {
 };
 
 TEST(Predictive2d, PaperProblemSizes) {
-  // FORMULATION §2.14 / paper Table 2: 13 808 declared variables (13 807 after IPOPT removes
+  // docs/formulation.md §2.14 / paper Table 2: 13 808 declared variables (13 807 after IPOPT removes
   // the fixed initial forward position), 12 857 equalities, 1 800 inequalities.
   const Gait2d g;
   const OcpDescription& d = g.problem.description();

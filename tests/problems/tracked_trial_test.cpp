@@ -1,4 +1,4 @@
-// The 3D tracking trial (FORMULATION §3.6–3.7): sample times, interpolation, ground reaction
+// The 3D tracking trial (docs/formulation.md §3.6–3.7): sample times, interpolation, ground reaction
 // moments by hand, the data-derived bounds and scales against the reference table, and the
 // shipped copy of the trial against the shared original.
 

@@ -1,4 +1,4 @@
-// The 3D tracking problem (FORMULATION §3): the paper's sizes from the shipped specs and how they
+// The 3D tracking problem (docs/formulation.md §3): the paper's sizes from the shipped specs and how they
 // scale with the mesh, the parameter mapping and scaling of the calibrated spheres, the DOF
 // roles, the path constraints and the objective recomputed by hand at a point, and the guesses.
 
@@ -33,7 +33,7 @@ Sizes sizes_of(const std::string& spec, const std::vector<std::string>& sets = {
 }
 
 TEST(Tracking3d, ThePapersSizes) {
-  // Paper Table 3 / FORMULATION §3.12: 61 318 variables, 56 050 equalities, 9 200 inequalities.
+  // Paper Table 3 / docs/formulation.md §3.12: 61 318 variables, 56 050 equalities, 9 200 inequalities.
   for (const char* spec : {"track_ig1", "track_ig2", "track_ig3", "track"}) {
     const Sizes s = sizes_of(spec);
     EXPECT_EQ(s.variables, 61318) << spec;
@@ -155,7 +155,7 @@ TEST_F(Problem3d, PathConstraintsAndObjectiveByHand) {
   const double L = p->path_and_mesh_lagrange(x.data(), uu.data(), params.data(), data.data(), c.data());
   const TrackingMeshOutputs<double> out = p->evaluate_mesh(x.data(), uu.data(), params.data(), data.data(), static_cast<double*>(nullptr));
 
-  // Objective (FORMULATION §3.9), each term written out.
+  // Objective (docs/formulation.md §3.9), each term written out.
   const TrackedTrial& t = p->trial();
   double q_term = 0, t_term = 0, grf = 0, grm = 0, qdd = 0, da = 0, dft = 0;
   int nq = 0, nt = 0;

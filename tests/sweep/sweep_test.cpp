@@ -1,5 +1,5 @@
 // Sweep specs and the comparison arithmetic: grid expansion and run ids, located errors, and
-// the seed paper's ratio statistics (FORMULATION §4.3–4.4) on runs whose numbers are set here.
+// the seed paper's ratio statistics (docs/formulation.md §4.3–4.4) on runs whose numbers are set here.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -3,8 +3,8 @@
 // tracking3d), with its dynamics:
 //   x = [a (n_m), F̃_T (n_m), (q_k, q̇_k) interleaved per DOF, a_act (n_act)],
 //   u = [ȧ (n_m), dF̃_T/dt (n_m), q̈ (n_dof), e_act (n_act)];
-//   ȧ and dF̃_T/dt are controls (implicit activation and contraction dynamics, FORMULATION
-//   §2.5–2.6), q̈ too (implicit skeleton dynamics), and the ideal torque actuators follow
+//   ȧ and dF̃_T/dt are controls (implicit activation and contraction dynamics,
+//   docs/formulation.md §2.5–2.6), q̈ too (implicit skeleton dynamics), and the ideal torque actuators follow
 //   ȧ_act = (e_act − a_act)/τ (§2.4, §3.5).
 
 #include <string>

@@ -36,7 +36,7 @@ class MusculoskeletalDynamics {
  public:
   /// `surrogates` must hold one entry per muscle of `model`, in the same order. `model` must
   /// outlive this object. `paper_friction_min` selects the seed paper's plain min() in the
-  /// contact friction instead of the smooth default (FORMULATION §2.2).
+  /// contact friction instead of the smooth default (docs/formulation.md §2.2).
   MusculoskeletalDynamics(std::string name, const ModelFile& model,
                           std::vector<MuscleSurrogate> surrogates, bool paper_friction_min = false);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Initial guesses of the pendulum problem (FORMULATION.md §1.7).
+// Initial guesses of the pendulum problem (docs/formulation.md §1.7).
 
 #include <cstdint>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // Example 1 of the seed paper: balance of an n-link inverted pendulum whose base of support
-// is perturbed (FORMULATION.md §1). States are interleaved [q1, q̇1, q2, q̇2, …] (OpenSim
+// is perturbed (docs/formulation.md §1). States are interleaved [q1, q̇1, q2, q̇2, …] (OpenSim
 // order); controls are [joint torques (n), joint accelerations (n)]: the dynamics are implicit,
 // q̈ is a control and the torque equals the inverse dynamics at the mesh points.
 
@@ -13,7 +13,7 @@
 
 namespace gaitopt {
 
-/// How scale factors are applied to the interleaved state (FORMULATION §1.5).
+/// How scale factors are applied to the interleaved state (docs/formulation.md §1.5).
 enum class PendulumScaling {
   kPaper,     ///< the paper's code: [s_q ×n, s_v ×n] applied to [q1, v1, q2, v2, …] (quirk 1)
   kIntended,  ///< s_q on every angle, s_v on every velocity
@@ -37,7 +37,7 @@ struct PendulumOptions {
   std::vector<double> perturbation_time, perturbation_value;
 };
 
-/// Link parameters of FORMULATION §1.1 (the paper's Pendulum_<n>dofs.cpp).
+/// Link parameters of docs/formulation.md §1.1 (the paper's Pendulum_<n>dofs.cpp).
 std::vector<PlanarLink> paper_pendulum_links(int dofs);
 
 class PendulumProblem {
@@ -51,7 +51,7 @@ class PendulumProblem {
   const PendulumOptions& options() const { return options_; }
 
   /// Joint torques from q, q̇, q̈ and the perturbation p (gravity plus −9.81·m·p along x on
-  /// every link COM), FORMULATION §1.2.
+  /// every link COM), docs/formulation.md §1.2.
   template <class S>
   void inverse_dynamics(const S* q, const S* qdot, const S* qddot, const S& p, S* tau) const {
     const S force_per_mass[2] = {S(-kGravity) * p, S(-kGravity)};

@@ -26,10 +26,10 @@ class PendulumSection : public ProblemSection {
 
   void read_problem(MapReader& top) override;
   void read_guess(MapReader& top, const TranscriptionOptions& transcription) override;
-  /// The paper's mesh per pendulum size (FORMULATION §1.3).
+  /// The paper's mesh per pendulum size (docs/formulation.md §1.3).
   int default_intervals() const override;
   int min_intervals() const override { return 1; }
-  /// IPOPT's default, as the paper's pendulum runs (FORMULATION §0.2).
+  /// IPOPT's default, as the paper's pendulum runs (docs/formulation.md §0.2).
   int default_max_iter() const override { return 3000; }
   void emit_problem(YAML::Emitter& e) const override;
   void emit_guess(YAML::Emitter& e) const override;

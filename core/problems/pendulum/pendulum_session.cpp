@@ -1,4 +1,4 @@
-// The pendulum problem (FORMULATION §1) as a session: guesses, transcription, result files.
+// The pendulum problem (docs/formulation.md §1) as a session: guesses, transcription, result files.
 
 #include <cmath>
 #include <filesystem>

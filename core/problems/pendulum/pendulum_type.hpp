@@ -1,5 +1,5 @@
 #pragma once
-// The pendulum problem (FORMULATION §1) as gaitopt registers it: `problem: pendulum`.
+// The pendulum problem (docs/formulation.md §1) as gaitopt registers it: `problem: pendulum`.
 
 #include "core/problems/registry.hpp"
 

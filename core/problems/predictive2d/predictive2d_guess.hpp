@@ -1,5 +1,5 @@
 #pragma once
-// Initial guesses of the 2D predictive problem (FORMULATION §2.12): coordinates from a
+// Initial guesses of the 2D predictive problem (docs/formulation.md §2.12): coordinates from a
 // "quasi-random" straight-line walk or from a measured half gait cycle (filtered, splined,
 // differentiated), muscles and trunk at constant values.
 

@@ -14,7 +14,7 @@ bool starts_with(const std::string& s, const std::string& head) { return s.rfind
 }  // namespace
 
 CoordinateBounds paper_coordinate_bounds_2d(const std::string& name) {
-  // FORMULATION §2.9 (getBounds_2D.m): bounds, scales = the bound magnitudes.
+  // docs/formulation.md §2.9 (getBounds_2D.m): bounds, scales = the bound magnitudes.
   auto rotation = [](double lo_deg, double hi_deg, double scale_deg, double qdot, double qddot) {
     return CoordinateBounds{lo_deg * kDeg, hi_deg * kDeg, scale_deg * kDeg, -qdot, qdot, qdot, qddot};
   };
@@ -27,7 +27,7 @@ CoordinateBounds paper_coordinate_bounds_2d(const std::string& name) {
   if (starts_with(name, "lumbar")) return rotation(-30, 30, 30, 5, 50);
   throw Error(fmt::format(
       "predictive2d: no bounds for coordinate '{}'; the 2D problem knows pelvis_tilt, pelvis_tx, "
-      "pelvis_ty, hip_flexion_*, knee_angle_*, ankle_angle_*, lumbar* (FORMULATION §2.9)",
+      "pelvis_ty, hip_flexion_*, knee_angle_*, ankle_angle_*, lumbar* (docs/formulation.md §2.9)",
       name));
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // 2D muscle-driven predictive simulation of walking: the seed paper's second example
-// (FORMULATION §2). Half a gait cycle with left–right symmetry, a prescribed average speed,
+// (docs/formulation.md §2). Half a gait cycle with left–right symmetry, a prescribed average speed,
 // free duration; muscles with tendon-force states and implicit activation dynamics; an ideal
 // torque actuator at the trunk; objective effort per distance travelled.
 //
@@ -34,11 +34,11 @@ struct CoordinateBounds {
   double qddot_max = 0;  ///< |q̈| bound, also q̈'s scale
 };
 
-/// The seed paper's bounds and scales for the 2D model's coordinates (FORMULATION §2.9), by
+/// The seed paper's bounds and scales for the 2D model's coordinates (docs/formulation.md §2.9), by
 /// coordinate name; throws gaitopt::Error naming the coordinate when it is not one of them.
 CoordinateBounds paper_coordinate_bounds_2d(const std::string& coordinate);
 
-/// Metabolic data of one muscle (FORMULATION §2.5, §2.8).
+/// Metabolic data of one muscle (docs/formulation.md §2.5, §2.8).
 struct MetabolicMuscle {
   double specific_tension_mpa = 0;
   double slow_twitch_fraction = 0;
@@ -49,7 +49,7 @@ struct Predictive2dWeights {
   double actuator = 1.0;      ///< Σ e_act²
   double acceleration = 1.0;  ///< Σ (q̈/s_q̈)²
   double controls = 0.001;    ///< Σ (ȧ/100)² + Σ (dF̃_T/dt/100)²
-  double metabolic = 0.0;     ///< Σ Ė_m [W] (FORMULATION §2.8: 1e-4 when on)
+  double metabolic = 0.0;     ///< Σ Ė_m [W] (docs/formulation.md §2.8: 1e-4 when on)
 };
 
 struct Predictive2dOptions {
@@ -59,7 +59,7 @@ struct Predictive2dOptions {
   double duration_lower = 0.1, duration_upper = 1.0;
   bool paper_friction_min = false;         ///< the paper's plain min() in contact friction
   Predictive2dWeights weights;
-  double actuator_time_constant = 0.035;   ///< s (FORMULATION §2.4)
+  double actuator_time_constant = 0.035;   ///< s (docs/formulation.md §2.4)
   MuscleVariableScaling muscle_variables;  ///< F̃_T, ȧ, dF̃_T/dt bounds and scales
   /// Per muscle (model order) when weights.metabolic > 0.
   std::vector<MetabolicMuscle> metabolics;
@@ -196,7 +196,7 @@ void Predictive2dProblem::metabolic_rates(const S* x, const S* u, MetabolicRate<
                      (a * h.active_force_length * h.force_velocity +
                       S(curves.fiber_damping) * h.fiber_velocity_normalized);
     const S passive = S(p.max_isometric_force) * h.passive_force;
-    // The seed paper evaluates the model with excitation := activation (FORMULATION §2.8).
+    // The seed paper evaluates the model with excitation := activation (docs/formulation.md §2.8).
     rates[m] = bhargava2004_smooth(a, a, h.fiber_length_normalized, h.fiber_velocity, active,
                                    passive, h.active_force_length, p.max_isometric_force,
                                    muscle_mass_[m], options_.metabolics[m].slow_twitch_fraction);

@@ -1,5 +1,5 @@
 #pragma once
-// The 2D predictive walking problem's sections of a spec (docs/spec.md, FORMULATION §2):
+// The 2D predictive walking problem's sections of a spec (docs/spec.md, docs/formulation.md §2):
 // `model:` (model, surrogates, contact friction), `ocp:` (speed, duration, weights,
 // metabolics) and `initial_guess:`.
 

@@ -1,4 +1,4 @@
-// The 2D predictive walking problem (FORMULATION §2) as a session: model, surrogates and
+// The 2D predictive walking problem (docs/formulation.md §2) as a session: model, surrogates and
 // guess from the spec; after the solve, the gait analysis of §4.1 and its files.
 
 #include <cmath>
@@ -109,7 +109,7 @@ class Predictive2dSession : public ProblemSession {
     gait += "## Against measured gait (subject1, mean ± SD of 11 trials)\n\n";
     gait += gait_curves_table(curves);
     gait += "\nR² = max(0, 1 − Σ(y − f)²/Σ(y − ȳ)²) with y the measured mean and f the simulation "
-            "on the same 100-point grid (FORMULATION §4.2); EMG is in arbitrary units, scaled to "
+            "on the same 100-point grid (docs/formulation.md §4.2); EMG is in arbitrary units, scaled to "
             "the simulated activation's peak before comparing shapes.\n";
     record.sections.push_back(gait);
 

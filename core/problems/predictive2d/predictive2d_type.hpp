@@ -1,5 +1,5 @@
 #pragma once
-// The 2D predictive walking problem (FORMULATION §2) as gaitopt registers it:
+// The 2D predictive walking problem (docs/formulation.md §2) as gaitopt registers it:
 // `problem: predictive2d`.
 
 #include "core/problems/registry.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The measured walking trial a 3D tracking simulation follows (FORMULATION §3.6–3.7): inverse
+// The measured walking trial a 3D tracking simulation follows (docs/formulation.md §3.6–3.7): inverse
 // kinematics, inverse dynamics and ground reaction forces of one trial, processed as the seed
 // paper's code does — IK rotations in radians, low-pass filtered over the whole trial and
 // interpolated at the tracking samples; ID interpolated unfiltered; GRF interpolated at

@@ -1,5 +1,5 @@
 #pragma once
-// Initial guesses of the 3D tracking problem (FORMULATION §3.10): 1 quasi-random (standing,
+// Initial guesses of the 3D tracking problem (docs/formulation.md §3.10): 1 quasi-random (standing,
 // moving forward at the trial's mean speed), 2 data-informed (the tracked coordinates, their
 // spline derivatives), 3 data-informed with the muscle states of a muscle-redundancy solution.
 

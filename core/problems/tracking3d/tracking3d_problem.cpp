@@ -18,7 +18,7 @@ ModelFile with_foot_spheres(ModelFile m, const Tracking3dOptions& o) {
 }  // namespace
 
 std::map<std::string, PassiveJointTorque> paper_passive_torques_3d() {
-  // FORMULATION §3.4 (PassiveMomentsData.m): k1, k2 paired with θ_up, k3, k4 with θ_low.
+  // docs/formulation.md §3.4 (PassiveMomentsData.m): k1, k2 paired with θ_up, k3, k4 with θ_low.
   const PassiveJointTorque hip_flexion{-2.44, 5.05, 1.51, -21.88, -0.6981, 1.81};
   const PassiveJointTorque hip_adduction{-0.03, 14.94, 0.03, -14.94, -0.5, 0.5};
   const PassiveJointTorque hip_rotation{-0.03, 14.94, 0.03, -14.94, -0.92, 0.92};
@@ -41,7 +41,7 @@ std::map<std::string, PassiveJointTorque> paper_passive_torques_3d() {
 }
 
 std::vector<FootSphere> paper_foot_spheres() {
-  // FORMULATION §3.2 (TrackSim_3D.m, getBounds_3D.m): right foot, generic radius 0.032 m.
+  // docs/formulation.md §3.2 (TrackSim_3D.m, getBounds_3D.m): right foot, generic radius 0.032 m.
   return {{"s1", "calcn_r", {0.00190115788407966, -0.021859, -0.00382630379623308}, 0.032},
           {"s2", "calcn_r", {0.148386399942063, -0.021859, -0.028713422052654}, 0.032},
           {"s3", "calcn_r", {0.133001170607051, -0.021859, 0.0516362473449566}, 0.032},

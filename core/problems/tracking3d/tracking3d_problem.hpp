@@ -1,6 +1,6 @@
 #pragma once
 // 3D muscle-driven tracking simulation of walking with calibration of the foot-contact model:
-// the seed paper's third example (FORMULATION §3). Over a fixed window of a measured trial,
+// the seed paper's third example (docs/formulation.md §3). Over a fixed window of a measured trial,
 // the model follows the measured joint angles, joint torques and ground reactions with the
 // least muscle effort; the positions (x, z) and radii of the foot's contact spheres can be
 // static parameters that the optimizer calibrates.
@@ -54,7 +54,7 @@ struct Tracking3dOptions {
   SmoothContactParameters contact;  ///< force-law constants of every sphere
   ContactCalibration calibration;
   Tracking3dWeights weights;
-  Vec3<double> gravity{0, -9.81, 0};  ///< the seed paper's (FORMULATION §0.2)
+  Vec3<double> gravity{0, -9.81, 0};  ///< the seed paper's (docs/formulation.md §0.2)
   /// Passive joint torques by coordinate name (§3.4); coordinates not listed have none.
   std::map<std::string, PassiveJointTorque> passive_torques;
   /// Coordinates not tracked in the cost (the paper: pelvis_ty).
@@ -65,7 +65,7 @@ struct Tracking3dOptions {
   MuscleVariableScaling muscle_variables;  ///< F̃_T, ȧ, dF̃_T/dt bounds and scales
 };
 
-/// The seed paper's passive joint torques of the 3D model (FORMULATION §3.4) for its hips,
+/// The seed paper's passive joint torques of the 3D model (docs/formulation.md §3.4) for its hips,
 /// knees, ankles, subtalar joints (both sides) and lumbar joint.
 std::map<std::string, PassiveJointTorque> paper_passive_torques_3d();
 

@@ -1,5 +1,5 @@
 #pragma once
-// The 3D tracking problem's sections of a spec (docs/spec.md, FORMULATION §3): `model:` (model,
+// The 3D tracking problem's sections of a spec (docs/spec.md, docs/formulation.md §3): `model:` (model,
 // surrogates, gravity, contact spheres and force law, passive torques, arm actuators),
 // `tracking:` (the trial's files and how they are processed), `ocp:` (weights, calibration) and
 // `initial_guess:`.

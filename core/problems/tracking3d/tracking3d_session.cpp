@@ -1,4 +1,4 @@
-// The 3D tracking problem (FORMULATION §3) as a session: model, trial, guess and NLP from the
+// The 3D tracking problem (docs/formulation.md §3) as a session: model, trial, guess and NLP from the
 // spec; after the solve, the tracked curves with R² (§4.2), the calibrated spheres and the
 // OpenSim files.
 
@@ -115,7 +115,7 @@ class Tracking3dSession : public ProblemSession {
     std::string section = "## Tracking\n\n";
     section += fmt::format("R² over the {} curves of the paper's Fig 5: {:.3f} ± {:.3f} (mean ± "
                            "SD; the paper: 0.95 ± 0.17). Simulated mesh point k against tracking "
-                           "sample k; R² = max(0, 1 − Σ(y − f)²/Σ(y − ȳ)²) (FORMULATION §4.2).\n\n",
+                           "sample k; R² = max(0, 1 − Σ(y − f)²/Σ(y − ȳ)²) (docs/formulation.md §4.2).\n\n",
                            curves.size(), r2_mean, r2_sd);
     section += gait_curves_table(curves);
     section += "\n## Contact spheres\n\n| sphere | body | x [mm] | z [mm] | radius [mm] | generic x / z / radius [mm] |\n|---|---|---:|---:|---:|---|\n";

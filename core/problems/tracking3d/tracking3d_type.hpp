@@ -1,5 +1,5 @@
 #pragma once
-// The 3D tracking problem with contact calibration (FORMULATION §3) as gaitopt registers it:
+// The 3D tracking problem with contact calibration (docs/formulation.md §3) as gaitopt registers it:
 // `problem: tracking3d`.
 
 #include "core/problems/registry.hpp"

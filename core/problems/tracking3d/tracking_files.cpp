@@ -80,7 +80,7 @@ std::vector<GaitCurve> tracking_curves(const Tracking3dProblem& p, const Trackin
     compare_with_measurement(c);
     curves.push_back(std::move(c));
   };
-  // FORMULATION §4.2: hip flexion/adduction/rotation right then left, knee, ankle, subtalar
+  // docs/formulation.md §4.2: hip flexion/adduction/rotation right then left, knee, ankle, subtalar
   // right, then left.
   const char* joints[] = {"hip_flexion_r", "hip_adduction_r", "hip_rotation_r",
                           "hip_flexion_l", "hip_adduction_l", "hip_rotation_l",

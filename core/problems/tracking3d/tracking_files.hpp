@@ -1,7 +1,7 @@
 #pragma once
 // Result files of the 3D tracking simulation: the motion and ground reactions as OpenSim
 // files, the calibrated contact spheres, the tracked curves against the data with R² and
-// RMSE (FORMULATION §4.2), and the plots.
+// RMSE (docs/formulation.md §4.2), and the plots.
 
 #include <string>
 #include <vector>
