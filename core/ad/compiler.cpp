@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cctype>
 #include <cstring>
+#include <string_view>
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -32,7 +34,9 @@ namespace gaitopt::ad {
 void CompilerOptions::visit(OptionVisitor& v) {
   v.option("compiler", compiler,
            "the C compiler of derivatives: codegen (cc, a path, or libtcc: in memory)");
-  v.option("flags", flags, "its flags");
+  v.option("flags", flags, "its flags, one argument per word (no shell reads them)");
+  v.check(compiler_flags_problem(flags).empty(), "flags",
+          [&] { return compiler_flags_problem(flags); });
   v.option("cache_dir", cache_dir, "where compiled kernels are kept",
            {.default_text = "GAITOPT_CACHE_DIR, else $XDG_CACHE_HOME/gaitopt, else ~/.cache/gaitopt",
             .path = true,
@@ -172,10 +176,40 @@ std::string default_cache_dir() {
   return (fs::temp_directory_path() / "gaitopt-cache").string();
 }
 
+std::vector<std::string> compiler_flag_words(const std::string& flags) {
+  std::vector<std::string> words;
+  std::string word;
+  for (char c : flags) {
+    if (c == ' ' || c == '\t') {
+      if (!word.empty()) words.push_back(word);
+      word.clear();
+    } else {
+      word += c;
+    }
+  }
+  if (!word.empty()) words.push_back(word);
+  return words;
+}
+
+std::string compiler_flags_problem(const std::string& flags) {
+  for (char c : flags) {
+    const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == ' ' || c == '\t' ||
+                    std::string_view("-_=+,./:@%").find(c) != std::string_view::npos;
+    if (!ok) {
+      const std::string shown = c == '\n' ? std::string("a newline")
+                                : std::isprint(static_cast<unsigned char>(c)) ? fmt::format("'{}'", c)
+                                                                              : fmt::format("byte {}", static_cast<int>(static_cast<unsigned char>(c)));
+      return fmt::format("got '{}'; compiler flags are words of letters, digits and - _ = + , . / "
+                         ": @ % separated by blanks, and {} is none of these",
+                         flags, shown);
+    }
+  }
+  return "";
+}
+
 bool compiler_available(const std::string& compiler) {
   if (compiler == kLibtcc) return libtcc_available();
-  const std::string cmd = shell_quoted(compiler) + " --version >/dev/null 2>&1";
-  return std::system(cmd.c_str()) == 0;
+  return run_command({compiler, "--version"}, "", false).exit_code == 0;
 }
 
 namespace {
@@ -223,30 +257,40 @@ LockedEntry lock_entry(const std::string& cache, const std::string& entry) {
 // Runs one compiler command, its output in `log`; "" when it succeeded or was stopped, else
 // the command and the start of its output. Called from several threads; a stop request ends
 // the compiler.
-std::string run_compiler(const std::string& cmd, const fs::path& log) {
+std::string run_compiler(const std::vector<std::string>& argv, const fs::path& log) {
   std::error_code ignored;
   fs::remove(log, ignored);
-  const CommandResult r = run_command(cmd, log.string(), true);
+  const CommandResult r = run_command(argv, log.string(), true);
   if (r.exit_code == 0 || r.stopped) {
     fs::remove(log, ignored);
     return std::string();
   }
+  std::string command;
+  for (const std::string& a : argv) command += (command.empty() ? "" : " ") + shell_quoted(a);
+  if (!r.started) return fmt::format("{}\ncould not be started: {}", command, std::strerror(errno));
   std::ifstream in(log);
   std::stringstream text;
   text << in.rdbuf();
-  return fmt::format("{}\n{}", cmd, text.str().substr(0, 2000));
+  return fmt::format("{}\n{}", command, text.str().substr(0, 2000));
+}
+
+// The compiler, its flags and -fPIC, then `rest`.
+std::vector<std::string> compiler_command(const std::vector<std::string>& cc,
+                                          std::initializer_list<std::string> rest) {
+  std::vector<std::string> argv = cc;
+  argv.insert(argv.end(), rest.begin(), rest.end());
+  return argv;
 }
 
 // Compiles the sources into the shared library `so`: one unit directly, several in parallel
 // (one compiler process per unit, `jobs` at a time) and then linked. Files carry `tag` (the
 // process id) until the library is renamed into place, so concurrent first runs never read
 // each other's half-written files. Returns the first failure ("" on success).
-std::string build_library(const std::vector<fs::path>& sources, const std::string& cc,
+std::string build_library(const std::vector<fs::path>& sources, const std::vector<std::string>& cc,
                           const fs::path& dir, const std::string& tag, int jobs,
                           const fs::path& so) {
   if (sources.size() == 1) {
-    return run_compiler(fmt::format("{} -shared -o {} {} -lm", cc, shell_quoted(so.string()),
-                                    shell_quoted(sources[0].string())),
+    return run_compiler(compiler_command(cc, {"-shared", "-o", so.string(), sources[0].string(), "-lm"}),
                         dir / fmt::format("compile.{}.log", tag));
   }
   std::vector<fs::path> objects;
@@ -259,8 +303,7 @@ std::string build_library(const std::vector<fs::path>& sources, const std::strin
   for (int j = 0; j < std::min<int>(jobs, static_cast<int>(sources.size())); ++j) {
     workers.emplace_back([&] {
       for (std::size_t i = next++; i < sources.size() && !stop_requested(); i = next++) {
-        failures[i] = run_compiler(fmt::format("{} -c -o {} {}", cc, shell_quoted(objects[i].string()),
-                                               shell_quoted(sources[i].string())),
+        failures[i] = run_compiler(compiler_command(cc, {"-c", "-o", objects[i].string(), sources[i].string()}),
                                    dir / fmt::format("compile_{}.{}.log", i, tag));
       }
     });
@@ -271,9 +314,10 @@ std::string build_library(const std::vector<fs::path>& sources, const std::strin
     if (failure.empty()) failure = f;
   }
   if (failure.empty() && !stop_requested()) {
-    std::string link = fmt::format("{} -shared -o {}", cc, shell_quoted(so.string()));
-    for (const fs::path& o : objects) link += " " + shell_quoted(o.string());
-    failure = run_compiler(link + " -lm", dir / fmt::format("link.{}.log", tag));
+    std::vector<std::string> link = compiler_command(cc, {"-shared", "-o", so.string()});
+    for (const fs::path& o : objects) link.push_back(o.string());
+    link.push_back("-lm");
+    failure = run_compiler(link, dir / fmt::format("link.{}.log", tag));
   }
   std::error_code ec;
   for (const fs::path& o : objects) fs::remove(o, ec);
@@ -312,7 +356,12 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
     write_file_atomically(sources.back().string(), code.units[i]);
   }
   const fs::path tmp_so = e.so.string() + fmt::format(".{}.tmp", tag);
-  const std::string cc = shell_quoted(options.compiler) + " " + options.flags + " -fPIC";
+  if (const std::string why = compiler_flags_problem(options.flags); !why.empty()) {
+    throw Error("codegen.flags: " + why);
+  }
+  std::vector<std::string> cc{options.compiler};
+  for (const std::string& f : compiler_flag_words(options.flags)) cc.push_back(f);
+  cc.push_back("-fPIC");
   const int jobs = options.jobs > 0 ? options.jobs
                                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const double t0 = wall_seconds();

@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/ad/codegen.hpp"
 #include "core/common/options.hpp"
@@ -24,6 +25,14 @@ struct CompilerOptions {
 
   void visit(OptionVisitor& v);
 };
+
+/// The words of `codegen.flags`, split on blanks; each becomes one argument of the compiler.
+std::vector<std::string> compiler_flag_words(const std::string& flags);
+
+/// Why `flags` cannot be compiler flags ("" when they can): a flag is made of letters, digits
+/// and - _ = + , . / : @ %; anything a shell would read (quotes, $, `, ;, |, &, <, >,
+/// parentheses, a newline …) is refused, though no flag is ever run by a shell.
+std::string compiler_flags_problem(const std::string& flags);
 
 /// GAITOPT_CACHE_DIR, else $XDG_CACHE_HOME/gaitopt, else ~/.cache/gaitopt.
 std::string default_cache_dir();

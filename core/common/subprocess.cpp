@@ -40,7 +40,11 @@ std::string shell_quoted(const std::string& s) {
 }
 
 pid_t spawn_in_own_group(const std::vector<std::string>& args, const std::string& log_file,
-                         bool truncate) {
+                         bool truncate, const std::string& cwd) {
+  if (args.empty()) {
+    errno = EINVAL;
+    return -1;
+  }
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -50,6 +54,7 @@ pid_t spawn_in_own_group(const std::vector<std::string>& args, const std::string
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log,
                                    O_WRONLY | O_CREAT | (truncate ? O_TRUNC : O_APPEND), 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
   // Own process group; the default action for the signals gaitopt handles or ignores.
@@ -64,7 +69,7 @@ pid_t spawn_in_own_group(const std::vector<std::string>& args, const std::string
   posix_spawnattr_setpgroup(&attr, 0);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
   pid_t pid = 0;
-  const int err = posix_spawn(&pid, argv[0], &actions, &attr, argv.data(), environ);
+  const int err = posix_spawnp(&pid, argv[0], &actions, &attr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   if (err != 0) {
@@ -74,10 +79,12 @@ pid_t spawn_in_own_group(const std::vector<std::string>& args, const std::string
   return pid;
 }
 
-CommandResult run_command(const std::string& command, const std::string& log_file, bool stoppable) {
-  const pid_t pid = spawn_in_own_group({"/bin/sh", "-c", command}, log_file, false);
+CommandResult run_command(const std::vector<std::string>& argv, const std::string& log_file,
+                          bool stoppable, const std::string& cwd) {
+  const pid_t pid = spawn_in_own_group(argv, log_file, false, cwd);
   CommandResult result;
   if (pid < 0) return result;
+  result.started = true;
   int status = 0;
   for (;;) {
     const pid_t done = waitpid(pid, &status, WNOHANG);

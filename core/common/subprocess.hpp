@@ -1,11 +1,13 @@
 #pragma once
-// Running an external program (the C compiler, gnuplot) so that a stop request ends it.
+// Running an external program (the C compiler, gnuplot, sbatch) so that a stop request ends
+// it, and so that no value of a spec ever reaches a shell: programs are started from an
+// argument vector (posix_spawnp), never through /bin/sh.
 //
 // std::system ignores SIGINT in the calling process while the child runs and waits without
-// looking at anything else, so a Ctrl-C during a long compile was lost. run_command starts
-// `/bin/sh -c command` in a process group of its own (a Ctrl-C at the terminal reaches gaitopt
-// only), polls it, and when a stop is requested ends the whole group (the compiler driver and
-// the cc1/as it started) with SIGTERM, then SIGKILL.
+// looking at anything else, so a Ctrl-C during a long compile was lost. run_command starts the
+// program in a process group of its own (a Ctrl-C at the terminal reaches gaitopt only), polls
+// it, and when a stop is requested ends the whole group (the compiler driver and the cc1/as it
+// started) with SIGTERM, then SIGKILL.
 
 #include <string>
 #include <vector>
@@ -14,22 +16,26 @@
 
 namespace gaitopt {
 
-/// `s` as one single-quoted word of /bin/sh.
+/// `s` as one single-quoted word of /bin/sh (for scripts gaitopt writes, e.g. a Slurm batch
+/// script, never for running a command).
 std::string shell_quoted(const std::string& s);
 
-/// Starts `argv` (argv[0] is the executable's path) in a process group of its own, with the
-/// default action for SIGINT/SIGTERM/SIGPIPE and no blocked signals, stdout and stderr to
-/// `log_file` (appended, or truncated first with `truncate`). Returns its pid, or -1 with errno.
+/// Starts `argv` (argv[0] is the program: a path, or a name looked up on PATH) in a process
+/// group of its own, in the folder `cwd` ("" = this process's), with the default action for
+/// SIGINT/SIGTERM/SIGPIPE and no blocked signals, stdout and stderr to `log_file` (appended, or
+/// truncated first with `truncate`). Returns its pid, or -1 with errno.
 pid_t spawn_in_own_group(const std::vector<std::string>& argv, const std::string& log_file,
-                         bool truncate);
+                         bool truncate, const std::string& cwd = "");
 
 struct CommandResult {
-  int exit_code = -1;    ///< the shell's exit status; -1 when it could not start or was ended
+  bool started = false;  ///< the program could be started (false: not found, not executable)
+  int exit_code = -1;    ///< its exit status; -1 when it did not start, died of a signal or was ended
   bool stopped = false;  ///< ended because a stop was requested
 };
 
-/// Runs `command` through /bin/sh with stdout and stderr appended to `log_file` (none: empty).
-/// With `stoppable`, a stop request (core/common/stop_request.hpp) ends it.
-CommandResult run_command(const std::string& command, const std::string& log_file, bool stoppable);
+/// Runs `argv` with stdout and stderr appended to `log_file` (none: empty), in `cwd`. With
+/// `stoppable`, a stop request (core/common/stop_request.hpp) ends it.
+CommandResult run_command(const std::vector<std::string>& argv, const std::string& log_file,
+                          bool stoppable, const std::string& cwd = "");
 
 }  // namespace gaitopt

@@ -41,17 +41,18 @@ void compare_with_measurement(GaitCurve& c) {
 
 bool run_gnuplot(const std::string& plots_dir, const std::string& script,
                  std::vector<std::string>& notes) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+  // Not stoppable: a first Ctrl-C lets the report finish (gnuplot takes a moment), a second
+  // ends gaitopt, which std::system would have ignored while gnuplot ran.
+  const std::string log = (fs::path(plots_dir) / "gnuplot.log").string();
+  std::error_code ec;
+  fs::remove(log, ec);
+  const CommandResult r = run_command({"gnuplot", script}, log, false, plots_dir);
+  if (!r.started) {
     notes.push_back("gnuplot not found (Debian: apt-get install gnuplot-nox): no PNG/SVG plots; "
                     "the plot data and script are in plots/");
     return false;
   }
-  // Not stoppable: a first Ctrl-C lets the report finish (gnuplot takes a moment), a second
-  // ends gaitopt, which std::system would have ignored while gnuplot ran.
-  const std::string log = (fs::path(plots_dir) / "gnuplot.log").string();
-  fs::remove(log);
-  const std::string command = fmt::format("cd '{}' && gnuplot '{}'", plots_dir, script);
-  if (run_command(command, log, false).exit_code != 0) {
+  if (r.exit_code != 0) {
     notes.push_back(fmt::format("gnuplot failed (see {}); the plot data and script are in plots/", log));
     return false;
   }

@@ -23,8 +23,14 @@ std::string slurm_array_script(const SweepSpec& sweep, const std::vector<int>& r
                                const std::string& out_dir, const std::string& gaitopt_binary,
                                const SlurmOptions& options);
 
-/// Submits DIR/sweep.sbatch and the collecting job; returns the two job ids. Throws
-/// gaitopt::Error with sbatch's message when a submission fails.
+/// The collecting job's script (DIR/sweep_collect.sbatch).
+std::string slurm_collect_script(const SweepSpec& sweep, const std::string& out_dir,
+                                 const std::string& gaitopt_binary, const SlurmOptions& options);
+
+/// Submits DIR/sweep.sbatch and the collecting job (DIR/sweep_collect.sbatch, written here),
+/// each as sbatch's argument vector, no shell; returns the two job ids. Throws gaitopt::Error
+/// with sbatch's message when a submission fails, and for a Slurm option that is not one word
+/// (a newline in --partition would end the #SBATCH line).
 std::pair<std::string, std::string> submit_to_slurm(const SweepSpec& sweep, const std::string& out_dir,
                                                     const std::string& gaitopt_binary,
                                                     const SlurmOptions& options);

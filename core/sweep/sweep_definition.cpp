@@ -1,3 +1,4 @@
+#include <cctype>
 #include "core/sweep/sweep_definition.hpp"
 
 #include <algorithm>
@@ -13,6 +14,22 @@
 
 namespace gaitopt {
 namespace fs = std::filesystem;
+
+std::string sweep_name_problem(const std::string& name) {
+  if (name.empty()) return "expected a name";
+  if (name.front() == '.') {
+    return fmt::format("got '{}'; a sweep's name names its folder (reports/sweeps/<name>) and "
+                       "its Slurm jobs, so it must not start with '.'", name);
+  }
+  for (char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-') {
+      return fmt::format("got '{}'; a sweep's name names its folder (reports/sweeps/<name>) and its "
+                         "Slurm jobs: use letters, digits, '.', '_' and '-' only",
+                         name);
+    }
+  }
+  return "";
+}
 
 const std::vector<std::string>& sweep_metric_names() {
   static const std::vector<std::string> names{
@@ -91,6 +108,10 @@ SweepSpec load_sweep_spec(const std::string& file) {
   SweepSpec s;
   s.file = file;
   s.name = top.string("name", fs::path(file).stem().string());
+  if (const std::string why = sweep_name_problem(s.name); !why.empty()) {
+    top.fail("name", fmt::format("{}{}", why,
+                                 top.has("name") ? "" : " (this is the file's name; set name: to another)"));
+  }
   if (!top.has("specs")) top.fail("specs", "required key missing: expected a list of problem spec files");
   const std::vector<std::string> listed = top.strings("specs");
   if (listed.empty()) top.fail("specs", "expected at least one problem spec file");

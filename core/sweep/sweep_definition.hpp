@@ -53,6 +53,10 @@ struct SweepRun {
 /// The metric columns a comparison may name (runs.csv).
 const std::vector<std::string>& sweep_metric_names();
 
+/// Why `name` cannot name a sweep ("" when it can): [A-Za-z0-9._-], not starting with '.', as it
+/// names the sweep's folder under reports/sweeps/ and its Slurm jobs.
+std::string sweep_name_problem(const std::string& name);
+
 /// Reads and validates a sweep spec: every key, value and the comparison; every run's spec
 /// with its overrides is loaded as `gaitopt solve` would (errors name the sweep file's line).
 SweepSpec load_sweep_spec(const std::string& file);

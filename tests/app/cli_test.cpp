@@ -334,6 +334,26 @@ TEST(Cli, ACompilerThatWritesNothingIsAClearError) {
   EXPECT_THAT(r.output, HasSubstr("the C compiler '" + cc + "' reported success but wrote no library"));
 }
 
+// codegen.flags are arguments of the compiler, never shell syntax: shell characters are refused
+// where the spec says them, before anything is built (before: /bin/sh ran `touch`).
+TEST(Cli, CompilerFlagsNeverReachAShell) {
+  const std::string marker = tmp("flags_marker");
+  fs::create_directories(fs::path(marker).parent_path());
+  fs::remove(marker);
+  const CliRun r = gaitopt("solve " + spec(2) + " -q -o " + tmp("flags") +
+                           " --set 'codegen.flags=-O1 $(touch " + marker + ")'" +
+                           " --set codegen.cache_dir=" + tmp("flags_cache"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("codegen.flags: got '-O1 $(touch"));
+  EXPECT_THAT(r.output, HasSubstr("compiler flags are words of letters, digits"));
+  EXPECT_FALSE(fs::exists(marker));
+  // Flags made of flag characters still work, one argument each.
+  const CliRun ok = gaitopt("solve " + spec(2) + " -q -o " + tmp("flags_ok") +
+                            " --set 'codegen.flags=-O1 -fno-math-errno'" +
+                            " --set codegen.cache_dir=" + tmp("flags_cache"));
+  EXPECT_EQ(ok.code, 0) << ok.output;
+}
+
 // A "library" the loader cannot read: the error says why (the loader's own message), exit 2.
 TEST(Cli, AKernelThatDoesNotLoadSaysWhy) {
   const std::string cc = tmp("garbage_cc.sh"), cache = tmp("garbage_cache");

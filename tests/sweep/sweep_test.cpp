@@ -10,6 +10,7 @@
 
 #include "core/common/error.hpp"
 #include "core/sweep/sweep_report.hpp"
+#include "core/sweep/slurm.hpp"
 #include "core/sweep/sweep_definition.hpp"
 #include "tests/test_support.hpp"
 
@@ -50,6 +51,39 @@ TEST(SweepSpec, GridTimesSpecsTimesRepeatsWithStableIds) {
   EXPECT_THAT(runs[2].overrides, ::testing::ElementsAre("solver.tol=1e-7", "derivatives=fd",
                                                          "initial_guess.number=3"));
   EXPECT_EQ(id_text("a b/c"), "a-b-c");
+}
+
+// A sweep's name names its folder and its Slurm jobs: it is one word of [A-Za-z0-9._-] (before,
+// a space split sbatch's arguments, a newline the batch script, and ../.. moved the folder).
+TEST(SweepSpec, ANameIsOneSafeWord) {
+  for (const std::string name : {"'a b'", "\"x\\ny\"", "../..", "/tmp/x", "..", "'a;b'", "'$(id)'"}) {
+    const std::string file = write_sweep("named.yaml", "name: " + name + "\nspecs: [" + pendulum(2) + "]\n");
+    EXPECT_THAT([&] { load_sweep_spec(file); },
+                ::testing::ThrowsMessage<Error>(HasSubstr("named.yaml:1:7: name: got '")))
+        << name;
+  }
+  const std::string ok = write_sweep("named_ok.yaml", "name: walk-2.v1_a\nspecs: [" + pendulum(2) + "]\n");
+  EXPECT_EQ(load_sweep_spec(ok).name, "walk-2.v1_a");
+  const std::string stem = write_sweep("a stem.yaml", "specs: [" + pendulum(2) + "]\n");
+  EXPECT_THAT([&] { load_sweep_spec(stem); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("this is the file's name")));
+}
+
+TEST(Slurm, OptionsMustBeOneWordAndNoShellRunsThem) {
+  const SweepSpec s = load_sweep_spec(write_sweep("slurm_words.yaml", "specs: [" + pendulum(2) + "]\n"));
+  SlurmOptions o;
+  o.partition = "short\n#SBATCH --uid=0";
+  EXPECT_THAT([&] { slurm_array_script(s, {0}, "out", "/bin/gaitopt", o); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("--partition 'short")));
+  o.partition = "short";
+  EXPECT_THAT([&] { slurm_collect_script(s, "out\ndir", "/bin/gaitopt", o); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("cannot name a folder with blanks or control")));
+  // The collecting job is a script of its own (sbatch gets argument vectors, no --wrap shell
+  // string); paths in its command are quoted words.
+  const std::string collect = slurm_collect_script(s, "out", "/opt/gait opt/gaitopt", o);
+  EXPECT_THAT(collect, HasSubstr("#SBATCH --job-name=gaitopt-slurm_words-collect\n"));
+  EXPECT_THAT(collect, HasSubstr("exec '/opt/gait opt/gaitopt' sweep '"));
+  EXPECT_THAT(collect, HasSubstr("--collect\n"));
 }
 
 TEST(SweepSpec, ErrorsNameTheSweepFileTheRunAndTheKey) {
