@@ -25,6 +25,7 @@ gaitopt_layer(common
 
 gaitopt_layer(ad
   SOURCES ad/codegen.cpp ad/compiler.cpp ad/derivatives.cpp ad/function.cpp ad/graph.cpp
+          ad/kernel_cache.cpp
           ad/op.cpp ad/sym.cpp
   DEPENDS gaitopt_common ${CMAKE_DL_LIBS})
 

@@ -1,5 +1,6 @@
 #include "core/common/text_hash.hpp"
 #include "core/ad/compiler.hpp"
+#include "core/ad/kernel_cache.hpp"
 
 #include <dlfcn.h>
 #include <fcntl.h>
@@ -47,47 +48,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// An exclusive flock on a cache entry's lock file, held until destruction; waiting for it
-// gives way to a stop request.
-class CacheLock {
- public:
-  explicit CacheLock(int fd) : fd_(fd) {}
-  CacheLock(const CacheLock&) = delete;
-  CacheLock(CacheLock&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
-  CacheLock& operator=(CacheLock&& other) noexcept {
-    release();
-    fd_ = other.fd_;
-    other.fd_ = -1;
-    return *this;
-  }
-  ~CacheLock() { release(); }
-  bool valid() const { return fd_ >= 0; }
-  void acquire() {
-    while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      if (errno != EWOULDBLOCK && errno != EINTR) return;  // no locking here: go on unlocked
-      if (stop_requested()) throw Interrupted("waiting for another process compiling a kernel");
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-  }
-
- private:
-  void release() {
-    if (fd_ >= 0) ::close(fd_);  // closing releases the lock
-    fd_ = -1;
-  }
-  int fd_;
-};
-
 // A cache entry's library, loaded, or why it was not.
 struct Loaded {
   void* handle = nullptr;
   std::string why_not;  ///< when handle is null
 };
 
-// The library at `so`, if it loads and carries `hash`.
+// The library at `so`, if its fingerprint proves it the one written (core/ad/kernel_cache.hpp),
+// it loads and it carries `hash`.
 Loaded load_if_valid(const fs::path& so, const std::string& hash) {
-  std::error_code ec;
-  if (!fs::exists(so, ec)) return {nullptr, "no library"};
+  if (std::string why = library_problem(so); !why.empty()) return {nullptr, why};
   void* h = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (h == nullptr) {
     const char* why = dlerror();  // read once: a second call returns null
@@ -214,46 +184,6 @@ bool compiler_available(const std::string& compiler) {
 
 namespace {
 
-// A locked cache entry: its folder and library, and the lock that makes this process the one
-// that compiles it. One process compiles an entry; the others wait for its lock and load the
-// result. flock locks end with their process, so a killed compile never leaves it locked.
-struct LockedEntry {
-  fs::path dir, so;
-  CacheLock lock{-1};
-};
-
-// The lock file of an entry folder, created with the folder; -1 when it cannot be.
-int open_lock(const fs::path& entry_dir, std::error_code& ec) {
-  fs::create_directories(entry_dir, ec);
-  return ec ? -1 : ::open((entry_dir / "lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-}
-
-// The entry `entry` of `cache`, or of a private cache when `cache` cannot be written
-// (read-only, full, not creatable), locked.
-LockedEntry lock_entry(const std::string& cache, const std::string& entry) {
-  LockedEntry e;
-  e.dir = fs::path(cache) / "kernels" / entry;
-  e.so = e.dir / "kernel.so";
-  std::error_code ec;
-  e.lock = CacheLock(open_lock(e.dir, ec));
-  if (!e.lock.valid()) {
-    const fs::path private_cache = fs::temp_directory_path() / fmt::format("gaitopt-cache-{}", getpid());
-    fmt::print(stderr, "gaitopt: warning: cannot write the kernel cache {} ({}); compiling into "
-                       "the private cache {} for this run (set GAITOPT_CACHE_DIR or "
-                       "codegen.cache_dir)\n",
-               cache, ec ? ec.message() : std::string(std::strerror(errno)), private_cache.string());
-    e.dir = private_cache / "kernels" / entry;
-    e.so = e.dir / "kernel.so";
-    e.lock = CacheLock(open_lock(e.dir, ec));
-    if (!e.lock.valid()) {
-      throw Error(fmt::format("{}: cannot create a kernel cache folder; set GAITOPT_CACHE_DIR or "
-                              "codegen.cache_dir", e.dir.string()));
-    }
-  }
-  e.lock.acquire();
-  return e;
-}
-
 // Runs one compiler command, its output in `log`; "" when it succeeded or was stopped, else
 // the command and the start of its output. Called from several threads; a stop request ends
 // the compiler.
@@ -326,39 +256,40 @@ std::string build_library(const std::vector<fs::path>& sources, const std::vecto
 
 }  // namespace
 
-std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
-                                                  const std::string& hash,
-                                                  const CompilerOptions& options) {
-  GAITOPT_ASSERT(!code.units.empty(), "generated code without units");
-  if (options.compiler == kLibtcc) {
-#ifdef GAITOPT_HAVE_LIBTCC
-    return compile_with_libtcc(code);
-#else
-    throw Error("codegen.compiler: libtcc is unavailable: gaitopt was built without libtcc-dev");
-#endif
-  }
-  const std::string cache = options.cache_dir.empty() ? default_cache_dir() : options.cache_dir;
-  const std::string entry = hash + "-" + fnv1a_hex(options.compiler + " " + options.flags);
-  const fs::path cached = fs::path(cache) / "kernels" / entry / "kernel.so";
-  if (void* h = load_if_valid(cached, hash).handle) {
-    return std::make_shared<DlLibrary>(h, cached.string(), 0.0, true);
-  }
-  const LockedEntry e = lock_entry(cache, entry);
-  if (void* h = load_if_valid(e.so, hash).handle) {  // compiled by another process meanwhile
-    return std::make_shared<DlLibrary>(h, e.so.string(), 0.0, true);
-  }
+namespace {
 
+// Builds entry `e`'s library from `code` and puts it in place with its fingerprint. Returns the
+// compile's wall seconds; throws gaitopt::Error (Interrupted on a stop request). A failure that
+// looks like the folder's, not the code's (no space, unwritable, removed meanwhile) is a
+// CacheFolderFailure, so that the caller can try the private cache.
+struct CacheFolderFailure : Error {
+  using Error::Error;
+};
+
+bool looks_like_the_folders(const std::string& failure) {
+  // run_compiler's failure is the command's line, then what the compiler said; nothing said
+  // means its log could not be written either.
+  const auto said = failure.find('\n');
+  const bool silent = said == std::string::npos ||
+                      failure.find_first_not_of(" \t\r\n", said) == std::string::npos;
+  return silent || failure.find("No space left on device") != std::string::npos ||
+         failure.find("Disk quota exceeded") != std::string::npos ||
+         failure.find("Read-only file system") != std::string::npos;
+}
+
+double build_entry(const GeneratedC& code, const CompilerOptions& options, const LockedEntry& e) {
   const std::string tag = fmt::format("{}", getpid());
   std::vector<fs::path> sources;
-  for (std::size_t i = 0; i < code.units.size(); ++i) {
-    const std::string stem = i == 0 ? "kernel" : fmt::format("kernel_{}", i);
-    sources.push_back(e.dir / (stem + ".c"));
-    write_file_atomically(sources.back().string(), code.units[i]);
+  try {
+    for (std::size_t i = 0; i < code.units.size(); ++i) {
+      const std::string stem = i == 0 ? "kernel" : fmt::format("kernel_{}", i);
+      sources.push_back(e.dir / (stem + ".c"));
+      write_file_atomically(sources.back().string(), code.units[i]);
+    }
+  } catch (const Error& failed) {
+    throw CacheFolderFailure(failed.what());
   }
   const fs::path tmp_so = e.so.string() + fmt::format(".{}.tmp", tag);
-  if (const std::string why = compiler_flags_problem(options.flags); !why.empty()) {
-    throw Error("codegen.flags: " + why);
-  }
   std::vector<std::string> cc{options.compiler};
   for (const std::string& f : compiler_flag_words(options.flags)) cc.push_back(f);
   cc.push_back("-fPIC");
@@ -372,15 +303,81 @@ std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
     fs::remove(tmp_so, ec);
     throw Interrupted("compiling a kernel");
   }
-  if (!failure.empty()) {
-    throw Error(fmt::format("compiling generated kernel {} failed:\n{}", sources[0].string(), failure));
+  if (!fs::is_directory(e.dir, ec)) {
+    throw CacheFolderFailure(fmt::format("the kernel cache folder {} was removed while the kernel "
+                                         "compiled", e.dir.string()));
   }
-  if (!fs::exists(tmp_so)) {
+  if (!failure.empty()) {
+    const std::string message =
+        fmt::format("compiling generated kernel {} failed:\n{}", sources[0].string(), failure);
+    if (looks_like_the_folders(failure)) throw CacheFolderFailure(message);
+    throw Error(message);
+  }
+  if (!fs::exists(tmp_so, ec)) {
     throw Error(fmt::format("the C compiler '{}' reported success but wrote no library {} "
                             "(codegen.compiler must accept cc's -c, -o, -shared and -fPIC)",
                             options.compiler, tmp_so.string()));
   }
-  fs::rename(tmp_so, e.so);
+  try {
+    write_fingerprint(tmp_so, e.so);
+  } catch (const Error& failed) {
+    fs::remove(tmp_so, ec);
+    throw CacheFolderFailure(failed.what());
+  }
+  if (fs::is_directory(fs::symlink_status(e.so, ec))) {
+    fs::remove(tmp_so, ec);
+    throw Error(fmt::format("{} is a folder, not a library: remove it (it is gaitopt's kernel "
+                            "cache) and run again", e.so.string()));
+  }
+  fs::rename(tmp_so, e.so, ec);
+  if (ec) throw CacheFolderFailure(fmt::format("{}: cannot put the library in place: {}", e.so.string(), ec.message()));
+  return seconds;
+}
+
+}  // namespace
+
+std::shared_ptr<CompiledLibrary> compile_and_load(const GeneratedC& code,
+                                                  const std::string& hash,
+                                                  const CompilerOptions& options) {
+  GAITOPT_ASSERT(!code.units.empty(), "generated code without units");
+  if (options.compiler == kLibtcc) {
+#ifdef GAITOPT_HAVE_LIBTCC
+    return compile_with_libtcc(code);
+#else
+    throw Error("codegen.compiler: libtcc is unavailable: gaitopt was built without libtcc-dev");
+#endif
+  }
+  if (const std::string why = compiler_flags_problem(options.flags); !why.empty()) {
+    throw Error("codegen.flags: " + why);
+  }
+  const std::string cache = options.cache_dir.empty() ? default_cache_dir() : options.cache_dir;
+  const std::string entry = hash + "-" + fnv1a_hex(options.compiler + " " + options.flags);
+  const fs::path cached = fs::path(cache) / "kernels" / entry / "kernel.so";
+  if (cache_entry_problem(cache, entry).empty()) {
+    if (void* h = load_if_valid(cached, hash).handle) {
+      return std::make_shared<DlLibrary>(h, cached.string(), 0.0, true);
+    }
+  }
+  LockedEntry e = lock_entry(cache, entry);
+  const Loaded again = load_if_valid(e.so, hash);  // compiled by another process meanwhile?
+  if (again.handle != nullptr) return std::make_shared<DlLibrary>(again.handle, e.so.string(), 0.0, true);
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(e.so, ec)) && !fs::is_directory(fs::symlink_status(e.so, ec))) {
+    std::fprintf(stderr, "gaitopt: warning: the cached kernel %s is not used (%s); compiling it "
+                         "again\n", e.so.c_str(), again.why_not.c_str());
+    fs::remove(e.so, ec);
+  }
+  double seconds = 0;
+  try {
+    seconds = build_entry(code, options, e);
+  } catch (const CacheFolderFailure& failed) {
+    if (e.is_private) throw Error(failed.what());
+    std::fprintf(stderr, "gaitopt: warning: the kernel could not be built in the cache %s (%s); "
+                         "compiling into the private cache for this run\n",
+                 cache.c_str(), failed.what());
+    e = lock_private_entry(entry);
+    seconds = build_entry(code, options, e);
+  }
   const Loaded loaded = load_if_valid(e.so, hash);
   if (loaded.handle == nullptr) {
     throw Error(fmt::format("{}: the compiled kernel does not load: {}", e.so.string(), loaded.why_not));

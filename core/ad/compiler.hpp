@@ -4,8 +4,10 @@
 // Layout: <cache>/kernels/<hash>-<flags hash>/{kernel.c, kernel_<i>.c, kernel.so}. The
 // translation units of a kernel compile in parallel (one compiler process per unit, at most
 // `jobs` at a time) and link into kernel.so. Files are written under temporary names and
-// renamed, so parallel runs can share a cache. A cached library whose embedded hash does not
-// match (or that does not load) is rebuilt.
+// renamed, so parallel runs can share a cache. A cached library is loaded only when its
+// fingerprint proves it the one that was written and its embedded hash matches; otherwise it
+// is rebuilt (core/ad/kernel_cache.hpp). The compiler runs from an argument vector, never a
+// shell.
 
 #include <memory>
 #include <string>

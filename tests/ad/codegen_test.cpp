@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <dlfcn.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -12,8 +13,10 @@
 #include "core/ad/codegen.hpp"
 #include "core/ad/compiler.hpp"
 #include "core/ad/derivatives.hpp"
+#include "core/ad/kernel_cache.hpp"
 #include "core/ad/sym.hpp"
 #include "core/common/error.hpp"
+#include "core/common/text_hash.hpp"
 #include "tests/test_support.hpp"
 
 namespace gaitopt::ad {
@@ -157,6 +160,124 @@ TEST(Codegen, CompileErrorsAreReported) {
   } catch (const gaitopt::Error& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("compiling generated kernel"));
   }
+}
+
+
+// The cache never loads a library it did not verify (core/ad/kernel_cache.hpp).
+struct CachedSample {
+  Sample s{"verified"};
+  GeneratedC src = generate_c("verified", "h6", {s.f.get()});
+  CompilerOptions opt;
+  std::string path;
+  explicit CachedSample(const std::string& cache) {
+    opt.cache_dir = fresh_cache(cache).string();
+    path = compile_and_load(src, "h6", opt)->path();
+  }
+  std::string entry_dir() const { return fs::path(path).parent_path().string(); }
+};
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Before: a truncated kernel.so was dlopen'ed and the process died of SIGBUS, every run.
+TEST(KernelCache, ATruncatedLibraryIsRebuiltNotLoaded) {
+  CachedSample c("truncated");
+  fs::resize_file(c.path, fs::file_size(c.path) / 2);
+  const auto lib = compile_and_load(c.src, "h6", c.opt);
+  EXPECT_FALSE(lib->from_cache());
+  compare_with_vm(*c.s.f, *lib);
+}
+
+// Before: a library with a changed constant loaded "from the cache" and gave other numbers.
+TEST(KernelCache, AChangedLibraryIsRebuiltNotLoaded) {
+  CachedSample c("changed");
+  std::string bytes = read_bytes(c.path);
+  const double constant = 2.5;  // one of the sample's outputs, a literal of the generated code
+  const std::string pattern(reinterpret_cast<const char*>(&constant), sizeof constant);
+  const auto at = bytes.find(pattern);
+  bytes[at != std::string::npos ? at + 7 : bytes.size() / 2] ^= 0x01;
+  std::ofstream(c.path, std::ios::binary | std::ios::trunc) << bytes;
+  const auto lib = compile_and_load(c.src, "h6", c.opt);
+  EXPECT_FALSE(lib->from_cache()) << "a library whose bytes changed was loaded";
+  compare_with_vm(*c.s.f, *lib);
+}
+
+// Before: a cache folder anyone could write to was used, and what was found there loaded.
+TEST(KernelCache, AFolderOthersCanWriteIsNotUsedAndTheFallbackIsPrivate) {
+  const Sample s("shared");
+  const GeneratedC src = generate_c("shared", "h7", {s.f.get()});
+  CompilerOptions opt;
+  opt.cache_dir = fresh_cache("world_writable").string();
+  fs::create_directories(opt.cache_dir);
+  fs::permissions(opt.cache_dir, fs::perms::all);
+  const auto lib = compile_and_load(src, "h7", opt);
+  EXPECT_EQ(fs::path(lib->path()).string().rfind(private_cache().string(), 0), 0u) << lib->path();
+  EXPECT_FALSE(fs::exists(fs::path(opt.cache_dir) / "kernels"));
+  struct stat st {};
+  ASSERT_EQ(::stat(private_cache().c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0700u);
+  EXPECT_EQ(fs::path(private_cache()).filename().string().rfind("gaitopt-cache-", 0), 0u);
+}
+
+// Before: an entry that was a link was followed and its library loaded.
+TEST(KernelCache, ALinkedEntryIsNotFollowed) {
+  CachedSample c("linked");
+  const fs::path elsewhere = fs::path(c.entry_dir()).parent_path() / "elsewhere";
+  fs::rename(c.entry_dir(), elsewhere);
+  fs::create_directory_symlink(elsewhere, c.entry_dir());
+  const auto lib = compile_and_load(c.src, "h6", c.opt);
+  EXPECT_FALSE(lib->from_cache());
+  EXPECT_EQ(lib->path().rfind(private_cache().string(), 0), 0u) << lib->path();
+}
+
+// Before: a folder where the library goes ended in a filesystem exception (exit 3).
+TEST(KernelCache, AFolderInPlaceOfTheLibraryIsAClearError) {
+  CachedSample c("folder");
+  fs::remove(c.path);
+  fs::create_directory(c.path);
+  EXPECT_THAT([&] { compile_and_load(c.src, "h6", c.opt); },
+              ::testing::ThrowsMessage<gaitopt::Error>(::testing::HasSubstr("is a folder, not a library")));
+}
+
+// A compiler that says its cache folder's disk is full, and works in any other folder.
+std::string full_disk_compiler(const std::string& full_folder) {
+  const std::string path = (fs::temp_directory_path() / "full_disk_cc.sh").string();
+  std::ofstream(path) << "#!/bin/sh\n"
+                         "case \"$*\" in *" << full_folder << "*) echo 'No space left on device' >&2; exit 1;; esac\n"
+                         "exec cc \"$@\"\n";
+  fs::permissions(path, fs::perms::owner_all);
+  return path;
+}
+
+// Before: a full cache was a hard error (with an empty compiler message when its log could not
+// be written either).
+TEST(KernelCache, AFullCacheFallsBackToThePrivateOne) {
+  const Sample s("full");
+  const GeneratedC src = generate_c("full", "h8", {s.f.get()});
+  CompilerOptions opt;
+  opt.cache_dir = fresh_cache("full_disk").string();
+  opt.compiler = full_disk_compiler(opt.cache_dir);
+  const auto lib = compile_and_load(src, "h8", opt);
+  EXPECT_EQ(lib->path().rfind(private_cache().string(), 0), 0u) << lib->path();
+  compare_with_vm(*s.f, *lib);
+}
+
+// A compiler that removes its cache entry (as a user clearing ~/.cache would) and fails.
+TEST(KernelCache, ACacheRemovedWhileCompilingIsSaidAndTheBuildGoesOn) {
+  const Sample s("removed");
+  const GeneratedC src = generate_c("removed", "h9", {s.f.get()});
+  CompilerOptions opt;
+  opt.cache_dir = fresh_cache("removed").string();
+  const std::string cc = (fs::temp_directory_path() / "removing_cc.sh").string();
+  std::ofstream(cc) << "#!/bin/sh\n"
+                       "case \"$*\" in *" << opt.cache_dir << "*) rm -rf " << opt.cache_dir
+                    << "/kernels; exit 1;; esac\nexec cc \"$@\"\n";
+  fs::permissions(cc, fs::perms::owner_all);
+  opt.compiler = cc;
+  const auto lib = compile_and_load(src, "h9", opt);
+  EXPECT_EQ(lib->path().rfind(private_cache().string(), 0), 0u) << lib->path();
 }
 
 }  // namespace

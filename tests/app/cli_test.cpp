@@ -354,6 +354,25 @@ TEST(Cli, CompilerFlagsNeverReachAShell) {
   EXPECT_EQ(ok.code, 0) << ok.output;
 }
 
+// A cache folder others can write is not used; the private one is created for the run and gone
+// after it (before: /tmp/gaitopt-cache-<pid>, predictable, followed links, never removed).
+TEST(Cli, ThePrivateKernelCacheIsRemovedWhenTheRunEnds) {
+  const std::string shared = tmp("shared_cache");
+  fs::remove_all(shared);
+  fs::create_directories(shared);
+  fs::permissions(shared, fs::perms::all);
+  const CliRun r = gaitopt("solve " + spec(2) + " -q -o " + tmp("private_cache") +
+                           " --set codegen.cache_dir=" + shared);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string marker = "compiling into the private cache ";
+  const auto at = r.output.find(marker);
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const std::string private_dir = r.output.substr(at + marker.size(), r.output.find(' ', at + marker.size()) - at - marker.size());
+  EXPECT_THAT(private_dir, HasSubstr("gaitopt-cache-"));
+  EXPECT_FALSE(fs::exists(private_dir)) << private_dir << " is left behind";
+  EXPECT_FALSE(fs::exists(fs::path(shared) / "kernels"));
+}
+
 // A "library" the loader cannot read: the error says why (the loader's own message), exit 2.
 TEST(Cli, AKernelThatDoesNotLoadSaysWhy) {
   const std::string cc = tmp("garbage_cc.sh"), cache = tmp("garbage_cache");
@@ -423,7 +442,7 @@ TEST(Cli, AnUnwritableKernelCacheFallsBackToAPrivateOne) {
   const CliRun r = gaitopt("solve " + spec(2) + " -q -o " + tmp("private_cache_run") +
                            " --set codegen.cache_dir=" + blocker + "/cache");
   EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("cannot write the kernel cache " + blocker + "/cache"));
+  EXPECT_THAT(r.output, HasSubstr("not using the kernel cache " + blocker + "/cache (cannot write it"));
   EXPECT_THAT(r.output, HasSubstr("compiling into the private cache"));
 }
 

@@ -1,0 +1,188 @@
+#include "core/ad/kernel_cache.hpp"
+
+#include <fcntl.h>
+#include <stdlib.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "core/common/atomic_file.hpp"
+#include "core/common/error.hpp"
+#include "core/common/stop_request.hpp"
+
+namespace gaitopt::ad {
+namespace fs = std::filesystem;
+
+CacheLock& CacheLock::operator=(CacheLock&& other) noexcept {
+  release();
+  fd_ = other.fd_;
+  other.fd_ = -1;
+  return *this;
+}
+
+void CacheLock::acquire() {
+  while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    if (errno != EWOULDBLOCK && errno != EINTR) return;  // no locking here: go on unlocked
+    if (stop_requested()) throw Interrupted("waiting for another process compiling a kernel");
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+void CacheLock::release() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+  fd_ = -1;
+}
+
+namespace {
+
+// Why a file or folder of the cache must not be trusted ("" when it may be).
+std::string ownership_problem(const fs::path& p, bool folder) {
+  struct stat st {};
+  if (::lstat(p.c_str(), &st) != 0) return "";  // absent: nothing to trust yet
+  if (S_ISLNK(st.st_mode)) return fmt::format("{} is a link", p.string());
+  if (folder && !S_ISDIR(st.st_mode)) return fmt::format("{} is not a folder", p.string());
+  if (!folder && !S_ISREG(st.st_mode)) return fmt::format("{} is not a regular file", p.string());
+  if (st.st_uid != ::geteuid()) {
+    return fmt::format("{} belongs to another user (uid {})", p.string(), st.st_uid);
+  }
+  if ((st.st_mode & (S_IWGRP | S_IWOTH)) != 0) {
+    return fmt::format("{} is writable by others (mode {:o})", p.string(), st.st_mode & 07777);
+  }
+  return "";
+}
+
+// The size and FNV-1a hash of a file's bytes, "size hash"; "" when it cannot be read.
+std::string fingerprint(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return "";
+  std::uint64_t h = 1469598103934665603ull, size = 0;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    const std::streamsize n = in.gcount();
+    for (std::streamsize i = 0; i < n; ++i) {
+      h ^= static_cast<unsigned char>(buffer[i]);
+      h *= 1099511628211ull;
+    }
+    size += static_cast<std::uint64_t>(n);
+  }
+  return fmt::format("{} {:016x}", size, h);
+}
+
+fs::path fingerprint_file(const fs::path& so) { return so.string() + ".sum"; }
+
+// The lock file of an entry folder, created with the folder (mode 0700); -1 when it cannot be.
+int open_lock(const fs::path& entry_dir, std::error_code& ec) {
+  fs::create_directories(entry_dir, ec);
+  if (ec) return -1;
+  return ::open((entry_dir / "lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0600);
+}
+
+LockedEntry entry_in(const fs::path& root, const std::string& entry, std::error_code& ec) {
+  LockedEntry e;
+  e.dir = root / "kernels" / entry;
+  e.so = e.dir / "kernel.so";
+  e.lock = CacheLock(open_lock(e.dir, ec));
+  if (!e.lock.valid() && !ec) ec = std::error_code(errno, std::generic_category());
+  return e;
+}
+
+std::mutex private_mutex;
+std::string private_path;  // guarded by private_mutex
+
+void remove_private_cache() {
+  std::lock_guard<std::mutex> lock(private_mutex);
+  if (private_path.empty()) return;
+  std::error_code ignored;
+  fs::remove_all(private_path, ignored);
+  private_path.clear();
+}
+
+}  // namespace
+
+std::string cache_entry_problem(const fs::path& cache, const std::string& entry) {
+  for (const fs::path& p : {cache, cache / "kernels", cache / "kernels" / entry}) {
+    if (std::string why = ownership_problem(p, true); !why.empty()) return why;
+  }
+  return "";
+}
+
+fs::path private_cache() {
+  std::lock_guard<std::mutex> lock(private_mutex);
+  if (private_path.empty()) {
+    std::string pattern = (fs::temp_directory_path() / "gaitopt-cache-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) {
+      throw Error(fmt::format("cannot create a private kernel cache under {}: {}",
+                              fs::temp_directory_path().string(), std::strerror(errno)));
+    }
+    private_path = pattern;
+    std::atexit(remove_private_cache);
+  }
+  return private_path;
+}
+
+LockedEntry lock_private_entry(const std::string& entry) {
+  std::error_code ec;
+  LockedEntry e = entry_in(private_cache(), entry, ec);
+  if (!e.lock.valid()) {
+    throw Error(fmt::format("{}: cannot create a kernel cache folder ({}); set GAITOPT_CACHE_DIR "
+                            "or codegen.cache_dir",
+                            e.dir.string(), ec.message()));
+  }
+  e.is_private = true;
+  e.lock.acquire();
+  return e;
+}
+
+LockedEntry lock_entry(const std::string& cache, const std::string& entry) {
+  std::string why = cache_entry_problem(cache, entry);
+  if (why.empty()) {
+    std::error_code ec;
+    LockedEntry e = entry_in(cache, entry, ec);
+    if (e.lock.valid()) {
+      e.lock.acquire();
+      return e;
+    }
+    why = fmt::format("cannot write it: {}", ec.message());
+  }
+  LockedEntry e = lock_private_entry(entry);
+  std::fprintf(stderr,
+               "gaitopt: warning: not using the kernel cache %s (%s); compiling into the private "
+               "cache %s for this run (set GAITOPT_CACHE_DIR or codegen.cache_dir)\n",
+               cache.c_str(), why.c_str(), private_cache().c_str());
+  return e;
+}
+
+void write_fingerprint(const fs::path& built, const fs::path& so) {
+  const std::string f = fingerprint(built);
+  if (f.empty()) throw Error(fmt::format("{}: cannot read the compiled library", built.string()));
+  write_file_atomically(fingerprint_file(so).string(), f + "\n");
+}
+
+std::string library_problem(const fs::path& so) {
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(so, ec))) return "no library";
+  if (std::string why = ownership_problem(so, false); !why.empty()) return why;
+  std::ifstream in(fingerprint_file(so));
+  std::string expected;
+  if (!std::getline(in, expected) || expected.empty()) return "it has no fingerprint (kernel.so.sum)";
+  const std::string actual = fingerprint(so);
+  if (actual != expected) {
+    return fmt::format("it is not the library that was written (size and hash {}, expected {})",
+                       actual.empty() ? "unreadable" : actual, expected);
+  }
+  return "";
+}
+
+}  // namespace gaitopt::ad
