@@ -143,6 +143,9 @@ SpecCommands& add_spec_commands(CLI::App& app) {
       "Progress: one line per IPOPT iteration, at most every 0.5 s (-q: none). Ctrl-C or "
       "SIGTERM stops\nafter the current iteration and writes the report; a second one quits at "
       "once.\n\n"
+      "Report: written into OUT/.gaitopt-staging/ (IPOPT's log is there while it solves) and\n"
+      "moved into OUT when every file is written, metrics.json last; until then OUT keeps its\n"
+      "previous report. One solve at a time per folder: a second is refused, naming the first.\n\n"
       "Examples:\n"
       "  gaitopt solve specs/predictive2d/walk.yaml\n"
       "  gaitopt solve specs/pendulum/pendulum3.yaml -o reports/p3_ig4 --set initial_guess.number=4\n"
@@ -151,7 +154,9 @@ SpecCommands& add_spec_commands(CLI::App& app) {
       "Exit codes:\n"
       "  0  solved (IPOPT converged)\n"
       "  1  not converged or interrupted (the report is still written, with IPOPT's status)\n"
-      "  2  bad input: spec, data file, option, missing solver library, mesh too large\n") +
+      "  2  bad input: spec, data file, option, missing solver library, mesh too large; an\n"
+      "     output folder that cannot be written or is in use; a report file that could not be\n"
+      "     written (disk full, file-size limit: the previous report is kept)\n") +
       kInternalErrorLine);
 
   c.validate = app.add_subcommand(

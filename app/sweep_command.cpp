@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "app/exit_codes.hpp"
+#include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
 #include "core/sweep/sweep_report.hpp"
 #include "core/sweep/sweep_runner.hpp"
@@ -91,11 +92,8 @@ int run_sweep_command(const SweepCommand& c) {
       return 0;
     }
     const std::string script = (fs::path(out) / "sweep.sbatch").string();
-    std::FILE* f = std::fopen(script.c_str(), "w");
-    if (f == nullptr) throw gaitopt::Error(fmt::format("{}: cannot write the batch script", script));
-    const std::string text = gaitopt::slurm_array_script(sweep, pending, out, self, c.slurm_options);
-    std::fputs(text.c_str(), f);
-    std::fclose(f);
+    gaitopt::write_file_atomically(script, gaitopt::slurm_array_script(sweep, pending, out, self,
+                                                                        c.slurm_options));
     if (c.dry_run) {
       std::printf("%s: %zu runs pending; batch script %s (not submitted)\n", sweep.name.c_str(), pending.size(),
                   script.c_str());

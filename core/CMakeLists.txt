@@ -19,7 +19,7 @@ function(gaitopt_layer layer)
 endfunction()
 
 gaitopt_layer(common
-  SOURCES common/atomic_file.cpp common/coloring.cpp common/numeric_table.cpp common/signal.cpp
+  SOURCES common/atomic_file.cpp common/coloring.cpp common/file_lock.cpp common/numeric_table.cpp common/signal.cpp
           common/spline.cpp common/statistics.cpp common/subprocess.cpp
   DEPENDS fmt::fmt Eigen3::Eigen)
 
@@ -55,7 +55,8 @@ gaitopt_layer(solve
 
 gaitopt_layer(report
   SOURCES report/compare_reports.cpp report/curves.cpp report/option_listing.cpp
-          report/run_report.cpp report/trajectory_files.cpp
+          report/report_folder.cpp report/run_report.cpp
+          report/trajectory_files.cpp
   DEPENDS gaitopt_solve nlohmann_json::nlohmann_json)
 
 gaitopt_layer(problems

@@ -10,6 +10,9 @@
 #include <string>
 #include <vector>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "core/ocp/radau_transcription.hpp"
 #include "core/problems/pendulum/pendulum_guess.hpp"
 #include "core/problems/pendulum/pendulum_problem.hpp"
@@ -64,6 +67,16 @@ inline std::string read_text(const std::filesystem::path& file) {
   s << in.rdbuf();
   return s.str();
 }
+/// The id of a process that has ended (a child that exited and was reaped): what a killed
+/// writer's temporary files are named with.
+inline long ended_process_id() {
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return child;
+}
+
 inline std::string shared_data() {
   if (const char* env = std::getenv("GAITOPT_SHARED_DATA")) return env;
   return source_dir() + "/../shared/data";

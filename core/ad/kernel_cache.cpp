@@ -2,48 +2,24 @@
 
 #include <fcntl.h>
 #include <stdlib.h>
-#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <mutex>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
-#include "core/common/stop_request.hpp"
 
 namespace gaitopt::ad {
 namespace fs = std::filesystem;
-
-CacheLock& CacheLock::operator=(CacheLock&& other) noexcept {
-  release();
-  fd_ = other.fd_;
-  other.fd_ = -1;
-  return *this;
-}
-
-void CacheLock::acquire() {
-  while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    if (errno != EWOULDBLOCK && errno != EINTR) return;  // no locking here: go on unlocked
-    if (stop_requested()) throw Interrupted("waiting for another process compiling a kernel");
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-}
-
-void CacheLock::release() {
-  if (fd_ >= 0) ::close(fd_);  // closing releases the lock
-  fd_ = -1;
-}
 
 namespace {
 
@@ -82,19 +58,25 @@ std::string fingerprint(const fs::path& file) {
 
 fs::path fingerprint_file(const fs::path& so) { return so.string() + ".sum"; }
 
-// The lock file of an entry folder, created with the folder (mode 0700); -1 when it cannot be.
-int open_lock(const fs::path& entry_dir, std::error_code& ec) {
+// The lock file of an entry folder, created with the folder; invalid when it cannot be.
+FileLock open_lock(const fs::path& entry_dir, std::error_code& ec) {
   fs::create_directories(entry_dir, ec);
-  if (ec) return -1;
-  return ::open((entry_dir / "lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0600);
+  if (ec) return FileLock();
+  return FileLock::open(entry_dir / "lock", ec);
+}
+
+// Takes an entry's lock and then removes what a killed build left in it (sources and
+// libraries under temporary names, objects, compiler logs).
+void acquire(LockedEntry& e) {
+  e.lock.acquire("waiting for another process compiling a kernel");
+  remove_stale_temporaries(e.dir, {"tmp", "o", "log"});
 }
 
 LockedEntry entry_in(const fs::path& root, const std::string& entry, std::error_code& ec) {
   LockedEntry e;
   e.dir = root / "kernels" / entry;
   e.so = e.dir / "kernel.so";
-  e.lock = CacheLock(open_lock(e.dir, ec));
-  if (!e.lock.valid() && !ec) ec = std::error_code(errno, std::generic_category());
+  e.lock = open_lock(e.dir, ec);
   return e;
 }
 
@@ -141,7 +123,7 @@ LockedEntry lock_private_entry(const std::string& entry) {
                             e.dir.string(), ec.message()));
   }
   e.is_private = true;
-  e.lock.acquire();
+  acquire(e);
   return e;
 }
 
@@ -151,7 +133,7 @@ LockedEntry lock_entry(const std::string& cache, const std::string& entry) {
     std::error_code ec;
     LockedEntry e = entry_in(cache, entry, ec);
     if (e.lock.valid()) {
-      e.lock.acquire();
+      acquire(e);
       return e;
     }
     why = fmt::format("cannot write it: {}", ec.message());

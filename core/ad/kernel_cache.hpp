@@ -13,30 +13,15 @@
 #include <filesystem>
 #include <string>
 
+#include "core/common/file_lock.hpp"
+
 namespace gaitopt::ad {
-
-/// An exclusive flock on a cache entry's lock file, held until destruction; waiting for it
-/// gives way to a stop request (Interrupted).
-class CacheLock {
- public:
-  explicit CacheLock(int fd = -1) : fd_(fd) {}
-  CacheLock(const CacheLock&) = delete;
-  CacheLock(CacheLock&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
-  CacheLock& operator=(CacheLock&& other) noexcept;
-  ~CacheLock() { release(); }
-  bool valid() const { return fd_ >= 0; }
-  void acquire();
-
- private:
-  void release();
-  int fd_;
-};
 
 /// A cache entry this process builds: its folder, its library's path, its lock (held), and
 /// whether it is in the private cache.
 struct LockedEntry {
   std::filesystem::path dir, so;
-  CacheLock lock;
+  FileLock lock;
   bool is_private = false;
 };
 

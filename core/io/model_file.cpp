@@ -1,11 +1,11 @@
 #include "core/io/model_file.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
 #include "core/io/osim_import.hpp"
 
@@ -195,9 +195,7 @@ std::string model_yaml(const ModelFile& file, const std::string& origin) {
 void write_model_yaml(const ModelFile& file, const std::string& path, const std::string& origin) {
   const auto parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
-  std::ofstream out(path);
-  if (!out) throw Error(fmt::format("{}: cannot write the model file", path));
-  out << model_yaml(file, origin);
+  write_file_atomically(path, model_yaml(file, origin));
 }
 
 ModelFile load_model(const std::string& path) {

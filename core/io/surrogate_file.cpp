@@ -2,11 +2,11 @@
 
 #include <filesystem>
 #include <algorithm>
-#include <fstream>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
 #include "core/io/yaml_reader.hpp"
 
@@ -32,11 +32,9 @@ void write_surrogates_yaml(const std::string& path, const std::string& origin,
   e << YAML::EndSeq << YAML::EndMap;
   const auto parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
-  std::ofstream out(path);
-  if (!out) throw Error(fmt::format("{}: cannot write the surrogate file", path));
-  out << fmt::format("# gaitopt muscle-path surrogates (docs/formulation.md §2.7 basis: total degree ≤ order,\n"
+  write_file_atomically(path, fmt::format("# gaitopt muscle-path surrogates (docs/formulation.md §2.7 basis: total degree ≤ order,\n"
                      "# nested-loop order over the listed coordinates), fitted by gaitopt fit-surrogates "
-                     "from {}\n{}\n", origin, e.c_str());
+                     "from {}\n{}\n", origin, e.c_str()));
 }
 
 namespace {

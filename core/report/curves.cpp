@@ -3,11 +3,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
+#include <sstream>
 
 #include <fmt/format.h>
 
+#include "core/common/atomic_file.hpp"
 #include "core/common/subprocess.hpp"
 
 namespace gaitopt {
@@ -53,7 +54,7 @@ bool run_gnuplot(const std::string& plots_dir, const std::string& script,
     return false;
   }
   if (r.exit_code != 0) {
-    notes.push_back(fmt::format("gnuplot failed (see {}); the plot data and script are in plots/", log));
+    notes.push_back("gnuplot failed (see plots/gnuplot.log); the plot data and script are in plots/");
     return false;
   }
   return true;
@@ -67,7 +68,7 @@ std::vector<std::string> write_gait_plots(const std::string& dir, const std::vec
   std::map<std::string, std::vector<const GaitCurve*>> sheets;
   for (const GaitCurve& c : curves) {
     sheets[c.group].push_back(&c);
-    std::ofstream out(plots / "data" / (c.id + ".dat"));
+    std::ostringstream out;
     out << "# percent simulated measured_mean measured_minus_2sd measured_plus_2sd\n";
     for (std::size_t i = 0; i < c.percent.size(); ++i) {
       out << c.percent[i] << ' ' << c.simulated[i];
@@ -78,11 +79,11 @@ std::vector<std::string> write_gait_plots(const std::string& dir, const std::vec
       }
       out << '\n';
     }
+    write_file_atomically((plots / "data" / (c.id + ".dat")).string(), out.str());
   }
   std::vector<std::string> files;
-  const fs::path script = plots / layout.script;
   {
-    std::ofstream gp(script);
+    std::ostringstream gp;
     gp << "# gnuplot script written by gaitopt; run `gnuplot " << layout.script
        << "` in this folder\n"
           "set datafile missing 'NaN'\nset key off\nset grid\nset xrange ["
@@ -113,6 +114,7 @@ std::vector<std::string> write_gait_plots(const std::string& dir, const std::vec
         gp << "unset multiplot\nset output\n";
       }
     }
+    write_file_atomically((plots / layout.script).string(), gp.str());
   }
   files.push_back(fmt::format("plots/{} — the gnuplot script (data in plots/data/)", layout.script));
   if (!run_gnuplot(plots.string(), layout.script, notes)) return files;

@@ -1,23 +1,14 @@
 #include "core/report/trajectory_files.hpp"
 
-#include <fstream>
+#include <sstream>
 
-#include "core/common/error.hpp"
+#include "core/common/atomic_file.hpp"
 
 namespace gaitopt {
-namespace {
-
-std::ofstream open_for_writing(const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw Error(fmt::format("{}: cannot write the file (is the folder writable?)", path));
-  out.precision(12);
-  return out;
-}
-
-}  // namespace
 
 void write_solution_csv(const std::string& path, const OcpDescription& d, const Trajectory& t) {
-  std::ofstream out = open_for_writing(path);
+  std::ostringstream out;
+  out.precision(12);
   out << "time [s]";
   for (int i = 0; i < d.nx; ++i) out << ',' << d.state_names[i] << " [" << d.state_units[i] << ']';
   for (int i = 0; i < d.nu; ++i) {
@@ -30,11 +21,13 @@ void write_solution_csv(const std::string& path, const OcpDescription& d, const 
     for (double v : t.controls[r]) out << ',' << v;
     out << '\n';
   }
+  write_file_atomically(path, out.str());
 }
 
 void write_mot(const std::string& path, const std::string& title, const std::vector<double>& time,
                const std::vector<MotColumn>& columns, bool in_degrees) {
-  std::ofstream out = open_for_writing(path);
+  std::ostringstream out;
+  out.precision(12);
   out << title << "\nversion=1\nnRows=" << time.size() << "\nnColumns=" << columns.size() + 1
       << "\ninDegrees=" << (in_degrees ? "yes" : "no") << "\nendheader\ntime";
   for (const auto& c : columns) out << '\t' << c.name;
@@ -44,6 +37,7 @@ void write_mot(const std::string& path, const std::string& title, const std::vec
     for (const auto& c : columns) out << '\t' << c.values[r];
     out << '\n';
   }
+  write_file_atomically(path, out.str());
 }
 
 }  // namespace gaitopt

@@ -1,11 +1,12 @@
 #include "core/run/eval_paths.hpp"
 
 #include <cmath>
-#include <fstream>
+#include <sstream>
 
 #include "core/ad/derivatives.hpp"
 #include "core/ad/function.hpp"
 #include "core/ad/sym.hpp"
+#include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
 
 namespace gaitopt {
@@ -90,8 +91,7 @@ PathTable evaluate_paths(const ModelFile& imp, const MotionTable& input,
 }
 
 void write_path_table_csv(const std::string& path, const PathTable& t) {
-  std::ofstream out(path);
-  if (!out) throw Error(fmt::format("{}: cannot write the file", path));
+  std::ostringstream out;
   out.precision(12);
   for (std::size_t i = 0; i < t.columns.size(); ++i) out << (i ? "," : "") << t.columns[i];
   out << '\n';
@@ -99,6 +99,7 @@ void write_path_table_csv(const std::string& path, const PathTable& t) {
     for (std::size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
     out << '\n';
   }
+  write_file_atomically(path, out.str());
 }
 
 }  // namespace gaitopt

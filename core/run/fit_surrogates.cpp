@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
+#include "core/common/atomic_file.hpp"
 #include "core/io/model_file.hpp"
 #include "core/io/motion_file.hpp"
 #include "core/io/surrogate_file.hpp"
@@ -69,8 +69,8 @@ SurrogateFitSummary fit_model_surrogates(const SurrogateFitRequest& request) {
   const std::string origin = std::filesystem::path(request.model_file).filename().string();
   write_surrogates_yaml(request.output_file, origin, model.model, fits);
   summary.report = surrogate_fit_report(model.model, fits);
-  std::ofstream(request.output_file + ".md")
-      << "# Surrogate fit of " << origin << "\n\n" << summary.report;
+  write_file_atomically(request.output_file + ".md",
+                        "# Surrogate fit of " + origin + "\n\n" + summary.report);
   return summary;
 }
 

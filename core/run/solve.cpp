@@ -4,12 +4,12 @@
 #include <cmath>
 #include <filesystem>
 
-#include <fstream>
-
+#include "core/common/atomic_file.hpp"
 #include "core/common/cpu_timer.hpp"
 #include "core/common/stop_request.hpp"
 #include "core/ocp/radau_transcription.hpp"
 #include "core/report/option_listing.hpp"
+#include "core/report/report_folder.hpp"
 #include "core/run/memory_estimate.hpp"
 
 #include "core/solve/derivative_backend.hpp"
@@ -37,66 +37,23 @@ void check_solvable(const Spec& spec) {
 
 namespace {
 
-// The files of a report, relative to its folder, one per line: what the next solve into the
-// same folder removes first, so that no file of an earlier run is taken for this run's.
-constexpr const char* kReportManifest = ".gaitopt-report";
-
-// Refuses to write a report into a folder of other files (a data folder given as -o by
-// mistake): one is acceptable when empty or when it holds a gaitopt report (its manifest, or
-// the metrics.json of a report written before manifests existed).
-void refuse_foreign_folder(const fs::path& dir) {
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec) || fs::is_empty(dir, ec)) return;
-  if (fs::exists(dir / kReportManifest) || fs::exists(dir / "metrics.json")) return;
-  std::string example;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    example = e.path().filename().string();
-    break;
-  }
-  throw Error(fmt::format("{}: the folder holds files that are not a gaitopt report (e.g. '{}'); "
-                          "choose another output folder (-o) or pass --overwrite to write the "
-                          "report beside them",
-                          dir.string(), example));
+// A file of the report that cannot be written ends the run: a report without it would look
+// complete. Nothing was put in place, so the folder's previous report stays as it was.
+[[noreturn]] void report_not_written(const FileWriteError& e, const ReportFolder& folder) {
+  throw FileWriteError(fmt::format("{}; the report was not written ({} keeps its previous "
+                                   "report, if it had one)",
+                                   e.what(), folder.folder().string()));
 }
 
-void remove_previous_report(const fs::path& dir) {
-  std::ifstream in(dir / kReportManifest);
-  std::error_code ec;
-  // metrics.json first: a run killed while removing leaves no earlier report looking complete.
-  fs::remove(dir / "metrics.json", ec);
-  for (std::string line; std::getline(in, line);) {
-    const fs::path relative(line);
-    if (line.empty() || relative.is_absolute() || line.find("..") != std::string::npos) continue;
-    fs::remove(dir / relative, ec);
-    // Folders the report made (plots/data, plots) go when they are empty.
-    for (fs::path p = relative.parent_path(); !p.empty(); p = p.parent_path()) {
-      if (!fs::is_empty(dir / p, ec) || !fs::remove(dir / p, ec)) break;
-    }
-  }
-  fs::remove(dir / kReportManifest, ec);
-}
-
-// Lists the files written into `dir` since `start` (this run's report).
-void write_report_manifest(const fs::path& dir, fs::file_time_type start) {
-  std::vector<std::string> files;
-  std::error_code ec;
-  for (auto it = fs::recursive_directory_iterator(dir, ec); it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    if (ec) break;
-    if (!it->is_regular_file(ec) || it->path().filename() == kReportManifest) continue;
-    if (it->last_write_time(ec) > start) files.push_back(fs::relative(it->path(), dir).generic_string());
-  }
-  if (std::find(files.begin(), files.end(), "metrics.json") == files.end()) files.push_back("metrics.json");
-  std::ofstream out(dir / kReportManifest);
-  for (const std::string& f : files) out << f << "\n";
-}
-
-void write_report(const std::string& output_dir, RunRecord& record, fs::file_time_type start) {
-  // metrics.json last: sweeps take a report with it for complete (each file is written
-  // under a temporary name and renamed, so a killed run leaves none that looks complete).
+void write_report(ReportFolder& folder, RunRecord& record) {
   record.files.push_back("metrics.json — machine-readable results (keys in docs/reports.md)");
-  write_summary_md((fs::path(output_dir) / "summary.md").string(), record);
-  write_report_manifest(output_dir, start);
-  write_metrics_json((fs::path(output_dir) / "metrics.json").string(), record);
+  try {
+    write_summary_md((folder.staging() / "summary.md").string(), record);
+    write_metrics_json((folder.staging() / "metrics.json").string(), record);
+  } catch (const FileWriteError& e) {
+    report_not_written(e, folder);
+  }
+  folder.publish();
 }
 
 }  // namespace
@@ -104,7 +61,10 @@ void write_report(const std::string& output_dir, RunRecord& record, fs::file_tim
 RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
                       const SolveObservers& observers, bool overwrite) {
   check_solvable(spec);
-  if (!overwrite) refuse_foreign_folder(output_dir);
+  // Before anything is built: an output folder that cannot be written, or that another run
+  // holds, is an error now, not after the solve.
+  ReportFolder folder(output_dir, overwrite);
+  const std::string staging = folder.staging().string();
   RunOutcome outcome;
   RunRecord& record = outcome.record;
   outcome.output_dir = output_dir;
@@ -114,15 +74,6 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   SharedOptions shared = spec;  // visiting needs a mutable object; the copy is not changed
   record.options = options_json([&](OptionVisitor& v) { shared.visit_all(v); });
   record.blas = loaded_blas();
-
-  std::error_code ec;
-  fs::create_directories(output_dir, ec);
-  if (ec) throw Error(fmt::format("{}: cannot create the output folder: {}", output_dir, ec.message()));
-  remove_previous_report(output_dir);
-  // The start as a file time (the kernel stamps files with a coarser clock than now()): the
-  // manifest, written now and rewritten at the end, marks it.
-  std::ofstream(fs::path(output_dir) / kReportManifest).close();
-  const fs::file_time_type report_start = fs::last_write_time(fs::path(output_dir) / kReportManifest, ec);
 
   // Set-up: the problem, its data and the derivative kernels (tracing, compiling). A stop
   // request here ends it with a report that says where it stopped.
@@ -148,7 +99,7 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
     record.result.status = "Interrupted_During_Setup";
     record.notes.push_back(fmt::format("{} after {:.1f} s of set-up: nothing was solved",
                                        stop.what(), record.setup_seconds));
-    write_report(output_dir, record, report_start);
+    write_report(folder, record);
     return outcome;
   }
   const Nlp& nlp = session->nlp();
@@ -177,8 +128,12 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   record.jacobian_nonzeros = evaluator->jacobian_sparsity().nnz();
   record.setup_seconds = evaluator->setup_seconds();
 
+  if (observers.message) {
+    observers.message(fmt::format("IPOPT's log while it solves: {} (moved into {} with the report)",
+                                  (folder.staging() / "ipopt.log").string(), output_dir));
+  }
   record.result = solve_with_ipopt(*evaluator, spec.solver,
-                                   (fs::path(output_dir) / "ipopt.log").string(),
+                                   (folder.staging() / "ipopt.log").string(),
                                    observers.progress, observers.hooks);
   record.files.push_back("ipopt.log — IPOPT's own output");
   if (record.result.finish.ran) {
@@ -201,12 +156,14 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
                                        "iterate's", record.result.status));
   }
   try {
-    session->write_results(output_dir, record.result.x, record);
+    session->write_results(staging, record.result.x, record);
+  } catch (const FileWriteError& e) {
+    report_not_written(e, folder);
   } catch (const Error& e) {
-    // The report still says how the solve went.
+    // Results that cannot be evaluated: the report still says how the solve went.
     record.notes.push_back(fmt::format("the result files could not be written: {}", e.what()));
   }
-  write_report(output_dir, record, report_start);
+  write_report(folder, record);
   return outcome;
 }
 

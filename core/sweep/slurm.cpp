@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
 #include "core/common/subprocess.hpp"
 
@@ -114,7 +115,7 @@ std::pair<std::string, std::string> submit_to_slurm(const SweepSpec& sweep, cons
   const std::string collect_script = (fs::path(out_dir) / "sweep_collect.sbatch").string();
   const std::string log = (fs::path(out_dir) / "logs" / "sbatch.log").string();
   fs::create_directories(fs::path(log).parent_path());
-  std::ofstream(collect_script) << slurm_collect_script(sweep, out_dir, gaitopt_binary, o);
+  write_file_atomically(collect_script, slurm_collect_script(sweep, out_dir, gaitopt_binary, o));
   fs::remove(log);
   const std::string array = first_output_line({"sbatch", "--parsable", script}, log);
   const std::string array_id = array.substr(0, array.find(';'));

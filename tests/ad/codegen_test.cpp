@@ -232,6 +232,21 @@ TEST(KernelCache, ALinkedEntryIsNotFollowed) {
   EXPECT_EQ(lib->path().rfind(private_cache().string(), 0), 0u) << lib->path();
 }
 
+// Before: a killed build's library, objects and logs under temporary names stayed for ever.
+TEST(KernelCache, WhatAKilledBuildLeftIsRemovedByTheNextBuild) {
+  CachedSample c("leftovers");
+  fs::remove(c.path);  // killed before its library was renamed into place
+  const std::string gone = std::to_string(testing::ended_process_id());
+  const fs::path dir = c.entry_dir();
+  const std::vector<std::string> left{"kernel.so." + gone + ".tmp", "kernel_1." + gone + ".o",
+                                      "compile." + gone + ".log", "kernel.c." + gone + ".tmp"};
+  for (const std::string& f : left) std::ofstream(dir / f) << "x";
+  const auto lib = compile_and_load(c.src, "h6", c.opt);
+  EXPECT_FALSE(lib->from_cache());
+  for (const std::string& f : left) EXPECT_FALSE(fs::exists(dir / f)) << f;
+  compare_with_vm(*c.s.f, *lib);
+}
+
 // Before: a folder where the library goes ended in a filesystem exception (exit 3).
 TEST(KernelCache, AFolderInPlaceOfTheLibraryIsAClearError) {
   CachedSample c("folder");

@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
+#include "core/common/atomic_file.hpp"
 #include "core/ocp/radau_transcription.hpp"
 #include "core/problems/pendulum/pendulum_guess.hpp"
 #include "core/problems/pendulum/pendulum_osim.hpp"
@@ -66,8 +66,8 @@ class PendulumSession : public ProblemSession {
     write_mot((fs::path(dir) / "coordinates.mot").string(), "coordinates", t.time, columns, true);
     record.files.push_back("solution.csv — time, states and controls (physical units)");
     record.files.push_back("coordinates.mot — joint angles in degrees (OpenSim motion)");
-    std::ofstream((fs::path(dir) / "model.osim").string())
-        << pendulum_osim_xml(problem_.name(), problem_.options());
+    write_file_atomically((fs::path(dir) / "model.osim").string(),
+                          pendulum_osim_xml(problem_.name(), problem_.options()));
     record.files.push_back("model.osim — the pendulum as an OpenSim 4 model (open it, then load "
                            "coordinates.mot)");
   }

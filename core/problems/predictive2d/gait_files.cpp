@@ -3,10 +3,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
+#include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
 #include "core/io/motion_file.hpp"
 
@@ -180,8 +180,7 @@ void write_gait_cycle_csv(const std::string& path, const Predictive2dProblem& p,
   const MusculoskeletalDynamics& dyn = p.dynamics_model();
   const MultibodyModel& model = dyn.model().model;
   const GaitSamples& s = cycle.samples;
-  std::ofstream out(path);
-  if (!out) throw Error(fmt::format("{}: cannot write the file", path));
+  std::ostringstream out;
   out.precision(10);
   out << "percent,time_s";
   auto coord_unit = [&](int k, const char* rot, const char* lin) {
@@ -213,6 +212,7 @@ void write_gait_cycle_csv(const std::string& path, const Predictive2dProblem& p,
     if (!s.metabolic_rate.empty()) out << ',' << s.metabolic_rate[r];
     out << '\n';
   }
+  write_file_atomically(path, out.str());
 }
 
 }  // namespace gaitopt

@@ -2,8 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
+#include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
 #include "core/io/motion_file.hpp"
 #include "core/ocp/radau_transcription.hpp"
@@ -30,9 +31,9 @@ std::string readable(std::string s) {
   return s;
 }
 
-std::ofstream open_csv(const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw Error(fmt::format("{}: cannot write the file", path));
+// A CSV file's text, built in memory and written by write_file_atomically.
+std::ostringstream csv_text() {
+  std::ostringstream out;
   out.precision(10);
   return out;
 }
@@ -245,7 +246,7 @@ std::vector<std::vector<FootLoad>> mesh_foot_loads(const TrackingSolution& s) {
 
 void write_contact_spheres(const std::string& path, const Tracking3dProblem& p,
                            const TrackingSolution& s) {
-  std::ofstream out = open_csv(path);
+  std::ostringstream out = csv_text();
   out << "sphere,body,x,y,z,radius,x_generic,z_generic,radius_generic\n";
   const ModelFile& m = p.model();
   for (std::size_t i = 0; i < m.contacts.size(); ++i) {
@@ -255,11 +256,12 @@ void write_contact_spheres(const std::string& path, const Tracking3dProblem& p,
         << c.center.x << ',' << c.center.y << ',' << c.center.z << ',' << c.radius << ','
         << g.center.x << ',' << g.center.z << ',' << g.radius << '\n';
   }
+  write_file_atomically(path, out.str());
 }
 
 void write_tracking_csv(const std::string& path, const std::vector<GaitCurve>& curves,
                         const std::vector<double>& time) {
-  std::ofstream out = open_csv(path);
+  std::ostringstream out = csv_text();
   out << "time_s";
   for (const GaitCurve& c : curves) out << ',' << c.id << "_tracked," << c.id << "_simulated";
   out << '\n';
@@ -268,6 +270,7 @@ void write_tracking_csv(const std::string& path, const std::vector<GaitCurve>& c
     for (const GaitCurve& c : curves) out << ',' << c.mean[k] << ',' << c.simulated[k];
     out << '\n';
   }
+  write_file_atomically(path, out.str());
 }
 
 std::vector<std::string> write_foot_plot(const std::string& dir, const Tracking3dProblem& p,
@@ -285,7 +288,7 @@ std::vector<std::string> write_foot_plot(const std::string& dir, const Tracking3
   const char* sides[] = {"right", "left"};
   double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};  // x, z extents of the circles
   for (int side = 0; side < 2; ++side) {
-    std::ofstream out(plots / "data" / fmt::format("foot_{}.dat", sides[side]));
+    std::ostringstream out;
     out << "# x_forward z_lateral radius (m, calcn frame at the default pose): calibrated, generic\n";
     int reference = -1;
     for (std::size_t i = 0; i < m.contacts.size(); ++i) {
@@ -303,9 +306,10 @@ std::vector<std::string> write_foot_plot(const std::string& dir, const Tracking3
       }
       out << '\n';
     }
+    write_file_atomically((plots / "data" / fmt::format("foot_{}.dat", sides[side])).string(), out.str());
   }
   {
-    std::ofstream gp(plots / "feet.gp");
+    std::ostringstream gp;
     gp << "# gnuplot script written by gaitopt; run `gnuplot feet.gp` in this folder\n"
           "set size ratio -1\nset grid\nset key outside bottom center horizontal\n"
           "set xlabel 'forward x [m]'\nset ylabel 'lateral z [m]'\n"
@@ -322,6 +326,7 @@ std::vector<std::string> write_foot_plot(const std::string& dir, const Tracking3
       }
       gp << "unset multiplot\nset output\n";
     }
+    write_file_atomically((plots / "feet.gp").string(), gp.str());
   }
   if (!run_gnuplot(plots.string(), "feet.gp", notes)) return {"plots/feet.gp — the foot plot's gnuplot script"};
   return {"plots/feet.png, plots/feet.svg — both feet from below, generic and calibrated spheres"};
