@@ -12,6 +12,7 @@
 #include "core/sweep/sweep_report.hpp"
 #include "core/sweep/sweep_runner.hpp"
 #include "core/sweep/sweep_definition.hpp"
+#include "core/sweep/sweep_folder.hpp"
 
 namespace gaitopt_app {
 namespace fs = std::filesystem;
@@ -34,6 +35,8 @@ SweepCommand& add_sweep_command(CLI::App& app) {
                       "List the runs and which are complete; with --slurm write the batch script "
                       "without submitting it");
   c.command->add_flag("--collect", c.collect, "Only gather the runs' reports into the sweep's tables");
+  c.command->add_flag("--overwrite", c.overwrite,
+                      "Write the sweep into a folder that holds other files (refused otherwise)");
   c.command->add_option("--only", c.only, "Solve just run K (0-based, as --dry-run lists them; Slurm tasks)")
       ->check(CLI::NonNegativeNumber);
   c.command->add_option("--run-timeout", c.run_timeout_s,
@@ -57,7 +60,9 @@ SweepCommand& add_sweep_command(CLI::App& app) {
                                 "  0  every run converged (or, --slurm, the jobs were submitted)\n"
                                 "  1  a run did not converge, failed, crashed, timed out or was "
                                 "not run\n"
-                                "  2  bad input: the sweep spec, a spec it names, an option\n") +
+                                "  2  bad input: the sweep spec, a spec it names, an option; a "
+                                "folder of other files\n     (without --overwrite) or one another "
+                                "sweep is running in\n") +
                     kInternalErrorLine);
   return c;
 }
@@ -79,7 +84,10 @@ int run_sweep_command(const SweepCommand& c) {
     }
     return 0;
   }
-  fs::create_directories(out);
+  // One sweep at a time per folder; a Slurm array's tasks share it.
+  const gaitopt::SweepFolder folder(out, c.only >= 0 ? gaitopt::SweepFolder::Use::kWithOtherTasks
+                                                     : gaitopt::SweepFolder::Use::kAlone,
+                                    c.overwrite);
 
   if (c.slurm) {
     std::vector<int> pending;

@@ -13,7 +13,7 @@ struct SweepCommand {
   CLI::App* command = nullptr;
   std::string file, out_dir;
   int jobs = 0;
-  bool force = false, dry_run = false, collect = false, slurm = false;
+  bool force = false, dry_run = false, collect = false, slurm = false, overwrite = false;
   int only = -1;
   double run_timeout_s = -1;
   gaitopt::SlurmOptions slurm_options;

@@ -84,7 +84,8 @@ gaitopt_layer(run
   DEPENDS gaitopt_problems)
 
 gaitopt_layer(sweep
-  SOURCES sweep/slurm.cpp sweep/sweep_plots.cpp sweep/sweep_report.cpp sweep/sweep_runner.cpp
+  SOURCES sweep/slurm.cpp sweep/sweep_folder.cpp sweep/sweep_plots.cpp sweep/sweep_report.cpp
+          sweep/sweep_runner.cpp
           sweep/sweep_definition.cpp
   DEPENDS gaitopt_run)
 # The sweep report's gnuplot scripts, kept as files (core/sweep/plots/) and compiled in.

@@ -77,6 +77,15 @@ inline long ended_process_id() {
   return child;
 }
 
+/// Whether process `pid` has ended (gone, or a zombie no one has reaped yet).
+inline bool process_has_ended(long pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  if (!std::getline(stat, text)) return true;
+  const auto paren = text.rfind(')');
+  return paren != std::string::npos && paren + 2 < text.size() && text[paren + 2] == 'Z';
+}
+
 inline std::string shared_data() {
   if (const char* env = std::getenv("GAITOPT_SHARED_DATA")) return env;
   return source_dir() + "/../shared/data";

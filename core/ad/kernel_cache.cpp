@@ -17,6 +17,7 @@
 
 #include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
+#include "core/common/text_hash.hpp"
 
 namespace gaitopt::ad {
 namespace fs = std::filesystem;
@@ -37,23 +38,6 @@ std::string ownership_problem(const fs::path& p, bool folder) {
     return fmt::format("{} is writable by others (mode {:o})", p.string(), st.st_mode & 07777);
   }
   return "";
-}
-
-// The size and FNV-1a hash of a file's bytes, "size hash"; "" when it cannot be read.
-std::string fingerprint(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return "";
-  std::uint64_t h = 1469598103934665603ull, size = 0;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    const std::streamsize n = in.gcount();
-    for (std::streamsize i = 0; i < n; ++i) {
-      h ^= static_cast<unsigned char>(buffer[i]);
-      h *= 1099511628211ull;
-    }
-    size += static_cast<std::uint64_t>(n);
-  }
-  return fmt::format("{} {:016x}", size, h);
 }
 
 fs::path fingerprint_file(const fs::path& so) { return so.string() + ".sum"; }
@@ -147,7 +131,7 @@ LockedEntry lock_entry(const std::string& cache, const std::string& entry) {
 }
 
 void write_fingerprint(const fs::path& built, const fs::path& so) {
-  const std::string f = fingerprint(built);
+  const std::string f = file_fingerprint(built);
   if (f.empty()) throw Error(fmt::format("{}: cannot read the compiled library", built.string()));
   write_file_atomically(fingerprint_file(so).string(), f + "\n");
 }
@@ -159,7 +143,7 @@ std::string library_problem(const fs::path& so) {
   std::ifstream in(fingerprint_file(so));
   std::string expected;
   if (!std::getline(in, expected) || expected.empty()) return "it has no fingerprint (kernel.so.sum)";
-  const std::string actual = fingerprint(so);
+  const std::string actual = file_fingerprint(so);
   if (actual != expected) {
     return fmt::format("it is not the library that was written (size and hash {}, expected {})",
                        actual.empty() ? "unreadable" : actual, expected);

@@ -29,8 +29,8 @@ FileLock FileLock::open(const std::filesystem::path& path, std::error_code& ec) 
   return FileLock(fd);
 }
 
-bool FileLock::try_acquire() {
-  while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+bool FileLock::try_acquire(bool shared) {
+  while (::flock(fd_, (shared ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0) {
     if (errno == EINTR) continue;
     if (errno == EWOULDBLOCK) return false;
     return true;  // no locks on this file system: go on unlocked

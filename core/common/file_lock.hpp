@@ -25,8 +25,9 @@ class FileLock {
 
   bool valid() const { return fd_ >= 0; }
   /// Takes the lock when no other process holds it (true), and writes this process's id into
-  /// the file.
-  bool try_acquire();
+  /// the file. A `shared` lock may be held by several processes at once, never beside an
+  /// exclusive one.
+  bool try_acquire(bool shared = false);
   /// Waits for the lock, giving way to a stop request (gaitopt::Interrupted saying
   /// `waiting_for`). Where the file system has no locks, goes on unlocked.
   void acquire(const char* waiting_for);

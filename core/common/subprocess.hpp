@@ -1,7 +1,9 @@
 #pragma once
 // Running an external program (the C compiler, gnuplot, sbatch) so that a stop request ends
-// it, and so that no value of a spec ever reaches a shell: programs are started from an
-// argument vector (posix_spawnp), never through /bin/sh.
+// it, so that no value of a spec ever reaches a shell, and so that it never outlives gaitopt:
+// programs are started from an argument vector (fork and execve), never through /bin/sh, and
+// die with the process that started them (PR_SET_PDEATHSIG: a sweep killed with SIGKILL used
+// to leave its solves running, which a resume then solved a second time).
 //
 // std::system ignores SIGINT in the calling process while the child runs and waits without
 // looking at anything else, so a Ctrl-C during a long compile was lost. run_command starts the
@@ -23,7 +25,9 @@ std::string shell_quoted(const std::string& s);
 /// Starts `argv` (argv[0] is the program: a path, or a name looked up on PATH) in a process
 /// group of its own, in the folder `cwd` ("" = this process's), with the default action for
 /// SIGINT/SIGTERM/SIGPIPE and no blocked signals, stdout and stderr to `log_file` (appended, or
-/// truncated first with `truncate`). Returns its pid, or -1 with errno.
+/// truncated first with `truncate`). It receives SIGKILL when the thread that started it ends
+/// (the kernel's parent-death signal follows the thread): wait for it on that thread. Returns
+/// its pid, or -1 with errno (also when the program was found but could not be executed).
 pid_t spawn_in_own_group(const std::vector<std::string>& argv, const std::string& log_file,
                          bool truncate, const std::string& cwd = "");
 

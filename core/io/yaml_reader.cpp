@@ -183,8 +183,11 @@ std::string MapReader::existing_file(const std::string& key, const std::string& 
     fail(key, fmt::format("file '{}' does not exist{}", p,
                           has(key) ? "" : " (this is the default; set the key to another file)"));
   }
+  uses_file(p);
   return p;
 }
+
+void MapReader::uses_file(const std::string& file) const { source_->files_read->push_back(file); }
 
 std::vector<std::string> MapReader::strings(const std::string& key) {
   read_.insert(key);

@@ -20,6 +20,10 @@ struct SpecSource {
   std::string file;
   std::string base_dir;  ///< folder that relative paths in the file are relative to
   std::set<std::string> overridden;  ///< dotted key paths set on the command line
+  /// The data files the spec names (every existing_file, and what uses_file adds), in the
+  /// order they were read: a result depends on their contents (core/run/spec.hpp, spec_hash).
+  /// Behind a pointer so that readers, which see the source as const, can add to it.
+  std::shared_ptr<std::vector<std::string>> files_read = std::make_shared<std::vector<std::string>>();
 };
 
 /// Reads one YAML map. Create the top level with `MapReader(root, "", source)`.
@@ -43,6 +47,8 @@ class MapReader {
   std::string existing_file(const std::string& key, const std::string& fallback);
   /// A path resolved like existing_file, not required to exist.
   std::string path(const std::string& key, const std::string& fallback);
+  /// Records that the problem reads `file` although no key names it (a default found on disk).
+  void uses_file(const std::string& file) const;
 
   /// A list of strings at key (required).
   std::vector<std::string> strings(const std::string& key);

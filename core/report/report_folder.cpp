@@ -6,22 +6,12 @@
 
 #include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
+#include "core/common/folder_marks.hpp"
 
 namespace gaitopt {
 namespace fs = std::filesystem;
 
 namespace {
-
-// A folder is a gaitopt report folder when it is empty or holds a report's marks: its list,
-// its lock, or the metrics.json of a report written before lists existed.
-bool holds_a_report_or_nothing(const fs::path& dir) {
-  std::error_code ec;
-  if (fs::is_empty(dir, ec)) return true;
-  for (const char* mark : {ReportFolder::kManifest, ReportFolder::kLock, "metrics.json"}) {
-    if (fs::exists(fs::symlink_status(dir / mark, ec))) return true;
-  }
-  return false;
-}
 
 // A line of a report list that names a file inside the folder (not "../x", not "/x").
 bool is_inside(const std::string& line) {
@@ -52,12 +42,9 @@ ReportFolder::ReportFolder(const fs::path& folder, bool overwrite)
   if (!fs::is_directory(folder_, ec)) {
     throw Error(fmt::format("{}: the output folder is a file, not a folder", folder_.string()));
   }
-  if (!overwrite && !holds_a_report_or_nothing(folder_)) {
-    std::string example;
-    for (const auto& e : fs::directory_iterator(folder_, ec)) {
-      example = e.path().filename().string();
-      break;
-    }
+  // A report folder: its list, its lock, or the metrics.json of a report written before lists.
+  const std::string example = overwrite ? "" : foreign_entry(folder_, {kManifest, kLock, "metrics.json"});
+  if (!example.empty()) {
     throw Error(fmt::format("{}: the folder holds files that are not a gaitopt report (e.g. "
                             "'{}'); choose another output folder (-o) or pass --overwrite to "
                             "write the report beside them",

@@ -3,7 +3,6 @@
 #include <sstream>
 
 #include "core/common/atomic_file.hpp"
-#include "core/common/text_hash.hpp"
 
 #include <fstream>
 
@@ -99,7 +98,7 @@ void write_metrics_json(const std::string& path, const RunRecord& r) {
   j["spec"] = r.spec_file;
   // Identifies the effective spec (every default filled in) the run solved: a sweep re-solves
   // a run only when it changed.
-  j["spec_hash"] = fnv1a_hex(r.spec_yaml);
+  j["spec_hash"] = r.spec_hash;
   j["notes"] = r.notes;
   if (!s.callback_error.empty()) j["error"] = s.callback_error;
   if (!s.non_finite.empty()) j["non_finite"] = s.non_finite;

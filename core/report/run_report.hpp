@@ -17,6 +17,7 @@ namespace gaitopt {
 struct RunRecord {
   std::string spec_file;
   std::string spec_yaml;  ///< effective spec, defaults filled in
+  std::string spec_hash;  ///< what the result depends on (core/run/spec.hpp, spec_hash)
   std::string problem_name;
   int variables = 0, fixed_variables = 0;
   int equality_constraints = 0, inequality_constraints = 0;

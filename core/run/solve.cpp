@@ -70,6 +70,7 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   outcome.output_dir = output_dir;
   record.spec_file = spec.file;
   record.spec_yaml = effective_spec_yaml(spec);
+  record.spec_hash = spec_hash(spec);
   record.solver = spec.solver;
   SharedOptions shared = spec;  // visiting needs a mutable object; the copy is not changed
   record.options = options_json([&](OptionVisitor& v) { shared.visit_all(v); });

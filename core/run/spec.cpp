@@ -1,10 +1,12 @@
 #include "core/run/spec.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
 #include <fmt/ranges.h>
 
+#include "core/common/text_hash.hpp"
 #include "core/io/option_emitter.hpp"
 #include "core/io/option_reader.hpp"
 #include "core/problems/registry.hpp"
@@ -127,7 +129,22 @@ Spec load_spec(const std::string& file, const std::vector<std::string>& override
   OptionReader output(top);
   spec.visit_output(output);
   top.finish();
+  for (const std::string& f : *source->files_read) {
+    if (std::find(spec.input_files.begin(), spec.input_files.end(), f) == spec.input_files.end()) {
+      spec.input_files.push_back(f);
+    }
+  }
   return spec;
+}
+
+std::string spec_hash(const Spec& spec) {
+  std::string text = effective_spec_yaml(spec);
+  for (const std::string& f : spec.input_files) {
+    const std::string fingerprint = file_fingerprint(f);
+    if (fingerprint.empty()) throw Error(fmt::format("{}: cannot read the file", f));
+    text += fmt::format("\n# {}: {}", f, fingerprint);
+  }
+  return fnv1a_hex(text);
 }
 
 std::string effective_spec_yaml(const Spec& s) {

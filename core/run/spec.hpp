@@ -51,6 +51,8 @@ struct Spec : SharedOptions {
   std::string file;     ///< the spec file as given
   std::string name;     ///< its stem, e.g. "pendulum3"
   std::string problem;  ///< the problem's registered name, e.g. "pendulum"
+  /// The data files the spec names (model, surrogates, trial, guesses), each once.
+  std::vector<std::string> input_files;
   /// The problem's own sections; its type is the problem's (see `section<T>()`).
   std::shared_ptr<const ProblemSection> problem_section;
 
@@ -69,6 +71,11 @@ Spec load_spec(const std::string& file, const std::vector<std::string>& override
 
 /// The spec with every default filled in, as YAML (echoed into reports).
 std::string effective_spec_yaml(const Spec& spec);
+
+/// What a result depends on, as 16 hex digits: the FNV-1a hash of the effective spec and of
+/// each input file's path, size and bytes. Sweeps reuse a run only when it is unchanged
+/// (before, a changed data file behind the same path reused the old optimum).
+std::string spec_hash(const Spec& spec);
 
 /// The session (model, guess, NLP) of `spec.problem`.
 std::unique_ptr<ProblemSession> make_session(const Spec& spec);

@@ -1,14 +1,16 @@
-#include <cctype>
 #include "core/sweep/sweep_definition.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include "core/common/error.hpp"
+#include "core/common/text_hash.hpp"
 #include "core/io/yaml_reader.hpp"
 #include "core/run/spec.hpp"
 
@@ -46,6 +48,13 @@ std::string id_text(const std::string& value) {
     out += keep ? c : '-';
   }
   return out.empty() ? "-" : out;
+}
+
+std::string run_id_part(const std::string& value) {
+  const std::string text = id_text(value);
+  // A text that is not the value itself could be another value's too ("a b", "a/b" and "a-b"
+  // all read a-b): it carries the value's hash, after a '~' that no kept text holds.
+  return text == value ? text : text + "~" + fnv1a_hex(value).substr(0, 8);
 }
 
 namespace {
@@ -257,8 +266,8 @@ std::vector<SweepRun> expand_runs(const SweepSpec& sweep) {
         run.spec_name = stem;
         run.settings = combo;
         run.repeat = r;
-        run.id = id_text(stem);
-        for (const auto& [key, value] : combo) run.id += "__" + id_text(key) + "=" + id_text(value);
+        run.id = run_id_part(stem);
+        for (const auto& [key, value] : combo) run.id += "__" + run_id_part(key) + "=" + run_id_part(value);
         run.id += "__r" + std::to_string(r);
         for (const auto& [key, value] : sweep.fixed) run.overrides.push_back(key + "=" + value);
         for (const auto& [name, settings] : sweep.per_spec_fixed) {
@@ -268,6 +277,17 @@ std::vector<SweepRun> expand_runs(const SweepSpec& sweep) {
         for (const auto& [key, value] : combo) run.overrides.push_back(key + "=" + value);
         runs.push_back(std::move(run));
       }
+    }
+  }
+  // Run ids name folders: two runs with one id would share a report. Injective by the rule
+  // above unless two hashes collide, which is said rather than solved into one folder.
+  std::map<std::string, const SweepRun*> seen;
+  for (const SweepRun& run : runs) {
+    const auto [at, fresh] = seen.emplace(run.id, &run);
+    if (!fresh) {
+      throw Error(fmt::format("{}: two runs would share the id {} ({} and {}): change one of the "
+                              "values", sweep.file, run.id, fmt::join(at->second->overrides, " "),
+                              fmt::join(run.overrides, " ")));
     }
   }
   return runs;

@@ -62,10 +62,15 @@ std::string sweep_name_problem(const std::string& name);
 SweepSpec load_sweep_spec(const std::string& file);
 
 /// Every run of the sweep in a stable order: specs, then the grid (first key slowest), then
-/// the extra combinations, each repeated.
+/// the extra combinations, each repeated. Throws gaitopt::Error when two runs would share an id.
 std::vector<SweepRun> expand_runs(const SweepSpec& sweep);
 
 /// The run id's text for a value: letters, digits and ._+- kept, anything else becomes '-'.
 std::string id_text(const std::string& value);
+
+/// A run id's part for a spec name, key or value: its id_text, and when that is not the text
+/// itself, '~' and 8 hex digits of the text's hash, so that different values never share an id
+/// ("a b" → a-b~1c2d3e4f, "a-b" → a-b).
+std::string run_id_part(const std::string& value);
 
 }  // namespace gaitopt

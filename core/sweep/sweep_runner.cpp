@@ -20,7 +20,6 @@
 #include "core/common/error.hpp"
 #include "core/common/stop_request.hpp"
 #include "core/common/subprocess.hpp"
-#include "core/common/text_hash.hpp"
 #include "core/run/spec.hpp"
 
 namespace gaitopt {
@@ -77,7 +76,7 @@ void write_state(const std::string& out_dir, const SweepRun& run, const RunState
 }
 
 std::string effective_spec_hash(const SweepRun& run) {
-  return fnv1a_hex(effective_spec_yaml(load_spec(run.spec, run.overrides)));
+  return spec_hash(load_spec(run.spec, run.overrides));
 }
 
 // Starts `gaitopt solve` for one run in a process group of its own (a Ctrl-C at the terminal
@@ -145,7 +144,7 @@ bool run_is_complete(const SweepRun& run, const std::string& out_dir, std::strin
     return no("metrics.json unreadable");
   }
   if (is_interruption(m["solver"].value("status", ""))) return no("interrupted");
-  if (m.value("spec_hash", "") != effective_spec_hash(run)) return no("its spec changed");
+  if (m.value("spec_hash", "") != effective_spec_hash(run)) return no("its spec or a data file it names changed");
   return true;
 }
 

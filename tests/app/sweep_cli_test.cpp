@@ -6,8 +6,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -89,8 +93,29 @@ TEST(SweepCli, ResumesOnlyIncompleteOrChangedRuns) {
       gaitopt("sweep " + small_sweep("resume_changed", "set: {solver.tol: 1e-7}\n") + " -o " + out);
   EXPECT_THAT(changed.output, HasSubstr("4 runs, 4 to solve (0 complete)"));
   EXPECT_THAT(gaitopt("sweep " + file + " -o " + out + " --dry-run").output,
-              HasSubstr("pending: its spec changed"));
+              HasSubstr("pending: its spec or a data file it names changed"));
   EXPECT_THAT(gaitopt("sweep " + file + " -o " + out + " --force").output, HasSubstr("4 to solve"));
+}
+
+// Before, spec_hash covered the spec's text only: with the perturbation's CSV changed the
+// sweep said "complete" and reported the old optimum.
+TEST(SweepCli, AChangedDataFileMakesItsRunsPending) {
+  const std::string out = tmp("sweep_data_changed");
+  fs::remove_all(out);
+  const std::string csv = tmp("sweep_perturbation.csv");
+  fs::copy_file(gaitopt::testing::source_dir() + "/data/pendulum/perturbation.csv", csv,
+                fs::copy_options::overwrite_existing);
+  const std::string file = tmp("data_changed.yaml");
+  std::ofstream(file) << "specs: [" << gaitopt::testing::source_dir() << "/specs/pendulum/pendulum2.yaml]\n"
+                      << "set: {model.perturbation: " << csv << "}\n";
+  ASSERT_EQ(gaitopt("sweep " + file + " -o " + out).code, 0);
+  EXPECT_THAT(gaitopt("sweep " + file + " -o " + out + " --dry-run").output, HasSubstr("pendulum2__r1"));
+  EXPECT_THAT(gaitopt("sweep " + file + " -o " + out + " --dry-run").output, HasSubstr("complete"));
+  std::string text = read_text(csv);
+  text.replace(text.rfind('\n', text.size() - 2) + 1, std::string::npos, "");  // one row fewer
+  std::ofstream(csv, std::ios::trunc) << text;
+  const CliRun dry = gaitopt("sweep " + file + " -o " + out + " --dry-run");
+  EXPECT_THAT(dry.output, HasSubstr("pending: its spec or a data file it names changed")) << dry.output;
 }
 
 TEST(SweepCli, InterruptStopsTheRunningSolvesCleanlyAndTheirRunsResume) {
@@ -112,6 +137,63 @@ TEST(SweepCli, InterruptStopsTheRunningSolvesCleanlyAndTheirRunsResume) {
   const CliRun resumed = gaitopt("sweep " + small_sweep("interrupt") + " -o " + out + " -j 2");
   EXPECT_EQ(resumed.code, 0) << resumed.output;
   EXPECT_THAT(resumed.output, HasSubstr("4 runs, 4 to solve (0 complete)"));
+}
+
+// Before, a sweep killed with SIGKILL left its solves running (each in a process group of its
+// own) and a second sweep into the same folder started the same runs again beside them.
+TEST(SweepCli, AKilledSweepTakesItsSolvesWithItAndASecondSweepIsRefused) {
+  const std::string out = tmp("sweep_killed");
+  fs::remove_all(out);
+  const std::string file = small_sweep("killed");
+  const CliRun r = shell("GAITOPT_TEST_HOLD_AT_ITERATION=3 " + std::string(GAITOPT_HOOKED_BINARY) + " sweep " +
+                         file + " -o " + out + " -j 2 > /dev/null 2>&1 & pid=$!; " +
+                         "for i in $(seq 600); do [ $(grep -l 'holding at iteration 3' " + out +
+                         "/logs/*.log 2>/dev/null | wc -l) -ge 2 ] && break; sleep 0.05; done; " +
+                         GAITOPT_BINARY + " sweep " + file + " -o " + out + "; echo \"second sweep exit $?\"; "
+                         "cat " + out + "/runs/*/.gaitopt-lock; kill -KILL $pid; wait $pid");
+  EXPECT_THAT(r.output, HasSubstr("second sweep exit 2")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(out + ": another gaitopt sweep (pid "));
+  std::vector<long> solves;
+  std::istringstream pids(r.output.substr(r.output.find("second sweep exit")));
+  std::string line;
+  std::getline(pids, line);
+  for (long pid; pids >> pid;) solves.push_back(pid);
+  ASSERT_EQ(solves.size(), 2u) << r.output;
+  for (long pid : solves) {
+    bool ended = false;
+    for (int i = 0; i < 300 && !ended; ++i) {
+      ended = gaitopt::testing::process_has_ended(pid);
+      if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    EXPECT_TRUE(ended) << "solve " << pid << " outlived its sweep";
+    if (!ended) kill(static_cast<pid_t>(pid), SIGKILL);
+  }
+  // What the killed sweep left is removed by the next one, which solves every run once.
+  const std::string gone = std::to_string(gaitopt::testing::ended_process_id());
+  std::ofstream(out + "/runs.csv." + gone + ".tmp") << "id";
+  std::ofstream(out + "/state/x." + gone + ".tmp") << "{";
+  const CliRun resumed = gaitopt("sweep " + file + " -o " + out + " -j 2");
+  EXPECT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_THAT(resumed.output, HasSubstr("4 runs, 4 to solve (0 complete)"));
+  EXPECT_FALSE(fs::exists(out + "/runs.csv." + gone + ".tmp"));
+  EXPECT_FALSE(fs::exists(out + "/state/x." + gone + ".tmp"));
+}
+
+// Before, the sweep wrote its summary.md, runs.csv and plots over the user's files.
+TEST(SweepCli, AFolderOfOtherFilesIsRefusedUnlessOverwrite) {
+  const std::string out = tmp("sweep_foreign");
+  fs::remove_all(out);
+  fs::create_directories(out);
+  std::ofstream(out + "/summary.md") << "mine";
+  const CliRun refused = gaitopt("sweep " + small_sweep("foreign") + " -o " + out);
+  EXPECT_EQ(refused.code, 2) << refused.output;
+  EXPECT_THAT(refused.output, HasSubstr(out + ": the folder holds files that are not a gaitopt sweep's (e.g. 'summary.md')"));
+  EXPECT_EQ(read_text(out + "/summary.md"), "mine");
+  EXPECT_FALSE(fs::exists(out + "/runs"));
+  const CliRun forced = gaitopt("sweep " + small_sweep("foreign") + " -o " + out + " --overwrite -j 2");
+  EXPECT_EQ(forced.code, 0) << forced.output;
+  EXPECT_EQ(gaitopt("sweep " + small_sweep("foreign") + " -o " + out + " -j 2").code, 0)
+      << "its own folder is no obstacle";
 }
 
 TEST(SweepCli, ATimedOutRunIsReportedAndTheSweepGoesOn) {

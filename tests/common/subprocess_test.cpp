@@ -3,10 +3,18 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "core/common/subprocess.hpp"
+#include "tests/test_support.hpp"
 
 namespace gaitopt {
 namespace {
@@ -44,6 +52,44 @@ TEST(Subprocess, RunsInTheFolderItIsGiven) {
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(fs::canonical(line), fs::canonical(dir));
+}
+
+// Before, the children of a sweep killed with SIGKILL (each in a process group of its own) ran
+// on, and a resume solved the same runs a second time into the same folders.
+TEST(Subprocess, AChildDiesWithTheProcessThatStartedIt) {
+  int pipe_fds[2];
+  ASSERT_EQ(pipe(pipe_fds), 0);
+  const pid_t starter = fork();
+  if (starter == 0) {  // starts a long child, says its pid, and waits to be killed
+    const pid_t child = spawn_in_own_group({"sleep", "60"}, "", false);
+    [[maybe_unused]] const ssize_t n = write(pipe_fds[1], &child, sizeof child);
+    pause();
+    _exit(0);
+  }
+  pid_t child = -1;
+  ASSERT_EQ(read(pipe_fds[0], &child, sizeof child), static_cast<ssize_t>(sizeof child));
+  ASSERT_GT(child, 0);
+  EXPECT_FALSE(testing::process_has_ended(child));
+  kill(starter, SIGKILL);
+  waitpid(starter, nullptr, 0);
+  bool ended = false;
+  for (int i = 0; i < 200 && !ended; ++i) {
+    ended = testing::process_has_ended(child);
+    if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_TRUE(ended) << "the child outlived the process that started it";
+  if (!ended) kill(child, SIGKILL);
+  close(pipe_fds[0]);
+  close(pipe_fds[1]);
+}
+
+TEST(Subprocess, AProgramThatCannotBeExecutedDoesNotStart) {
+  const fs::path script = fs::temp_directory_path() / "not_executable.sh";
+  std::ofstream(script) << "#!/bin/sh\nexit 0\n";
+  fs::permissions(script, fs::perms::owner_read | fs::perms::owner_write);
+  errno = 0;
+  EXPECT_LT(spawn_in_own_group({script.string()}, "", false), 0);
+  EXPECT_EQ(errno, EACCES);
 }
 
 }  // namespace

@@ -387,5 +387,36 @@ TEST(SpecErrors, AnUnavailableModeSaysWhyAndListsTheAvailableOnes) {
   }
 }
 
+// A result depends on the data files a spec names as much as on its text: each is listed, and
+// a changed byte in one changes spec_hash (sweeps reuse a run only under the same hash).
+TEST(Spec, TheDataFilesItNamesAreListedAndHashed) {
+  const std::string root = testing::source_dir();
+  auto names = [](const Spec& s) {
+    std::set<std::string> out;
+    for (const std::string& f : s.input_files) out.insert(fs::path(f).filename().string());
+    return out;
+  };
+  EXPECT_THAT(names(load_spec(root + "/specs/pendulum/pendulum3.yaml")), ::testing::Contains("perturbation.csv"));
+  const Spec walk = load_spec(root + "/specs/predictive2d/walk.yaml");
+  EXPECT_THAT(names(walk), ::testing::IsSupersetOf({"gait2d.yaml", "gait2d_metabolics.csv"}));
+  EXPECT_EQ(std::set<std::string>(walk.input_files.begin(), walk.input_files.end()).size(),
+            walk.input_files.size()) << "each file once";
+  EXPECT_EQ(walk.input_files.size(), 4u) << "model, surrogates (also gait2d.yaml), metabolics, guess";
+  const Spec track = load_spec(root + "/specs/tracking3d/track.yaml");
+  EXPECT_THAT(names(track), ::testing::IsSupersetOf({"subject1_3d.yaml", "ik_gait_1.mot", "id_gait_1.sto",
+                                                      "grf_gait_1.mot"}));
+  // The same spec text over a changed file: another hash.
+  const std::string csv = (fs::temp_directory_path() / "gaitopt_spec_test" / "perturbation.csv").string();
+  fs::create_directories(fs::path(csv).parent_path());
+  fs::copy_file(root + "/data/pendulum/perturbation.csv", csv, fs::copy_options::overwrite_existing);
+  const std::vector<std::string> sets{"model.perturbation=" + csv};
+  const std::string before = spec_hash(load_spec(root + "/specs/pendulum/pendulum2.yaml", sets));
+  EXPECT_EQ(spec_hash(load_spec(root + "/specs/pendulum/pendulum2.yaml", sets)), before);
+  std::string text = testing::read_text(csv);
+  text[text.find_last_of("0123456789")] ^= 1;  // one digit of the last row
+  std::ofstream(csv, std::ios::trunc) << text;
+  EXPECT_NE(spec_hash(load_spec(root + "/specs/pendulum/pendulum2.yaml", sets)), before);
+}
+
 }  // namespace
 }  // namespace gaitopt

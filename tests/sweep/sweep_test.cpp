@@ -2,6 +2,7 @@
 // the seed paper's ratio statistics (docs/formulation.md §4.3–4.4) on runs whose numbers are set here.
 
 #include <gmock/gmock.h>
+#include <set>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -51,6 +52,22 @@ TEST(SweepSpec, GridTimesSpecsTimesRepeatsWithStableIds) {
   EXPECT_THAT(runs[2].overrides, ::testing::ElementsAre("solver.tol=1e-7", "derivatives=fd",
                                                          "initial_guess.number=3"));
   EXPECT_EQ(id_text("a b/c"), "a-b-c");
+}
+
+// Before, "a b", "a/b" and "a-b" all gave the id ...output.dir=a-b__r1: three runs shared one
+// folder, runs.csv showed one run's result for all three, and a resume never finished.
+TEST(SweepSpec, ValuesThatReadAlikeInAnIdGetIdsOfTheirOwn) {
+  const std::string file = write_sweep("alike.yaml", "specs: [" + pendulum(2) + "]\n"
+                                       "grid:\n  output.dir: ['a b', 'a/b', a-b, 'a=b']\n");
+  const std::vector<SweepRun> runs = expand_runs(load_sweep_spec(file));
+  ASSERT_EQ(runs.size(), 4u);
+  std::set<std::string> ids;
+  for (const SweepRun& r : runs) ids.insert(r.id);
+  EXPECT_EQ(ids.size(), 4u);
+  EXPECT_EQ(runs[2].id, "pendulum2__output.dir=a-b__r1") << "a value an id can hold is kept as it is";
+  EXPECT_THAT(runs[0].id, ::testing::MatchesRegex("pendulum2__output\\.dir=a-b~[0-9a-f]{8}__r1"));
+  EXPECT_EQ(runs[0].id, "pendulum2__output.dir=" + run_id_part("a b") + "__r1");
+  EXPECT_NE(run_id_part("a b"), run_id_part("a/b"));
 }
 
 // A sweep's name names its folder and its Slurm jobs: it is one word of [A-Za-z0-9._-] (before,

@@ -128,6 +128,7 @@ void Tracking3dSection::read_problem(MapReader& top) {
   } else {
     t.path("emg", "");  // mark the key as known
     files.emg = fs::is_regular_file(emg) ? emg : "";
+    if (!files.emg.empty()) t.uses_file(files.emg);
   }
   if (t.has("window")) {
     const std::vector<double> w = t.numbers("window", 2);
