@@ -1,7 +1,11 @@
 #include "app/cli.hpp"
 
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <exception>
+#include <new>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +18,7 @@
 #include "app/sweep_command.hpp"
 #include "core/common/error.hpp"
 #include "core/problems/registry.hpp"
+#include "core/run/memory_estimate.hpp"
 
 namespace gaitopt_app {
 namespace {
@@ -31,8 +36,23 @@ std::string top_footer() {
          "Exit codes (every command):\n"
          "  0  done: solved, valid, within tolerance\n"
          "  1  not converged, interrupted, or a check failed (a solve's report is still written)\n"
-         "  2  bad input: spec, data file, option or missing solver library (nothing solved)\n" +
+         "  2  bad input: spec, data file, option or missing solver library (nothing solved);\n"
+         "     not enough memory for the problem\n" +
          kInternalErrorLine;
+}
+
+// What an allocation that failed says: the limits this process runs under.
+std::string out_of_memory_message() {
+  const std::optional<double> available = gaitopt::available_memory_bytes();
+  struct rlimit as {};
+  const bool limited = ::getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY;
+  return fmt::format(
+      "out of memory: an allocation failed{}{}; use fewer intervals or more memory (ulimit -v, "
+      "Slurm --mem)",
+      limited ? fmt::format(" under an address-space limit of {} (ulimit -v)",
+                            gaitopt::memory_text(static_cast<double>(as.rlim_cur)))
+              : "",
+      available ? fmt::format("; {} is available now", gaitopt::memory_text(*available)) : "");
 }
 
 }  // namespace
@@ -66,6 +86,10 @@ int run_cli(int argc, char** argv, const gaitopt::SolveHooks& hooks) {
     if (compare.command->parsed()) return run_compare_command(compare);
   } catch (const gaitopt::Error& e) {
     std::fprintf(stderr, "gaitopt: error: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::bad_alloc&) {
+    // The problem is too large for the memory this process may use, not a bug.
+    std::fprintf(stderr, "gaitopt: error: %s\n", out_of_memory_message().c_str());
     return kBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gaitopt: internal error: %s\n", e.what());

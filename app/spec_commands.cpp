@@ -1,5 +1,7 @@
 #include "app/spec_commands.hpp"
 
+#include <algorithm>
+
 #include <csignal>
 #include <cstdio>
 #include <functional>
@@ -89,6 +91,14 @@ int run_solve(const SpecCommands& c, char** argv, const gaitopt::SolveHooks& hoo
   std::printf("%s: %s after %d iterations, objective %.10g, %.3f s CPU; report in %s\n",
               spec.name.c_str(), r.status.c_str(), r.iterations, r.objective, r.cpu_total,
               dir.c_str());
+  if (r.status == "Insufficient_Memory") {  // MUMPS's or IPOPT's own allocation failed
+    const auto& notes = outcome.record.notes;
+    const auto said = std::find_if(notes.begin(), notes.end(),
+                                   [](const std::string& n) { return n.rfind("out of memory", 0) == 0; });
+    std::fprintf(stderr, "gaitopt: error: %s\n",
+                 said != notes.end() ? said->c_str() : "out of memory during the solve (IPOPT: Insufficient_Memory)");
+    return kBadInput;
+  }
   return r.success ? kSolved : kNotConverged;
 }
 

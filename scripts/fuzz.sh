@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzz every reader of user input with libFuzzer (Debian's clang, ASan + UBSan).
 # Usage: scripts/fuzz.sh [SECONDS_PER_TARGET=600] [TARGET ...]
-#   targets: spec model_yaml osim tables surrogates sweep (default: all)
+#   targets: spec model_yaml osim tables surrogates sweep metrics (default: all)
 # Builds build/fuzz, seeds each corpus (build/fuzz/corpus/<target>) with the regression inputs
 # of tests/fuzz/regressions/<target>/ and the shipped files the reader takes (for osim also the
 # OpenSim models of ../shared/data/models, read in place), runs each target, and prints
@@ -16,7 +16,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(spec model_yaml osim tables surrogates sweep)
+[ ${#targets[@]} -gt 0 ] || targets=(spec model_yaml osim tables surrogates sweep metrics)
 
 bash scripts/setup.sh clang libclang-rt-14-dev >/dev/null
 CC=clang CXX=clang++ cmake -S . -B build/fuzz -DGAITOPT_FUZZ=ON \
@@ -32,6 +32,7 @@ shipped() {
     tables) ls data/*/*.mot data/*/*.sto data/*/*.csv ;;
     surrogates) ls data/surrogates/*.yaml ;;
     sweep) ls specs/sweeps/*.yaml ;;
+    metrics) ls tests/baselines/regression/runs/*/metrics.json ;;
   esac
 }
 
@@ -43,7 +44,7 @@ for t in "${targets[@]}"; do
   rm -rf "$findings"
   mkdir -p "$corpus" "$findings"
   cp -n tests/fuzz/regressions/"$t"/* "$corpus"/ 2>/dev/null || true
-  for f in $(shipped "$t"); do cp -n "$f" "$corpus/shipped_$(basename "$f")"; done
+  for f in $(shipped "$t"); do cp -n "$f" "$corpus/shipped_$(basename "$(dirname "$f")")_$(basename "$f")"; done
   # The 2D model's 190 kB file is a seed; mutated inputs stay below 64 kB.
   set +e
   # The sweep target loads every run's spec (derivatives.yaml: 279 specs, 0.19 s in the release

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <map>
 
 namespace gaitopt {
 namespace {
@@ -40,13 +41,76 @@ std::string describe(const YAML::Node& n) {
 
 }  // namespace
 
-YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
-  if (!std::filesystem::is_regular_file(path)) throw Error(fmt::format("{}: {} not found", path, what));
+namespace {
+
+std::string where(const std::string& file, const YAML::Mark& mark, const std::string& key_path) {
+  const std::string at = key_path.empty() ? "(top level)" : key_path;
+  if (mark.is_null()) return fmt::format("{}: {}", file, at);
+  return fmt::format("{}:{}:{}: {}", file, mark.line + 1, mark.column + 1, at);
+}
+
+}  // namespace
+
+void check_yaml_document(const YAML::Node& root, const std::string& file, const YamlLimits& limits) {
+  // Depth first with a stack of its own: a deeply nested document must not exhaust ours.
+  std::vector<std::pair<YAML::Node, std::string>> pending{{root, ""}};
+  std::size_t values = 0;
+  while (!pending.empty()) {
+    auto [node, key_path] = std::move(pending.back());
+    pending.pop_back();
+    if (!node) continue;
+    if (++values > limits.max_values) {
+      throw Error(fmt::format("{}: the file holds more than {} values (an alias counts at each use); "
+                              "gaitopt's files are far smaller",
+                              where(file, node.Mark(), key_path), limits.max_values));
+    }
+    if (node.IsSequence()) {
+      if (node.size() > limits.max_list) {
+        throw Error(fmt::format("{}: a list of {} items; gaitopt reads lists of at most {} (data "
+                                "belong in the files a spec names)",
+                                where(file, node.Mark(), key_path), node.size(), limits.max_list));
+      }
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        pending.emplace_back(node[i], fmt::format("{}[{}]", key_path, i));
+      }
+    } else if (node.IsMap()) {
+      std::map<std::string, YAML::Mark> seen;
+      for (const auto& entry : node) {
+        const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "";
+        const std::string path = join_path(key_path, key);
+        if (entry.first.IsScalar()) {
+          const auto [first, fresh] = seen.emplace(key, entry.first.Mark());
+          if (!fresh) {
+            throw Error(fmt::format("{}: the key '{}' is given twice in this map (first at line "
+                                    "{}, column {}); keep one",
+                                    where(file, entry.first.Mark(), path), key,
+                                    first->second.line + 1, first->second.column + 1));
+          }
+        }
+        pending.emplace_back(entry.second, path);
+      }
+    }
+  }
+}
+
+YAML::Node load_yaml_file(const std::string& path, const std::string& what, const YamlLimits& limits) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(fmt::format("{}: {} not found", path, what));
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > limits.max_bytes) {
+    throw Error(fmt::format("{}: the {} is {:.1f} MiB; gaitopt reads one of at most {:.0f} MiB "
+                            "(data belong in the files it names)",
+                            path, what, static_cast<double>(size) / (1 << 20),
+                            static_cast<double>(limits.max_bytes) / (1 << 20)));
+  }
+  YAML::Node root;
   try {
-    return YAML::LoadFile(path);
+    root = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
     throw Error(fmt::format("{}:{}:{}: not valid YAML: {}", path, e.mark.line + 1, e.mark.column + 1, e.msg));
   }
+  check_yaml_document(root, path, limits);
+  return root;
 }
 
 std::string closest_match(const std::string& word, const std::vector<std::string>& choices) {

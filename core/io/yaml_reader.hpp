@@ -3,6 +3,7 @@
 // what was expected and the valid choices; keys nobody read are reported as unknown.
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <set>
@@ -82,9 +83,25 @@ class MapReader {
   std::set<std::string> read_;
 };
 
-/// Parses a YAML file; a missing file or a syntax error is a gaitopt::Error naming `what`
-/// (e.g. "model file"), the file, line and column.
-YAML::Node load_yaml_file(const std::string& path, const std::string& what);
+/// The bounds of a YAML file gaitopt reads: far above any real spec or model, far below what
+/// takes the machine's memory (a 48 MB spec of one list used to take 61 s and 3.9 GB).
+struct YamlLimits {
+  std::uintmax_t max_bytes = 16u << 20;  ///< the file's size
+  std::size_t max_values = 1000000;      ///< scalars, lists and maps, an alias at each use
+  std::size_t max_list = 100000;         ///< items of one list
+};
+
+/// A spec's or a sweep's: a text of keys; its data are in the files it names.
+inline constexpr YamlLimits kSpecLimits{1u << 20, 100000, 10000};
+
+/// Parses a YAML file; a missing file, a syntax error, a file or list beyond `limits` or a key
+/// given twice in one map (yaml-cpp keeps the first, silently) is a gaitopt::Error naming
+/// `what` (e.g. "model file"), the file, line and column.
+YAML::Node load_yaml_file(const std::string& path, const std::string& what, const YamlLimits& limits = {});
+
+/// The checks of load_yaml_file on a parsed document (`file` names it in errors, e.g. "--set
+/// solver.ipopt"): keys given twice, values and lists beyond `limits`.
+void check_yaml_document(const YAML::Node& root, const std::string& file, const YamlLimits& limits = {});
 
 /// The closest of `choices` to `word` if it is a plausible typo, else "".
 std::string closest_match(const std::string& word, const std::vector<std::string>& choices);

@@ -42,6 +42,76 @@ struct Side {
   std::map<std::string, std::optional<Metrics>> runs;
 };
 
+// The value at a dotted key path, or nullptr.
+const Json* find(const Json& j, const std::string& path) {
+  const Json* at = &j;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (!at->is_object() || !at->contains(key)) return nullptr;
+    at = &(*at)[key];
+    if (dot == std::string::npos) return at;
+    start = dot + 1;
+  }
+}
+
+// An R² of the results: a key `r2` (or a map of them), or `r2_<something>` such as r2_mean —
+// but not r2_sd, whose drop means a more even fit, not a worse one.
+bool is_r2(const std::vector<std::string>& path) {
+  for (const std::string& part : path) {
+    if (part == "r2") return true;
+    if (part.rfind("r2_", 0) == 0 && !part.ends_with("_sd")) return true;
+  }
+  return false;
+}
+
+// The values compare decides by must be what gaitopt writes (docs/reports.md): before, a
+// `success: "false"` and `iterations: -1e308` were compared as if they were results.
+void check_types(const Json& j, const std::string& file) {
+  auto fail = [&](const std::string& key, const Json& v, const char* expected) {
+    throw Error(fmt::format("{}: {}: expected {}, got {} (not a metrics.json gaitopt wrote)", file,
+                            key, expected, v.dump()));
+  };
+  auto count = [&](const std::string& key, bool required) {
+    const Json* v = find(j, key);
+    if (v == nullptr) {
+      if (required) throw Error(fmt::format("{}: {}: missing (not a metrics.json gaitopt wrote)", file, key));
+      return;
+    }
+    if (!v->is_number_integer() || v->get<long long>() < 0) fail(key, *v, "a whole number ≥ 0");
+  };
+  const Json* status = find(j, "solver.status");
+  if (status == nullptr || !status->is_string()) fail("solver.status", status ? *status : Json(), "IPOPT's status, a string");
+  if (const Json* v = find(j, "solver.success"); v != nullptr && !v->is_boolean()) fail("solver.success", *v, "true or false");
+  count("solver.iterations", true);
+  for (const char* key : kSizeKeys) count(std::string("problem.") + key, false);
+  if (const Json* v = find(j, "solver.objective"); v != nullptr && !v->is_null() && !v->is_number()) {
+    fail("solver.objective", *v, "a number (or null for a NaN)");
+  }
+  if (const Json* t = find(j, "timing_s"); t != nullptr && t->is_object()) {
+    for (const auto& [k, v] : t->items()) {
+      if (!v.is_null() && (!v.is_number() || v.get<double>() < 0)) fail("timing_s." + k, v, "seconds ≥ 0");
+    }
+  }
+  // R² values: in [0, 1], as gaitopt writes them (a fit worse than the mean is 0).
+  std::vector<std::pair<const Json*, std::vector<std::string>>> pending{{find(j, "results"), {"results"}}};
+  while (!pending.empty()) {
+    auto [v, path] = pending.back();
+    pending.pop_back();
+    if (v == nullptr) continue;
+    if (v->is_object()) {
+      for (const auto& [k, sub] : v->items()) {
+        auto p = path;
+        p.push_back(k);
+        pending.emplace_back(&sub, p);
+      }
+    } else if (is_r2(path) && v->is_number() && !(v->get<double>() >= 0 && v->get<double>() <= 1)) {
+      fail(fmt::format("{}", fmt::join(path, ".")), *v, "an R² within [0, 1]");
+    }
+  }
+}
+
 Metrics read_metrics(const fs::path& file) {
   std::ifstream in(file);
   if (!in) throw Error(fmt::format("{}: cannot read the file", file.string()));
@@ -62,6 +132,7 @@ Metrics read_metrics(const fs::path& file) {
                             "'solver' objects, docs/reports.md)",
                             file.string()));
   }
+  check_types(j, file.string());
   return {std::move(j), file.string()};
 }
 
@@ -109,20 +180,6 @@ Side load_side(const std::string& path) {
   }
 }
 
-// The value at a dotted key path, or nullptr.
-const Json* find(const Json& j, const std::string& path) {
-  const Json* at = &j;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = path.find('.', start);
-    const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
-    if (!at->is_object() || !at->contains(key)) return nullptr;
-    at = &(*at)[key];
-    if (dot == std::string::npos) return at;
-    start = dot + 1;
-  }
-}
-
 // A number at `key`: nullopt when absent or null (JSON has no NaN: a NaN objective is written as
 // null); anything else is not a gaitopt metrics.json.
 std::optional<double> number(const Metrics& m, const std::string& key) {
@@ -140,16 +197,6 @@ double relative_change(double a, double b) {
   if (a == b) return 0;
   if (a == 0) return b > 0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
   return (b - a) / std::abs(a);
-}
-
-// An R² of the results: a key `r2` (or a map of them), or `r2_<something>` such as r2_mean —
-// but not r2_sd, whose drop means a more even fit, not a worse one.
-bool is_r2(const std::vector<std::string>& path) {
-  for (const std::string& part : path) {
-    if (part == "r2") return true;
-    if (part.rfind("r2_", 0) == 0 && !part.ends_with("_sd")) return true;
-  }
-  return false;
 }
 
 std::string summary(const std::optional<Metrics>& m) {
@@ -355,6 +402,7 @@ std::string run_line(const RunComparison& r) {
   std::string line;
   switch (r.presence) {
     case Presence::kBoth:
+      if (!r.comparable) return "not compared: " + r.note;
       line = r.regressed()
                  ? fmt::format("REGRESSED ({})", fmt::join(r.regressed_keys, ", "))
                  : r.differing == 0 ? std::string("ok, no metric differs")
@@ -449,7 +497,19 @@ Comparison compare_reports(const std::string& a, const std::string& b, const Com
       r.note = fmt::format("its folder in {} holds no metrics.json: an incomplete report",
                            fmt::join(incomplete, " and "));
     }
-    if (ma && mb) {
+    const std::string name_a = ma ? text(find(ma->json, "problem.name")) : "";
+    const std::string name_b = mb ? text(find(mb->json, "problem.name")) : "";
+    if (ma && mb && name_a != name_b) {
+      // Different problems have different sizes, objectives and iterations: a table of
+      // "regressions" would only mislead.
+      if (!c.sweeps) {
+        throw Error(fmt::format("{} is a report of {} and {} of {}: compare reports of one problem",
+                                a, name_a.empty() ? "an unnamed problem" : name_a, b,
+                                name_b.empty() ? "an unnamed problem" : name_b));
+      }
+      r.comparable = false;
+      r.note = fmt::format("A is a report of {} and B of {}: not compared", name_a, name_b);
+    } else if (ma && mb) {
       RunComparer(options, r.id, c.metrics, r).compare(*ma, *mb);
     } else if (ma) {
       r.presence = Presence::kOnlyA;
@@ -531,6 +591,7 @@ std::string Comparison::json() const {
     if (sweeps) e["id"] = r.id;
     e["presence"] = presence_name(r.presence);
     e["verdict"] = r.regressed()                      ? "regressed"
+                   : !r.comparable                    ? "not_comparable"
                    : r.presence == Presence::kOnlyB   ? "new"
                    : r.presence == Presence::kNeither ? "not_compared"
                                                       : "ok";

@@ -42,6 +42,8 @@ struct RunComparison {
   std::vector<std::string> regressed_keys;  ///< keys beyond tolerance (also "missing from B")
   int differing = 0;                         ///< metrics shown for this run
   std::string note;  ///< e.g. which side holds a run folder without metrics.json
+  /// False when A and B are reports of different problems (problem.name): nothing compared.
+  bool comparable = true;
   bool regressed() const { return !regressed_keys.empty(); }
 };
 
@@ -59,8 +61,10 @@ struct Comparison {
 
 /// Compares A with B. Each is a report folder (holding metrics.json), a metrics.json file or a
 /// sweep folder (holding runs/<run id>/ report folders); two reports or two sweeps. Throws
-/// gaitopt::Error naming the path for a missing path, unreadable or invalid JSON, a folder that
-/// is neither, or a report compared with a sweep.
+/// gaitopt::Error naming the path for a missing path, unreadable or invalid JSON, a value of
+/// another type or range than gaitopt writes, a folder that is neither, a report compared with a
+/// sweep, or two reports of different problems (a sweep's run of another problem is not
+/// compared, and says so).
 Comparison compare_reports(const std::string& a, const std::string& b,
                            const CompareOptions& options = {});
 

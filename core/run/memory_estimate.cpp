@@ -1,5 +1,7 @@
 #include "core/run/memory_estimate.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
@@ -51,9 +53,12 @@ std::optional<double> read_number_file(const std::string& path) {
   }
 }
 
-std::string gib(double bytes) { return fmt::format("{:.1f} GiB", bytes / (1024.0 * 1024.0 * 1024.0)); }
-
 }  // namespace
+
+std::string memory_text(double bytes) {
+  constexpr double kMiB = 1024.0 * 1024.0, kGiB = 1024.0 * kMiB;
+  return bytes >= kGiB ? fmt::format("{:.1f} GiB", bytes / kGiB) : fmt::format("{:.0f} MiB", bytes / kMiB);
+}
 
 MemoryEstimate estimate_solve_memory(const Spec& spec) {
   const int n1 = std::max(spec.problem_section->min_intervals(), 10);
@@ -91,6 +96,21 @@ std::optional<double> available_memory_bytes() {
       available = available ? std::min(*available, left) : left;
     }
   }
+  // An address-space limit (ulimit -v, some batch systems): what this process has not mapped
+  // yet. Mapped is more than resident (libraries, reserved arenas), so this errs on the safe side.
+  struct rlimit as {};
+  if (::getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY) {
+    std::ifstream status("/proc/self/status");
+    double mapped = 0;
+    for (std::string line; std::getline(status, line);) {
+      std::istringstream fields(line);
+      std::string key;
+      double kib = 0;
+      if (fields >> key >> kib && key == "VmSize:") mapped = kib * 1024.0;
+    }
+    const double left = std::max(0.0, static_cast<double>(as.rlim_cur) - mapped);
+    available = available ? std::min(*available, left) : left;
+  }
   return available;
 }
 
@@ -104,7 +124,7 @@ void refuse_if_too_large(const Spec& spec) {
       "{}: transcription.intervals: {} intervals make {} variables and {} constraints; the solve "
       "would need about {} of memory and {} is available. Use fewer intervals (the problem's "
       "default is {}) or a machine (or Slurm --mem) with more memory",
-      spec.file, spec.transcription.intervals, e.variables, e.constraints, gib(e.bytes), gib(*available),
+      spec.file, spec.transcription.intervals, e.variables, e.constraints, memory_text(e.bytes), memory_text(*available),
       spec.problem_section->default_intervals()));
 }
 

@@ -24,8 +24,12 @@ struct MemoryEstimate {
 MemoryEstimate estimate_solve_memory(const Spec& spec);
 
 /// Memory this process may still use: MemAvailable of /proc/meminfo, lowered by a cgroup
-/// limit (Slurm's --mem, containers) when one is set. nullopt when neither can be read.
+/// limit (Slurm's --mem, containers) and by an address-space limit (ulimit -v, less what the
+/// process has mapped) when one is set. nullopt when none can be read.
 std::optional<double> available_memory_bytes();
+
+/// An amount of memory as people read it: "1.5 GiB", "312 MiB".
+std::string memory_text(double bytes);
 
 /// Throws gaitopt::Error (exit 2) naming the estimate and what is available when a spec's
 /// mesh is too large for this machine. Meshes of at most 4 × the problem's default intervals

@@ -45,6 +45,25 @@ namespace {
                                    e.what(), folder.folder().string()));
 }
 
+// A MUMPS that cannot allocate its workspace makes IPOPT end in Restoration_Failed or
+// Error_In_Step_Computation, which read as non-convergence: it is a memory failure, with the
+// figure (the MUMPS user guide's INFO(2): entries of the matrix's type, negative in millions).
+void report_memory_failure(RunRecord& record) {
+  const MumpsActivity& m = record.result.mumps;
+  if (m.out_of_memory == 0 || record.result.success) return;
+  const double entries = m.memory_asked < 0 ? -1e6 * static_cast<double>(m.memory_asked)
+                                            : static_cast<double>(m.memory_asked);
+  const std::optional<double> available = available_memory_bytes();
+  record.notes.push_back(fmt::format(
+      "out of memory: MUMPS could not allocate a workspace of the KKT factorization, {:.3g} "
+      "million entries ({} of doubles; INFO(1) = {}, INFO(2) = {}; IPOPT ended in {}){}. "
+      "Use fewer intervals, a smaller solver.ipopt.mumps_mem_percent (IPOPT's default is 1000) "
+      "or more memory",
+      entries / 1e6, memory_text(entries * 8), m.memory_error, m.memory_asked, record.result.status,
+      available ? fmt::format("; {} is available", memory_text(*available)) : ""));
+  record.result.status = "Insufficient_Memory";
+}
+
 void write_report(ReportFolder& folder, RunRecord& record) {
   record.files.push_back("metrics.json — machine-readable results (keys in docs/reports.md)");
   try {
@@ -136,6 +155,7 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   record.result = solve_with_ipopt(*evaluator, spec.solver,
                                    (folder.staging() / "ipopt.log").string(),
                                    observers.progress, observers.hooks);
+  report_memory_failure(record);
   record.files.push_back("ipopt.log — IPOPT's own output");
   if (record.result.finish.ran) {
     record.files.push_back("ipopt_finish.log — IPOPT's output for the exact-Hessian finish");

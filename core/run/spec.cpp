@@ -61,6 +61,7 @@ void apply_override(YAML::Node& root, const std::string& assignment, SpecSource&
   } catch (const YAML::Exception& e) {
     throw Error(fmt::format("--set {}: the value is not valid YAML: {}", assignment, e.msg));
   }
+  check_yaml_document(value, "--set " + assignment.substr(0, eq), kSpecLimits);
   std::vector<std::string> keys;
   std::stringstream ss(path);
   for (std::string k; std::getline(ss, k, '.');) {
@@ -98,7 +99,7 @@ Spec load_spec(const std::string& file, const std::vector<std::string>& override
   auto source = std::make_shared<SpecSource>();
   source->file = file;
   source->base_dir = fs::path(file).parent_path().string();
-  YAML::Node root = load_yaml_file(file, "spec file");
+  YAML::Node root = load_yaml_file(file, "spec file", kSpecLimits);
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   // A spec that is a single value or a list is refused before --set writes keys into it.
   MapReader(root, "", source);

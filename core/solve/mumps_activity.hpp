@@ -25,6 +25,12 @@ struct MumpsActivity {
   int delayed_pivots = 0;       ///< pivots delayed in the last factorization (INFOG(13))
   double factor_flops = 0;      ///< floating-point operations of the last factorization (RINFOG(3))
   bool hooked = false;          ///< the hook saw the calls (false: MUMPS was not used)
+  /// MUMPS could not allocate a workspace this many times (INFO(1) = -5 or -7 in the analysis,
+  /// -13 in the factorization or solve); of the last: INFO(1), and INFO(2), the size it asked
+  /// for in entries (negative: millions of entries).
+  int out_of_memory = 0;
+  int memory_error = 0;
+  long long memory_asked = 0;
   std::string ordering_used;    ///< "metis" or MUMPS's choice after analysis (INFOG(7))
 };
 

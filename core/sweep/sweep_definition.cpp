@@ -109,7 +109,7 @@ void read_comparison(MapReader& c, SweepSpec& s) {
 }  // namespace
 
 SweepSpec load_sweep_spec(const std::string& file) {
-  const YAML::Node root = load_yaml_file(file, "sweep spec");
+  const YAML::Node root = load_yaml_file(file, "sweep spec", kSpecLimits);
   auto source = std::make_shared<SpecSource>();
   source->file = file;
   source->base_dir = fs::path(file).parent_path().string();

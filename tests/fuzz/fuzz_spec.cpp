@@ -32,5 +32,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   return read_or_reject([&] {
     const gaitopt::Spec spec = gaitopt::load_spec(file, overrides);
     (void)gaitopt::effective_spec_yaml(spec);
+    (void)gaitopt::spec_hash(spec);  // reads every data file the spec names
   });
 }

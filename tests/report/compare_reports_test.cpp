@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -273,6 +274,53 @@ TEST(CompareReports, BadInputIsAnErrorNamingThePath) {
 
   const std::string s = sweep("a_sweep", {{"r1", base_metrics()}});
   EXPECT_THAT(error_of([&] { compare_reports(good, s); }), HasSubstr("give two reports or two sweeps"));
+}
+
+// Before, a metrics.json with `success: "false"` or `iterations: -1e308` was compared as
+// results ("ok"): values of another type or range than gaitopt writes are refused.
+TEST(CompareReports, ValuesOfAnotherTypeOrRangeAreRefusedNamingTheKey) {
+  const std::string good = report("typed_good", base_metrics());
+  const std::vector<std::tuple<std::string, nlohmann::json, std::string>> cases = {
+      {"solver.success", "false", "solver.success: expected true or false, got \"false\""},
+      {"solver.iterations", -1e308, "solver.iterations: expected a whole number ≥ 0"},
+      {"solver.iterations", 12.5, "solver.iterations: expected a whole number ≥ 0"},
+      {"solver.status", 0, "solver.status: expected IPOPT's status"},
+      {"problem.variables", -4, "problem.variables: expected a whole number ≥ 0"},
+      {"timing_s.total", -1.0, "timing_s.total: expected seconds ≥ 0"},
+      {"results.tracking.r2_mean", 1.5, "results.tracking.r2_mean: expected an R² within [0, 1]"},
+  };
+  for (const auto& [key, value, message] : cases) {
+    nlohmann::json m = base_metrics();
+    nlohmann::json* at = &m;
+    for (std::size_t start = 0;;) {
+      const std::size_t dot = key.find('.', start);
+      at = &(*at)[key.substr(start, dot == std::string::npos ? dot : dot - start)];
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    *at = value;
+    EXPECT_THAT(error_of([&] { compare_reports(good, report("typed_bad", m)); }), HasSubstr(message)) << key;
+  }
+  nlohmann::json no_iterations = base_metrics();
+  no_iterations["solver"].erase("iterations");
+  EXPECT_THAT(error_of([&] { compare_reports(good, report("typed_missing", no_iterations)); }),
+              HasSubstr("solver.iterations: missing"));
+}
+
+// Before, two reports of different problems were a table of REGRESSED sizes and objectives.
+TEST(CompareReports, ReportsOfDifferentProblemsAreNotCompared) {
+  nlohmann::json walk = base_metrics();
+  walk["problem"]["name"] = "walk";
+  walk["problem"]["variables"] = 13000;
+  const std::string a = report("problem_a", base_metrics()), b = report("problem_b", walk);
+  EXPECT_THAT(error_of([&] { compare_reports(a, b); }),
+              HasSubstr(a + " is a report of \"pendulum2\" and " + b + " of \"walk\": compare reports of one problem"));
+  const Comparison c = compare_reports(sweep("problems_a", {{"r1", base_metrics()}, {"r2", base_metrics()}}),
+                                       sweep("problems_b", {{"r1", walk}, {"r2", base_metrics()}}));
+  EXPECT_FALSE(c.regressed());
+  EXPECT_FALSE(c.runs[0].comparable);
+  EXPECT_THAT(c.markdown(), HasSubstr("- `r1`: not compared: A is a report of \"pendulum2\" and B of \"walk\""));
+  EXPECT_TRUE(c.metrics.empty());
 }
 
 TEST(CompareReports, ToleranceAssignmentsNameTheValidKeys) {

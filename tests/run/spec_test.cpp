@@ -226,6 +226,39 @@ TEST(Spec, ThePaperSpecsKeepIpoptsSolverPathAndTheDefaultRunDoesNot) {
   }
 }
 
+// Before, yaml-cpp kept the first of two equal keys and the second was silently ignored:
+// appending `derivatives: fd` to a spec changed nothing.
+TEST(SpecErrors, AKeyGivenTwiceIsRefusedWithBothPlaces) {
+  const std::string top = write_spec("twice", "problem: pendulum\nderivatives: codegen\nmodel: {dofs: 2}\nderivatives: fd\n");
+  EXPECT_THAT(error_of(top), HasSubstr("twice.yaml:4:1: derivatives: the key 'derivatives' is given twice in this map "
+                                       "(first at line 2, column 1)"));
+  const std::string nested = write_spec("twice_nested", "problem: pendulum\nsolver:\n  tol: 1e-6\n  max_iter: 5\n  tol: 1e-8\n");
+  EXPECT_THAT(error_of(nested), HasSubstr("twice_nested.yaml:5:3: solver.tol: the key 'tol' is given twice"));
+  const std::string ok = write_spec("once", "problem: pendulum\nmodel: {dofs: 2}\n");
+  EXPECT_THAT(error_of(ok, {"solver.ipopt={print_level: 3, print_level: 5}"}),
+              HasSubstr("the key 'print_level' is given twice"));
+}
+
+// Before, a 48 MB spec holding one list took 61 s and 3.9 GB before it was refused (exit 3).
+TEST(SpecErrors, ASpecBeyondItsBoundsIsRefusedBeforeItIsRead) {
+  std::string big = "problem: pendulum\nnotes: \"";
+  big.append(1100000, 'x');
+  EXPECT_THAT(error_of(write_spec("big", big + "\"\n")),
+              HasSubstr("big.yaml: the spec file is 1.0 MiB; gaitopt reads one of at most 1 MiB"));
+  std::string list = "problem: pendulum\nmodel:\n  dofs: 2\n  lengths: [";
+  for (int i = 0; i < 20000; ++i) list += "1, ";
+  EXPECT_THAT(error_of(write_spec("long_list", list + "1]\n")),
+              HasSubstr("long_list.yaml:4:12: model.lengths: a list of 20001 items; gaitopt reads lists of at most 10000"));
+  // Nine levels of nine aliases: 387 million values once expanded.
+  std::string laughs = "problem: pendulum\na0: &a0 [x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level < 9; ++level) {
+    laughs += fmt::format("a{0}: &a{0} [", level);
+    for (int k = 0; k < 9; ++k) laughs += fmt::format("{}*a{}", k ? ", " : "", level - 1);
+    laughs += "]\n";
+  }
+  EXPECT_THAT(error_of(write_spec("laughs", laughs)), HasSubstr("values (an alias counts at each use)"));
+}
+
 TEST(SpecErrors, InvalidYamlReportsItsPosition) {
   const std::string f = write_spec("badyaml", "problem: pendulum\nmodel: [dofs: 2\n");
   EXPECT_THAT(error_of(f), MatchesRegex(".*badyaml\\.yaml:[0-9]+:[0-9]+: not valid YAML.*"));

@@ -25,6 +25,9 @@ constexpr int kInfogMaxFront = 11;       // INFOG(11), after factorization
 constexpr int kInfogDelayedPivots = 13;  // INFOG(13)
 constexpr int kRinfogFlops = 3;          // RINFOG(3): flops of the elimination
 constexpr int kInfogFactorEntries = 29;  // INFOG(29), negative: millions of entries
+// INFO(1) when an allocation of INFO(2) entries failed: the analysis's real (-5) or integer (-7)
+// workspace, the factorization's or solve's (-13).
+constexpr int kInfoAllocationFailures[] = {-5, -7, -13};
 
 struct HookState {
   KktOrdering ordering = KktOrdering::kAutomatic;
@@ -173,6 +176,12 @@ extern "C" void dmumps_c(DMUMPS_STRUC_C* id) {
   const double cpu1 = process_cpu_seconds();
   real_dmumps()(id);
   const double spent = process_cpu_seconds() - cpu1;
+  if (std::find(std::begin(kInfoAllocationFailures), std::end(kInfoAllocationFailures), id->info[0]) !=
+      std::end(kInfoAllocationFailures)) {
+    ++a.out_of_memory;
+    a.memory_error = id->info[0];
+    a.memory_asked = id->info[1];
+  }
   if (analysis) {
     ++a.analyses;
     a.analysis_cpu += process_cpu_seconds() - cpu0;  // the METIS ordering included

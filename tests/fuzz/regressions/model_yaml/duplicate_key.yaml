@@ -1,0 +1,4 @@
+bodies:
+  - name: a
+    mass: 1
+    mass: 2

@@ -1,0 +1,3 @@
+problem: pendulum
+derivatives: codegen
+derivatives: fd

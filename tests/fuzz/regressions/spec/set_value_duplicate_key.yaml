@@ -1,0 +1,3 @@
+problem: pendulum
+#%set
+solver.ipopt={print_level: 3, print_level: 5}

@@ -1,0 +1,3 @@
+specs: [a.yaml]
+repeat: 2
+repeat: 3
