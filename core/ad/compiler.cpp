@@ -277,6 +277,13 @@ bool looks_like_the_folders(const std::string& failure) {
          failure.find("Read-only file system") != std::string::npos;
 }
 
+// GCC's and Clang's words when an allocation of theirs fails (under ulimit -v, a cgroup limit).
+bool compiler_ran_out_of_memory(const std::string& failure) {
+  return failure.find("virtual memory exhausted") != std::string::npos ||
+         failure.find("Cannot allocate memory") != std::string::npos ||
+         failure.find("out of memory") != std::string::npos;
+}
+
 double build_entry(const GeneratedC& code, const CompilerOptions& options, const LockedEntry& e) {
   const std::string tag = fmt::format("{}", getpid());
   std::vector<fs::path> sources;
@@ -306,6 +313,12 @@ double build_entry(const GeneratedC& code, const CompilerOptions& options, const
   if (!fs::is_directory(e.dir, ec)) {
     throw CacheFolderFailure(fmt::format("the kernel cache folder {} was removed while the kernel "
                                          "compiled", e.dir.string()));
+  }
+  if (!failure.empty() && compiler_ran_out_of_memory(failure)) {
+    throw Error(fmt::format("out of memory: the C compiler could not allocate the memory to compile "
+                            "kernel {} (give gaitopt more memory: ulimit -v, Slurm --mem; once "
+                            "compiled, a kernel is cached):\n{}",
+                            sources[0].string(), failure));
   }
   if (!failure.empty()) {
     const std::string message =

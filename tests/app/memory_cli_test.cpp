@@ -65,13 +65,20 @@ TEST(MemoryCli, AMeshTooLargeForTheAddressSpaceLimitIsRefusedBeforeItIsBuilt) {
 
 TEST(MemoryCli, AnAllocationThatFailsAnywhereIsAMemoryError) {
   // Before, at the tightest of these limits: "internal error: std::bad_alloc", exit 3. Where
-  // the allocation fails depends on the limit (gaitopt's set-up, IPOPT, MUMPS's analysis);
-  // each is a memory error.
+  // the allocation fails depends on the limit and on the kernel cache: the compiler of a first
+  // run, gaitopt's set-up, IPOPT, MUMPS's analysis. Each is a memory error.
   GAITOPT_SKIP_UNDER_ASAN();
+  const std::string cache = tmp("tight_cache");
+  fs::remove_all(cache);
+  const std::string walk = fmt::format("solve {} -q -o {} --overwrite --set transcription.intervals=200 "
+                                       "--set codegen.cache_dir={}",
+                                       source("specs/predictive2d/walk.yaml"), tmp("tight"), cache);
+  const CliRun cold = with_address_space(100000, walk);
+  EXPECT_EQ(cold.code, 2) << cold.output;
+  EXPECT_THAT(cold.output, HasSubstr("error: out of memory: the C compiler could not allocate"));
+  ASSERT_EQ(testing::gaitopt(walk + " --set solver.max_iter=1").code, 1) << "the kernels compiled";
   for (long kib : {60000L, 80000L, 100000L}) {
-    const CliRun r = with_address_space(
-        kib, fmt::format("solve {} -q -o {} --overwrite --set transcription.intervals=200",
-                         source("specs/predictive2d/walk.yaml"), tmp("tight")));
+    const CliRun r = with_address_space(kib, walk);
     EXPECT_EQ(r.code, 2) << kib << " KiB\n" << r.output;
     EXPECT_THAT(r.output, HasSubstr("error: out of memory")) << kib << " KiB";
   }
