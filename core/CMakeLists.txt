@@ -60,7 +60,8 @@ gaitopt_layer(report
   DEPENDS gaitopt_solve nlohmann_json::nlohmann_json)
 
 gaitopt_layer(problems
-  SOURCES problems/musculoskeletal/feet.cpp problems/musculoskeletal/gait_cycle.cpp
+  SOURCES problems/musculoskeletal/coordinate_locks.cpp problems/musculoskeletal/feet.cpp
+          problems/musculoskeletal/gait_cycle.cpp
           problems/musculoskeletal/muscle_driven_layout.cpp
           problems/musculoskeletal/musculoskeletal_dynamics.cpp
           problems/musculoskeletal/musculoskeletal_files.cpp

@@ -138,6 +138,9 @@ bool MapReader::has(const std::string& key) const {
   return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
 }
 
+bool MapReader::is_map(const std::string& key) const { return has(key) && node_[key].IsMap(); }
+bool MapReader::is_list(const std::string& key) const { return has(key) && node_[key].IsSequence(); }
+
 std::string MapReader::path_of(const std::string& key) const { return join_path(path_, key); }
 
 std::string MapReader::location(const std::string& key) const {
@@ -231,10 +234,12 @@ std::string MapReader::choice(const std::string& key, const std::string& fallbac
 
 std::string MapReader::resolve(const std::string& key, const std::string& text) const {
   namespace fs = std::filesystem;
-  if (text.empty() || fs::path(text).is_absolute()) return text;
+  if (text.empty()) return text;
+  // Absolute, so that the effective spec a report writes is re-runnable from any folder.
+  // A path on the command line or a default is relative to the working folder.
   const bool from_command_line = location(key).rfind("--set", 0) == 0;
-  if (from_command_line || !has(key)) return text;  // relative to the working folder
-  return (fs::path(source_->base_dir) / text).lexically_normal().string();
+  const fs::path given = from_command_line || !has(key) ? fs::path(text) : fs::path(source_->base_dir) / text;
+  return fs::absolute(given).lexically_normal().string();
 }
 
 std::string MapReader::path(const std::string& key, const std::string& fallback) {

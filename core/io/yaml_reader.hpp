@@ -33,6 +33,10 @@ class MapReader {
   MapReader(YAML::Node node, std::string path, std::shared_ptr<const SpecSource> source);
 
   bool has(const std::string& key) const;
+  /// Whether the value at key is a map (false when absent).
+  bool is_map(const std::string& key) const;
+  /// Whether the value at key is a list (false when absent).
+  bool is_list(const std::string& key) const;
   std::string path_of(const std::string& key) const;
 
   double number(const std::string& key, double fallback, double min, double max);
@@ -43,7 +47,8 @@ class MapReader {
   /// One of `choices`; the error lists them and suggests the closest.
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& choices);
-  /// A file path, resolved against the spec's folder (or the working folder for --set).
+  /// A file path, resolved against the spec's folder (or the working folder for --set and
+  /// defaults) and made absolute, so that the effective spec can be run from anywhere.
   /// The file must exist.
   std::string existing_file(const std::string& key, const std::string& fallback);
   /// A path resolved like existing_file, not required to exist.

@@ -166,4 +166,43 @@ MuscleSurrogate fit_surrogate(const MultibodyModel& m, const Muscle& mu,
   return s;
 }
 
+MuscleSurrogate hold_coordinates(const MuscleSurrogate& s, const std::map<int, double>& held) {
+  MuscleSurrogate out = s;
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < s.coordinates.size(); ++i) {
+    if (!held.count(s.coordinates[i])) kept.push_back(i);
+  }
+  if (kept.size() == s.coordinates.size()) return out;
+  out.coordinates.clear();
+  out.rms_moment_arm.clear();
+  out.max_moment_arm.clear();
+  for (std::size_t i : kept) {
+    out.coordinates.push_back(s.coordinates[i]);
+    if (i < s.rms_moment_arm.size()) out.rms_moment_arm.push_back(s.rms_moment_arm[i]);
+    if (i < s.max_moment_arm.size()) out.max_moment_arm.push_back(s.max_moment_arm[i]);
+  }
+  std::map<std::vector<int>, double> terms;  // exponents of the kept coordinates → coefficient
+  for (std::size_t k = 0; k < s.exponents.size(); ++k) {
+    double c = s.coefficients[k];
+    std::vector<int> e;
+    for (std::size_t i = 0; i < s.coordinates.size(); ++i) {
+      const auto h = held.find(s.coordinates[i]);
+      if (h == held.end()) {
+        e.push_back(s.exponents[k][i]);
+      } else {
+        c *= std::pow(h->second, s.exponents[k][i]);
+      }
+    }
+    terms[e] += c;
+  }
+  // In the order a surrogate file lists them, so that the result can be written as fitted.
+  out.exponents = polynomial_exponents(static_cast<int>(kept.size()), s.order);
+  out.coefficients.assign(out.exponents.size(), 0.0);
+  for (std::size_t k = 0; k < out.exponents.size(); ++k) {
+    const auto t = terms.find(out.exponents[k]);
+    if (t != terms.end()) out.coefficients[k] = t->second;
+  }
+  return out;
+}
+
 }  // namespace gaitopt

@@ -56,6 +56,12 @@ struct MuscleSurrogate {
   }
 };
 
+/// The surrogate on the slice where the coordinates in `held` (model index → value, e.g. the
+/// locked ones) take their values: each term's powers of a held coordinate fold into its
+/// coefficient, equal terms merge, and the coordinate is dropped with its moment arm. Exact:
+/// the result equals the fitted polynomial on that slice.
+MuscleSurrogate hold_coordinates(const MuscleSurrogate& surrogate, const std::map<int, double>& held);
+
 struct SurrogateFitOptions {
   int samples = 1500;
   unsigned seed = 1;

@@ -9,6 +9,7 @@ problem: tracking3d
 model:
   file: ../../data/models/subject1_3d.yaml
   surrogates: ../../data/surrogates/subject1_3d.yaml
+  gravity: [0, -9.81, 0]     # the seed paper's (the model file's is 9.80665)
   contact_friction: smooth   # the paper: plain min() in the friction law
 tracking:
   window: [3.45, 4.25]       # s of the trial gait_1 (data/tracking3d/)

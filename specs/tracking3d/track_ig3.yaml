@@ -10,6 +10,7 @@ problem: tracking3d
 model:
   file: ../../data/models/subject1_3d.yaml
   surrogates: ../../data/surrogates/subject1_3d.yaml
+  gravity: [0, -9.81, 0]     # the seed paper's (the model file's is 9.80665)
   contact_friction: paper
 tracking:
   window: [3.45, 4.25]

@@ -1,5 +1,6 @@
 // Spec parsing: defaults, --set overrides and the error messages users see (by pattern).
 
+#include <filesystem>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -383,7 +384,9 @@ TEST(SharedOptions, TheRunRecordHasEveryOptionByName) {
 TEST(SharedOptions, AnEmptyPathWrittenAsDefaultReadsBackAsTheDefault) {
   const std::string f = write_spec("cache_default", kMinimal);
   EXPECT_EQ(load_spec(f, {"codegen.cache_dir=default"}).codegen.cache_dir, "");
-  EXPECT_EQ(load_spec(f, {"codegen.cache_dir=./default"}).codegen.cache_dir, "./default");
+  // A folder named default is a path, made absolute like every path a spec gives.
+  EXPECT_EQ(load_spec(f, {"codegen.cache_dir=./default"}).codegen.cache_dir,
+            std::filesystem::absolute("default").string());
 }
 
 // A mode this build lacks (adolc without ADOL-C) is refused with the reason and the others.

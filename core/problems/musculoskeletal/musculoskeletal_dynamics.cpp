@@ -1,5 +1,7 @@
 #include "core/problems/musculoskeletal/musculoskeletal_dynamics.hpp"
 
+#include <map>
+
 #include "core/common/error.hpp"
 
 namespace gaitopt {
@@ -22,12 +24,13 @@ MusculoskeletalDynamics::MusculoskeletalDynamics(std::string name, const ModelFi
       throw Error(fmt::format("{}: surrogate {} is for '{}', muscle {} is '{}'", name_, i,
                               surrogates_[i].muscle, i, model.muscles[i].name));
     }
+    // A surrogate fitted with a coordinate the model (or the spec, model.lock) holds is
+    // evaluated on the slice at the held value: exact for the polynomial, no re-fit needed.
+    std::map<int, double> held;
     for (int c : surrogates_[i].coordinates) {
-      if (dof_of_[c] < 0) {
-        throw Error(fmt::format("{}: the surrogate of '{}' uses a locked coordinate", name_,
-                                surrogates_[i].muscle));
-      }
+      if (dof_of_[c] < 0) held[c] = model.model.coordinates[c].default_value;
     }
+    if (!held.empty()) surrogates_[i] = hold_coordinates(surrogates_[i], held);
   }
 }
 

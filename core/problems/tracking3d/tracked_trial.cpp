@@ -10,11 +10,24 @@
 namespace gaitopt {
 namespace {
 
+// A column's values; a NaN or an infinity is an error naming the file, row and column.
 std::vector<double> column_values(const MotionTable& t, int c) {
   std::vector<double> v;
   v.reserve(t.rows.size());
-  for (const auto& row : t.rows) v.push_back(row[c]);
+  for (const auto& row : t.rows) {
+    if (!std::isfinite(row[c])) {
+      throw Error(fmt::format("{}: row {} of column '{}' is {}; every value a problem uses must be "
+                              "a finite number", t.file, v.size() + 1, t.columns[c], row[c]));
+    }
+    v.push_back(row[c]);
+  }
   return v;
+}
+
+// The IK column of a coordinate: its name, or the column TrialProcessing::columns maps it to.
+std::string ik_column(const std::string& coordinate, const TrialProcessing& o) {
+  const auto it = o.columns.find(coordinate);
+  return it == o.columns.end() ? coordinate : it->second;
 }
 
 int require_column(const MotionTable& t, const std::vector<std::string>& names, const char* what) {
@@ -97,7 +110,8 @@ FilteredIk filter_ik(const MotionTable& ik, const std::vector<std::string>& coor
   f.qdot.resize(n);
   f.qddot.resize(n);
   for (int c = 0; c < n; ++c) {
-    std::vector<double> y = column_values(ik, require_column(ik, {coordinates[c]}, coordinates[c].c_str()));
+    const std::string column = ik_column(coordinates[c], o);
+    std::vector<double> y = column_values(ik, require_column(ik, {column}, coordinates[c].c_str()));
     if (rotational[c]) {
       for (double& v : y) v *= to_rad;
     }
@@ -115,7 +129,9 @@ FilteredIk filter_ik(const MotionTable& ik, const std::vector<std::string>& coor
 // §3.7: min/max over the trial (both sides for bilateral coordinates), widened by the range's
 // own width; scale = max(|lower|, |upper|).
 std::vector<TrackedCoordinateBounds> coordinate_bounds(const FilteredIk& ik,
-                                                       const std::vector<std::string>& coordinates) {
+                                                       const std::vector<std::string>& coordinates,
+                                                       const std::vector<bool>& rotational,
+                                                       std::vector<std::string>& notes) {
   auto range_of = [&](const std::vector<std::vector<double>>& series, int c) {
     const auto [lo, hi] = std::minmax_element(series[c].begin(), series[c].end());
     std::pair<double, double> r{*lo, *hi};
@@ -133,6 +149,31 @@ std::vector<TrackedCoordinateBounds> coordinate_bounds(const FilteredIk& ik,
     std::tie(b.q_lower, b.q_upper) = range_of(ik.q, static_cast<int>(c));
     std::tie(b.qdot_lower, b.qdot_upper) = range_of(ik.qdot, static_cast<int>(c));
     std::tie(b.qddot_lower, b.qddot_upper) = range_of(ik.qddot, static_cast<int>(c));
+    const ConstantCoordinateRule& rule = rotational[c] ? kConstantRotation : kConstantTranslation;
+    // The range before widening (both sides of a bilateral coordinate): near-constant when
+    // neither side moves.
+    auto unwidened = [](double lower, double upper) {
+      const double width = (upper - lower) / 3;
+      return std::pair<double, double>{lower + width, upper - width};
+    };
+    const auto [lo, hi] = unwidened(b.q_lower, b.q_upper);
+    if (hi - lo < rule.below) {
+      const auto [dlo, dhi] = unwidened(b.qdot_lower, b.qdot_upper);
+      const auto [alo, ahi] = unwidened(b.qddot_lower, b.qddot_upper);
+      b.q_lower = lo - rule.q;
+      b.q_upper = hi + rule.q;
+      b.qdot_lower = dlo - rule.qdot;
+      b.qdot_upper = dhi + rule.qdot;
+      b.qddot_lower = alo - rule.qddot;
+      b.qddot_upper = ahi + rule.qddot;
+      const double show = rotational[c] ? 180 / M_PI : 1.0;
+      const char* unit = rotational[c] ? "°" : " m";
+      notes.push_back(fmt::format(
+          "{} is near-constant in the IK ({:.4g}{} to {:.4g}{}): bounds from its value ± {:.4g}{} "
+          "(q̇ ± {:.4g}, q̈ ± {:.4g} {}) instead of its range widened by its width",
+          coordinates[c], lo * show, unit, hi * show, unit, rule.q * show, unit, rule.qdot,
+          rule.qddot, rotational[c] ? "rad/s, rad/s²" : "m/s, m/s²"));
+    }
     b.q_scale = std::max(std::abs(b.q_lower), std::abs(b.q_upper));
     b.qdot_scale = std::max(std::abs(b.qdot_lower), std::abs(b.qdot_upper));
     b.qddot_scale = std::max(std::abs(b.qddot_lower), std::abs(b.qddot_upper));
@@ -151,7 +192,8 @@ std::vector<std::vector<double>> generalized_forces(const MotionTable& id,
   std::vector<std::vector<double>> forces(at.size(), std::vector<double>(coordinates.size()));
   for (std::size_t c = 0; c < coordinates.size(); ++c) {
     const std::string& name = coordinates[c];
-    const int col = require_column(id, {name + (rotational[c] ? "_moment" : "_force"), name},
+    const std::string column = ik_column(name, o);
+    const int col = require_column(id, {column + (rotational[c] ? "_moment" : "_force"), column},
                                    fmt::format("the generalized force of '{}'", name).c_str());
     const std::vector<double> y = column_values(id, col);
     for (std::size_t k = 0; k < at.size(); ++k) forces[k][c] = interpolate_linear(id_time, y, at[k]);
@@ -251,7 +293,7 @@ TrackedTrial process_trial(const MotionTable& ik, const MotionTable& id, const M
   for (int k = 0; k < samples; ++k) {
     for (int c = 0; c < n; ++c) t.q[k][c] = interpolate_linear(filtered.time, filtered.q[c], t.time[k]);
   }
-  t.bounds = coordinate_bounds(filtered, coordinates);
+  t.bounds = coordinate_bounds(filtered, coordinates, rotational, t.notes);
   t.generalized_force = generalized_forces(id, coordinates, rotational, t.time, o);
   process_ground_reactions(grf, o, t);
   return t;

@@ -8,6 +8,8 @@
 // derives from the whole trial.
 
 #include <array>
+#include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,7 +32,21 @@ struct TrialProcessing {
   /// Column prefixes of each foot's plate in the GRF file: <prefix>force_v{x,y,z},
   /// <prefix>force_p{x,y,z}, <prefix>torque_{x,y,z}.
   std::string grf_prefix_right = "1_ground_", grf_prefix_left = "ground_";
+  /// IK and ID columns of coordinates whose names differ in the files (model name → the IK
+  /// column; the ID column is that name with _moment or _force, or the name itself).
+  std::map<std::string, std::string> columns;
 };
+
+/// A coordinate whose filtered range over the trial is below this is near-constant (an mtp
+/// angle or a lumbar rotation set to 0 by the IK): a range widened by its own width would be
+/// empty and its scale zero, so its q, q̇ and q̈ bounds are its range ± the margins below. The
+/// paper's subject moves every coordinate by 4.4° (pelvis tilt) or 3.3 cm (pelvis_tz) at least.
+struct ConstantCoordinateRule {
+  double below;            ///< range under which a coordinate is near-constant [m or rad]
+  double q, qdot, qddot;   ///< margins [m, m/s, m/s²] or [rad, rad/s, rad/s²]
+};
+inline constexpr ConstantCoordinateRule kConstantTranslation{0.005, 0.02, 0.2, 2.0};
+inline constexpr ConstantCoordinateRule kConstantRotation{M_PI / 180, 10 * M_PI / 180, 1.0, 10.0};
 
 /// Bounds and scale of one coordinate, its speed and acceleration (physical units).
 struct TrackedCoordinateBounds {
@@ -60,6 +76,9 @@ struct TrackedTrial {
   /// Times [s] at which each foot's measured vertical GRF rises through 20 N (heel strikes),
   /// over the whole GRF file: [0] right, [1] left.
   std::array<std::vector<double>, 2> heel_strikes;
+
+  /// Coordinates held near-constant in the trial and the margins they got, for the report.
+  std::vector<std::string> notes;
 
   /// The filtered IK over the whole trial (for guesses that sample it elsewhere).
   std::vector<double> trial_time;

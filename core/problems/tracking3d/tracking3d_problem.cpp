@@ -50,6 +50,18 @@ std::vector<FootSphere> paper_foot_spheres() {
           {"s6", "toes_r", {0.045, -0.0214476, 0.0618569567549652}, 0.032}};
 }
 
+std::string sphere_set_text(const Tracking3dOptions& o) {
+  const std::size_t n = o.spheres.size();
+  if (o.sphere_set == "model") {
+    return fmt::format("contact spheres: the model's own ({} per foot, from its model file)", n);
+  }
+  if (o.sphere_set == "paper_subject1") {
+    return fmt::format("contact spheres: the seed paper's {} per foot for its subject1 "
+                       "(model.contact.spheres: paper_subject1)", n);
+  }
+  return fmt::format("contact spheres: the {} per foot listed in the spec", n);
+}
+
 std::vector<std::string> Tracking3dProblem::dof_names(const ModelFile& model) {
   std::vector<std::string> names;
   for (int c : model.model.dofs()) names.push_back(model.model.coordinates[c].name);

@@ -51,6 +51,9 @@ struct ContactCalibration {
 
 struct Tracking3dOptions {
   std::vector<FootSphere> spheres;
+  /// Where the spheres come from, for the report: "model" (the model file's own), a named set
+  /// ("paper_subject1") or "spec" (listed in the spec).
+  std::string sphere_set = "spec";
   SmoothContactParameters contact;  ///< force-law constants of every sphere
   ContactCalibration calibration;
   Tracking3dWeights weights;
@@ -71,6 +74,10 @@ std::map<std::string, PassiveJointTorque> paper_passive_torques_3d();
 
 /// The seed paper's six right-foot spheres with their generic locations and radii (§3.2).
 std::vector<FootSphere> paper_foot_spheres();
+
+/// Which contact spheres ran, in words: "the model's own (…)", "the seed paper's …" or "as
+/// listed in the spec".
+std::string sphere_set_text(const Tracking3dOptions& options);
 
 /// What a mesh point produces besides the constraints (for the objective and the report).
 template <class S>

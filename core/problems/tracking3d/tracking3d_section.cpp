@@ -1,10 +1,12 @@
 #include "core/problems/tracking3d/tracking3d_section.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "core/io/model_file.hpp"
 #include "core/io/motion_file.hpp"
+#include "core/problems/musculoskeletal/coordinate_locks.hpp"
 
 namespace gaitopt {
 namespace fs = std::filesystem;
@@ -32,12 +34,75 @@ std::string dof_list(const ModelFile& m) {
   return fmt::format("{}", fmt::join(names, ", "));
 }
 
+// The model's own spheres as the right foot's set: the spheres on bodies ending in _r, each
+// with its mirror image (z → −z, same radius) on the _l body; the force law is the model's
+// when every sphere has the same one.
+void model_spheres(MapReader& contact, const ModelFile& model, Tracking3dOptions& o) {
+  if (model.contacts.empty()) {
+    contact.fail("spheres", fmt::format(
+        "the model ({}) has no contact spheres, and a muscle-driven walking problem needs foot "
+        "contact: set model.contact.spheres to paper_subject1 (the seed paper's six spheres per "
+        "foot, placed for its subject's calcn and toes) or list the right foot's spheres "
+        "[{{name, body, location, radius}}] (docs/own-model.md)", model.model.name));
+  }
+  const auto body_name = [&](const ContactSphere& c) { return model.model.bodies[c.body].name; };
+  const SmoothContactParameters& law = model.contacts.front().parameters;
+  o.spheres.clear();
+  int left = 0;
+  for (const ContactSphere& c : model.contacts) {
+    const SmoothContactParameters& p = c.parameters;
+    if (p.stiffness != law.stiffness || p.dissipation != law.dissipation ||
+        p.static_friction != law.static_friction || p.dynamic_friction != law.dynamic_friction ||
+        p.viscous_friction != law.viscous_friction || p.transition_velocity != law.transition_velocity) {
+      contact.fail("spheres", fmt::format("the model's sphere '{}' has a force law of its own; "
+                                          "tracking3d uses one for every sphere: list the spheres "
+                                          "and set model.contact's constants", c.name));
+    }
+    const std::string body = body_name(c);
+    if (!body.ends_with("_r")) {
+      left += body.ends_with("_l");
+      continue;
+    }
+    const std::string twin = body.substr(0, body.size() - 2) + "_l";
+    bool mirrored = false;
+    for (const ContactSphere& d : model.contacts) {
+      mirrored |= body_name(d) == twin && std::abs(d.radius - c.radius) < 1e-9 &&
+                  std::abs(d.center.x - c.center.x) < 1e-9 && std::abs(d.center.y - c.center.y) < 1e-9 &&
+                  std::abs(d.center.z + c.center.z) < 1e-9;
+    }
+    if (!mirrored) {
+      contact.fail("spheres", fmt::format("the model's sphere '{}' on {} has no mirror image on {} "
+                                          "(z negated, same radius); tracking3d treats both feet "
+                                          "alike: list the right foot's spheres instead", c.name,
+                                          body, twin));
+    }
+    std::string name = c.name;
+    if (name.starts_with("SmoothSphereHalfSpaceForce_")) name = name.substr(27);
+    if (name.ends_with("_r")) name.resize(name.size() - 2);
+    o.spheres.push_back({name, body, c.center, c.radius});
+  }
+  if (o.spheres.empty() || left != static_cast<int>(o.spheres.size())) {
+    contact.fail("spheres", fmt::format("the model's {} contact spheres are not a right foot's (bodies "
+                                        "ending in _r) and their mirror images: list the right foot's "
+                                        "spheres instead", model.contacts.size()));
+  }
+  o.contact = law;
+  o.contact.paper_friction_min = false;
+  o.sphere_set = "model";
+}
+
 void read_spheres(MapReader& contact, const ModelFile& model, Tracking3dOptions& o) {
-  const auto spheres = contact.list_of_maps("spheres");
-  if (spheres.empty()) {
-    o.spheres = paper_foot_spheres();
+  if (!contact.has("spheres") || !contact.is_list("spheres")) {
+    const std::string set = contact.choice("spheres", "model", {"model", "paper_subject1"});
+    if (set == "model") {
+      model_spheres(contact, model, o);
+    } else {
+      o.spheres = paper_foot_spheres();
+      o.sphere_set = set;
+    }
     return;
   }
+  const auto spheres = contact.list_of_maps("spheres");
   o.spheres.clear();
   for (MapReader s : spheres) {
     FootSphere f;
@@ -63,6 +128,52 @@ void read_spheres(MapReader& contact, const ModelFile& model, Tracking3dOptions&
     f.radius = s.number("radius", 0.032, 1e-4, 1.0);
     s.finish();
     o.spheres.push_back(f);
+  }
+  o.sphere_set = "spec";
+}
+
+// Every degree of freedom has its IK and ID columns, and every value the problem will read is
+// a finite number: located errors in `validate`, saying how to lock or map a coordinate.
+void check_trial_columns(MapReader& t, const ModelFile& model, const Tracking3dFiles& files,
+                         const TrialProcessing& processing) {
+  const MotionTable ik = read_motion_table(files.ik), id = read_motion_table(files.id),
+                    grf = read_motion_table(files.grf);
+  auto require_finite = [&](const MotionTable& table, int column, const char* key) {
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+      if (!std::isfinite(table.rows[r][column])) {
+        t.fail(key, fmt::format("'{}': row {} of column '{}' is {}; every value the problem uses "
+                                "must be a finite number", table.file, r + 1,
+                                table.columns[column], table.rows[r][column]));
+      }
+    }
+  };
+  for (int c : model.model.dofs()) {
+    const Coordinate& co = model.model.coordinates[c];
+    const auto mapped = processing.columns.find(co.name);
+    const std::string column = mapped == processing.columns.end() ? co.name : mapped->second;
+    const int in_ik = ik.column(column);
+    if (in_ik < 0) {
+      t.fail(mapped == processing.columns.end() ? "ik" : "columns",
+             fmt::format("'{}' has no column '{}' for the model's coordinate '{}': lock it "
+                         "(model.lock: [{}], held at the model's default) or map it to a column "
+                         "(tracking.columns: {{{}: <column>}})", files.ik, column, co.name,
+                         co.name, co.name));
+    }
+    require_finite(ik, in_ik, "ik");
+    int in_id = id.column(column + (co.rotational ? "_moment" : "_force"));
+    if (in_id < 0) in_id = id.column(column);
+    if (in_id < 0) {
+      t.fail("id", fmt::format("'{}' has no column '{}{}' (nor '{}') for the model's coordinate "
+                               "'{}': lock it or map it (tracking.columns)", files.id, column,
+                               co.rotational ? "_moment" : "_force", column, co.name));
+    }
+    require_finite(id, in_id, "id");
+  }
+  for (const std::string& prefix : {processing.grf_prefix_right, processing.grf_prefix_left}) {
+    for (const char* q : {"force_vx", "force_vy", "force_vz", "force_px", "force_py", "force_pz", "torque_y"}) {
+      const int c = grf.column(prefix + q);
+      if (c >= 0) require_finite(grf, c, "grf");
+    }
   }
 }
 
@@ -98,17 +209,21 @@ void Tracking3dSection::read_problem(MapReader& top) {
   MapReader m = top.map("model");
   files.model = m.existing_file("file", (data / "models" / "subject1_3d.yaml").string());
   files.surrogates = m.existing_file("surrogates", (data / "surrogates" / "subject1_3d.yaml").string());
-  const ModelFile model = load_model(files.model);
+  const ModelFile unlocked = load_model(files.model);
+  locks = read_coordinate_locks(m, unlocked);
+  const ModelFile model = with_coordinate_locks(unlocked, locks);
+  // The model's gravity unless the spec gives one (the paper's specs give its 9.81 m/s²).
+  o.gravity = model.model.gravity;
   if (m.has("gravity")) o.gravity = vec3(m.numbers("gravity", 3));
-  o.contact.paper_friction_min = m.choice("contact_friction", "smooth", {"smooth", "paper"}) == "paper";
   MapReader contact = m.map("contact");
-  o.contact.stiffness = contact.number("stiffness", 1e6, 1, 1e12);
-  o.contact.dissipation = contact.number("dissipation", 2.0, 1e-6, 1e3);
-  o.contact.static_friction = contact.number("static_friction", 0.8, 0, 10);
-  o.contact.dynamic_friction = contact.number("dynamic_friction", 0.8, 0, 10);
-  o.contact.viscous_friction = contact.number("viscous_friction", 0.5, 0, 1e3);
-  o.contact.transition_velocity = contact.number("transition_velocity", 0.2, 1e-6, 100);
-  read_spheres(contact, model, o);
+  read_spheres(contact, model, o);  // first: the model's spheres bring their force law
+  o.contact.paper_friction_min = m.choice("contact_friction", "smooth", {"smooth", "paper"}) == "paper";
+  o.contact.stiffness = contact.number("stiffness", o.contact.stiffness, 1, 1e12);
+  o.contact.dissipation = contact.number("dissipation", o.contact.dissipation, 1e-6, 1e3);
+  o.contact.static_friction = contact.number("static_friction", o.contact.static_friction, 0, 10);
+  o.contact.dynamic_friction = contact.number("dynamic_friction", o.contact.dynamic_friction, 0, 10);
+  o.contact.viscous_friction = contact.number("viscous_friction", o.contact.viscous_friction, 0, 1e3);
+  o.contact.transition_velocity = contact.number("transition_velocity", o.contact.transition_velocity, 1e-6, 100);
   contact.finish();
   read_passive(m, model, o);
   MapReader actuators = m.map("actuators");
@@ -121,13 +236,19 @@ void Tracking3dSection::read_problem(MapReader& top) {
   files.ik = t.existing_file("ik", (data / "tracking3d" / "ik_gait_1.mot").string());
   files.id = t.existing_file("id", (data / "tracking3d" / "id_gait_1.sto").string());
   files.grf = t.existing_file("grf", (data / "tracking3d" / "grf_gait_1.mot").string());
-  // Subject1's mean EMG (reference data): shown beside the activations when present.
-  const std::string emg = (fs::path(shared_data_dir()) / "experimental" / "subject1" / "EMG_mean_std.csv").string();
-  if (t.has("emg")) {
-    files.emg = t.existing_file("emg", emg);
+  // Mean EMG over the gait cycle, drawn beside the activations (not tracked): the file given,
+  // none for `none`; by default the paper subject's when the model is the paper's subject1 and
+  // the shared data are present, else none.
+  const std::string subject1_emg =
+      (fs::path(shared_data_dir()) / "experimental" / "subject1" / "EMG_mean_std.csv").string();
+  std::error_code ec;
+  paper_subject = fs::equivalent(files.model, data / "models" / "subject1_3d.yaml", ec);
+  if (t.has("emg") && t.string("emg", "") == "none") {
+    files.emg.clear();
+  } else if (t.has("emg")) {
+    files.emg = t.existing_file("emg", "");
   } else {
-    t.path("emg", "");  // mark the key as known
-    files.emg = fs::is_regular_file(emg) ? emg : "";
+    files.emg = paper_subject && fs::is_regular_file(subject1_emg) ? subject1_emg : "";
     if (!files.emg.empty()) t.uses_file(files.emg);
   }
   if (t.has("window")) {
@@ -160,6 +281,16 @@ void Tracking3dSection::read_problem(MapReader& top) {
   processing.grf_prefix_right = plates.string("right", "1_ground_");
   processing.grf_prefix_left = plates.string("left", "ground_");
   plates.finish();
+  MapReader columns = t.map("columns");
+  for (const std::string& name : columns.keys()) {
+    if (!is_dof(model, name)) {
+      columns.fail(name, fmt::format("'{}' is not a degree of freedom of the model; they are: {}",
+                                     name, dof_list(model)));
+    }
+    processing.columns[name] = columns.string(name, "");
+  }
+  columns.finish();
+  check_trial_columns(t, model, files, processing);
   if (t.has("untracked")) {
     o.untracked_coordinates = t.strings("untracked");
     for (const std::string& name : o.untracked_coordinates) {
@@ -246,6 +377,7 @@ void Tracking3dSection::emit_problem(YAML::Emitter& e) const {
   e << YAML::Key << "model" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "file" << YAML::Value << files.model;
   e << YAML::Key << "surrogates" << YAML::Value << files.surrogates;
+  emit_coordinate_locks(e, locks);
   e << YAML::Key << "gravity" << YAML::Value;
   emit_vec3(e, o.gravity);
   e << YAML::Key << "contact_friction" << YAML::Value << (o.contact.paper_friction_min ? "paper" : "smooth");
@@ -263,7 +395,8 @@ void Tracking3dSection::emit_problem(YAML::Emitter& e) const {
     emit_vec3(e, f.location);
     e << YAML::Key << "radius" << YAML::Value << f.radius << YAML::EndMap;
   }
-  e << YAML::EndSeq << YAML::EndMap;
+  e << YAML::EndSeq << YAML::Comment(sphere_set_text(o));
+  e << YAML::EndMap;
   e << YAML::Key << "passive_torques" << YAML::Value << YAML::BeginSeq;
   for (const auto& [name, t] : o.passive_torques) {
     e << YAML::Flow << YAML::BeginMap << YAML::Key << "coordinate" << YAML::Value << name
@@ -292,6 +425,11 @@ void Tracking3dSection::emit_problem(YAML::Emitter& e) const {
     << (processing.sampling == TrackingSampling::kPaper ? "paper" : "mesh");
   e << YAML::Key << "ik_cutoff_hz" << YAML::Value << processing.ik_cutoff_hz;
   e << YAML::Key << "acceleration_cutoff_hz" << YAML::Value << processing.acceleration_cutoff_hz;
+  if (!processing.columns.empty()) {
+    e << YAML::Key << "columns" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (const auto& [name, column] : processing.columns) e << YAML::Key << name << YAML::Value << column;
+    e << YAML::EndMap;
+  }
   e << YAML::Key << "untracked" << YAML::Value << YAML::Flow << o.untracked_coordinates;
   e << YAML::EndMap;
 

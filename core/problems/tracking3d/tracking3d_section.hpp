@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/io/data_dirs.hpp"
+#include "core/problems/musculoskeletal/coordinate_locks.hpp"
 #include "core/problems/problem_section.hpp"
 #include "core/problems/tracking3d/tracked_trial.hpp"
 #include "core/problems/tracking3d/tracking3d_guess.hpp"
@@ -28,6 +29,8 @@ class Tracking3dSection : public ProblemSection {
   Tracking3dOptions options;  ///< spheres, contact, passive torques, weights, calibration
   TrialProcessing processing;
   Tracking3dGuessOptions guess;
+  std::vector<CoordinateLock> locks;  ///< model.lock: coordinates the spec holds fixed
+  bool paper_subject = false;  ///< the model is the seed paper's subject1 (its figures compare)
 
   void read_problem(MapReader& top) override;
   void read_guess(MapReader& top, const TranscriptionOptions& transcription) override;

@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::unique_ptr<Tracking3dProblem> make_problem(const Tracking3dSection& s, int intervals) {
-  const ModelFile model = load_model(s.files.model);
+  const ModelFile model = with_coordinate_locks(load_model(s.files.model), s.locks);
   TrackedTrial trial = process_trial(
       read_motion_table(s.files.ik), read_motion_table(s.files.id), read_motion_table(s.files.grf),
       Tracking3dProblem::dof_names(model), Tracking3dProblem::dof_rotational(model),
@@ -57,6 +57,9 @@ class Tracking3dSession : public ProblemSession {
       notes_.push_back(fmt::format("ideal torque actuators (no muscle spans them): {}",
                                    fmt::join(actuated, ", ")));
     }
+    if (!section_.locks.empty()) notes_.push_back(coordinate_locks_note(section_.locks));
+    for (const std::string& n : problem_->trial().notes) notes_.push_back(n);
+    notes_.push_back(sphere_set_text(section_.options));
     const int np = problem_->description().n_parameters;
     notes_.push_back(np == 0 ? std::string("contact model as given (no calibrated parameters)")
                              : fmt::format("{} contact parameters calibrated (shared by both feet)", np));
@@ -113,10 +116,11 @@ class Tracking3dSession : public ProblemSession {
     const MeanSd r2 = r2_mean_sd(curves);
     const double r2_mean = r2.mean, r2_sd = r2.sd;
     std::string section = "## Tracking\n\n";
-    section += fmt::format("R² over the {} curves of the paper's Fig 5: {:.3f} ± {:.3f} (mean ± "
-                           "SD; the paper: 0.95 ± 0.17). Simulated mesh point k against tracking "
-                           "sample k; R² = max(0, 1 − Σ(y − f)²/Σ(y − ȳ)²) (docs/formulation.md §4.2).\n\n",
-                           curves.size(), r2_mean, r2_sd);
+    section += fmt::format("R² over the {} tracked curves{}: {:.3f} ± {:.3f} (mean ± SD{}). "
+                           "Simulated mesh point k against tracking sample k; R² = max(0, 1 − "
+                           "Σ(y − f)²/Σ(y − ȳ)²) (docs/formulation.md §4.2).\n\n",
+                           curves.size(), section_.paper_subject ? " of the paper's Fig 5" : "",
+                           r2_mean, r2_sd, section_.paper_subject ? "; the paper: 0.95 ± 0.17" : "");
     section += gait_curves_table(curves);
     section += "\n## Contact spheres\n\n| sphere | body | x [mm] | z [mm] | radius [mm] | generic x / z / radius [mm] |\n|---|---|---:|---:|---:|---|\n";
     const ModelFile& m = p.model();
