@@ -72,6 +72,8 @@ gaitopt_test(predictive2d_cli_test app/predictive2d_cli_test.cpp)
 add_dependencies(predictive2d_cli_test gaitopt)
 gaitopt_test(tracking3d_cli_test app/tracking3d_cli_test.cpp)
 add_dependencies(tracking3d_cli_test gaitopt)
+gaitopt_test(own_model_cli_test app/own_model_cli_test.cpp)
+add_dependencies(own_model_cli_test gaitopt)
 
 # Simbody is the oracle. Debian's Simbody 3.7 was built without NDEBUG and its State layout
 # depends on it, so code including its headers must not define NDEBUG (simbody#701).

@@ -66,7 +66,13 @@ void report_memory_failure(RunRecord& record) {
 
 void write_report(ReportFolder& folder, RunRecord& record) {
   record.files.push_back("metrics.json — machine-readable results (keys in docs/reports.md)");
+  record.files.push_back("spec.yaml — the effective spec, every default filled in and every path "
+                         "absolute: `gaitopt solve spec.yaml` runs it again");
   try {
+    write_file_atomically((folder.staging() / "spec.yaml").string(),
+                          "# The effective spec of this report (gaitopt solve " +
+                              std::filesystem::path(record.spec_file).filename().string() +
+                              "), re-runnable as it stands.\n" + record.spec_yaml + "\n");
     write_summary_md((folder.staging() / "summary.md").string(), record);
     write_metrics_json((folder.staging() / "metrics.json").string(), record);
   } catch (const FileWriteError& e) {
@@ -87,7 +93,7 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   RunOutcome outcome;
   RunRecord& record = outcome.record;
   outcome.output_dir = output_dir;
-  record.spec_file = spec.file;
+  record.spec_file = std::filesystem::absolute(spec.file).lexically_normal().string();
   record.spec_yaml = effective_spec_yaml(spec);
   record.spec_hash = spec_hash(spec);
   record.solver = spec.solver;

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -271,6 +272,43 @@ TEST(SurrogateFile, MusclesMustBeTheModelsOneEach) {
               ::testing::ThrowsMessage<Error>(::testing::AllOf(
                   ::testing::HasSubstr("missing.yaml: no surrogate for muscle 'bifemsh_r'"),
                   ::testing::HasSubstr("18 muscles, 17 surrogates"))));
+}
+
+}  // namespace
+}  // namespace gaitopt
+
+namespace gaitopt {
+namespace {
+
+// model.lock: a surrogate held at a coordinate's value equals the fitted polynomial on that
+// slice — length and the remaining moment arms — and has the basis a surrogate file lists.
+TEST(Surrogate, HoldingACoordinateIsTheFittedPolynomialOnItsSlice) {
+  MuscleSurrogate s;
+  s.muscle = "m";
+  s.coordinates = {2, 5, 7};
+  s.order = 4;
+  s.exponents = polynomial_exponents(3, 4);
+  for (std::size_t k = 0; k < s.exponents.size(); ++k) s.coefficients.push_back(0.02 * std::sin(1.0 + k));
+  s.rms_moment_arm = {1e-3, 2e-3, 3e-3};
+  s.max_moment_arm = {4e-3, 5e-3, 6e-3};
+  const double held = -0.37;
+  const MuscleSurrogate r = hold_coordinates(s, {{5, held}});
+  ASSERT_EQ(r.coordinates, (std::vector<int>{2, 7}));
+  EXPECT_EQ(r.exponents, polynomial_exponents(2, 4));
+  EXPECT_EQ(r.rms_moment_arm, (std::vector<double>{1e-3, 3e-3}));
+  for (double a : {-0.8, 0.1, 0.9}) {
+    for (double b : {-0.5, 0.4}) {
+      const double full[3] = {a, held, b}, slice[2] = {a, b};
+      EXPECT_NEAR(r.length(slice), s.length(full), 1e-14);
+      EXPECT_NEAR(r.moment_arm(slice, 0), s.moment_arm(full, 0), 1e-14);
+      EXPECT_NEAR(r.moment_arm(slice, 1), s.moment_arm(full, 2), 1e-14);
+    }
+  }
+  // Holding every coordinate leaves the constant length on that point.
+  const MuscleSurrogate all = hold_coordinates(s, {{2, 0.2}, {5, held}, {7, -0.1}});
+  const double point[3] = {0.2, held, -0.1};
+  EXPECT_TRUE(all.coordinates.empty());
+  EXPECT_NEAR(all.length(static_cast<const double*>(nullptr)), s.length(point), 1e-14);
 }
 
 }  // namespace

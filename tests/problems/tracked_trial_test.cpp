@@ -211,3 +211,83 @@ TEST(TrackedTrial, ErrorsNameTheFileAndWhatIsMissing) {
 
 }  // namespace
 }  // namespace gaitopt
+
+namespace gaitopt {
+namespace {
+
+// A coordinate the IK holds constant (lumbar_rotation at 0 in every row; mtp, commonly) gets
+// bounds and scales from its value and the stated margins, never a zero range and a NaN
+// scale. Before: bounds [−0, 0], scale 0, and IPOPT stopped at iteration 0 on NaN.
+TEST(TrackedTrial, AConstantCoordinateGetsItsValuePlusTheMarginNotAnEmptyRange) {
+  const Coordinates c = model_coordinates();
+  MotionTable ik = read_motion_table(data("ik_gait_1.mot"));
+  const int col = ik.column("lumbar_rotation");
+  ASSERT_GE(col, 0);
+  for (auto& row : ik.rows) row[col] = 0.0;
+  const TrackedTrial t = process_trial(ik, read_motion_table(data("id_gait_1.sto")),
+                                       read_motion_table(data("grf_gait_1.mot")), c.names,
+                                       c.rotational, 10, TrialProcessing{});
+  const TrackedCoordinateBounds& b = t.bounds[index_of(t, "lumbar_rotation")];
+  EXPECT_NEAR(b.q_lower, -kConstantRotation.q, 1e-12);
+  EXPECT_NEAR(b.q_upper, kConstantRotation.q, 1e-12);
+  EXPECT_NEAR(b.q_scale, kConstantRotation.q, 1e-12);
+  EXPECT_NEAR(b.qdot_upper - b.qdot_lower, 2 * kConstantRotation.qdot, 1e-9);
+  EXPECT_NEAR(b.qddot_upper - b.qddot_lower, 2 * kConstantRotation.qddot, 1e-9);
+  for (const TrackedCoordinateBounds& any : t.bounds) {
+    for (double v : {any.q_lower, any.q_upper, any.q_scale, any.qdot_scale, any.qddot_scale}) {
+      EXPECT_TRUE(std::isfinite(v));
+    }
+    EXPECT_GT(any.q_scale, 0);
+    EXPECT_GT(any.qdot_scale, 0);
+    EXPECT_GT(any.qddot_scale, 0);
+  }
+  ASSERT_EQ(t.notes.size(), 1u);
+  EXPECT_NE(t.notes[0].find("lumbar_rotation is near-constant"), std::string::npos) << t.notes[0];
+
+  // A moving coordinate keeps the paper's rule: its range widened by its own width.
+  const TrackedTrial shipped = shipped_trial(TrackingSampling::kMesh, 10);
+  EXPECT_TRUE(shipped.notes.empty());
+  const TrackedCoordinateBounds& moving = shipped.bounds[index_of(shipped, "lumbar_rotation")];
+  EXPECT_GT(moving.q_upper - moving.q_lower, 3 * 4 * M_PI / 180);
+}
+
+// A NaN in a column the problem uses names the file, the row and the column.
+TEST(TrackedTrial, ANotANumberInTheDataNamesItsRowAndColumn) {
+  const Coordinates c = model_coordinates();
+  MotionTable ik = read_motion_table(data("ik_gait_1.mot"));
+  ik.rows[4][ik.column("knee_angle_r")] = NAN;
+  try {
+    process_trial(ik, read_motion_table(data("id_gait_1.sto")), read_motion_table(data("grf_gait_1.mot")),
+                  c.names, c.rotational, 10, TrialProcessing{});
+    FAIL() << "accepted a NaN";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("row 5 of column 'knee_angle_r' is nan"), std::string::npos) << e.what();
+  }
+}
+
+// tracking.columns: a coordinate read from a column of another name, in the IK and the ID.
+TEST(TrackedTrial, AMappedColumnIsReadForItsCoordinate) {
+  const Coordinates c = model_coordinates();
+  MotionTable ik = read_motion_table(data("ik_gait_1.mot")), id = read_motion_table(data("id_gait_1.sto"));
+  const TrackedTrial plain = shipped_trial(TrackingSampling::kMesh, 10);
+  for (auto& name : ik.columns) {
+    if (name == "knee_angle_r") name = "knee_r_flexion";
+  }
+  for (auto& name : id.columns) {
+    if (name == "knee_angle_r_moment") name = "knee_r_flexion_moment";
+  }
+  TrialProcessing o;
+  EXPECT_THROW(process_trial(ik, id, read_motion_table(data("grf_gait_1.mot")), c.names, c.rotational, 10, o),
+               Error);
+  o.columns["knee_angle_r"] = "knee_r_flexion";
+  const TrackedTrial mapped =
+      process_trial(ik, id, read_motion_table(data("grf_gait_1.mot")), c.names, c.rotational, 10, o);
+  const int k = index_of(mapped, "knee_angle_r");
+  for (int s = 0; s < 10; ++s) {
+    EXPECT_EQ(mapped.q[s][k], plain.q[s][k]);
+    EXPECT_EQ(mapped.generalized_force[s][k], plain.generalized_force[s][k]);
+  }
+}
+
+}  // namespace
+}  // namespace gaitopt

@@ -169,10 +169,10 @@ std::vector<TrackedCoordinateBounds> coordinate_bounds(const FilteredIk& ik,
       const double show = rotational[c] ? 180 / M_PI : 1.0;
       const char* unit = rotational[c] ? "°" : " m";
       notes.push_back(fmt::format(
-          "{} is near-constant in the IK ({:.4g}{} to {:.4g}{}): bounds from its value ± {:.4g}{} "
-          "(q̇ ± {:.4g}, q̈ ± {:.4g} {}) instead of its range widened by its width",
+          "{} is near-constant in the IK ({:.4g}{} to {:.4g}{}): bounds from its value ± {:.4g}{}, "
+          "q̇ ± {:.4g} {}, q̈ ± {:.4g} {} (a range widened by its own width would be empty)",
           coordinates[c], lo * show, unit, hi * show, unit, rule.q * show, unit, rule.qdot,
-          rule.qddot, rotational[c] ? "rad/s, rad/s²" : "m/s, m/s²"));
+          rotational[c] ? "rad/s" : "m/s", rule.qddot, rotational[c] ? "rad/s²" : "m/s²"));
     }
     b.q_scale = std::max(std::abs(b.q_lower), std::abs(b.q_upper));
     b.qdot_scale = std::max(std::abs(b.qdot_lower), std::abs(b.qdot_upper));

@@ -6,6 +6,7 @@
 
 #include "core/io/model_file.hpp"
 #include "core/io/motion_file.hpp"
+#include "core/io/surrogate_file.hpp"
 #include "core/problems/musculoskeletal/coordinate_locks.hpp"
 
 namespace gaitopt {
@@ -177,6 +178,55 @@ void check_trial_columns(MapReader& t, const ModelFile& model, const Tracking3dF
   }
 }
 
+// Every DOF but the floating base is spanned by a muscle (after model.lock) or driven by one of
+// the model's coordinate actuators; the actuators' optimal torque and time constant become
+// the defaults of model.actuators (tracking3d drives them alike).
+void check_actuated_dofs(MapReader& m, const ModelFile& model, const std::string& surrogates,
+                         Tracking3dOptions& o) {
+  const auto fits = read_surrogates_yaml(surrogates, model.model, model.muscles);
+  std::vector<bool> spanned(model.model.coordinates.size(), false), base(spanned);
+  for (const MuscleSurrogate& s : fits) {
+    for (int c : s.coordinates) spanned[c] = true;
+  }
+  for (const Joint& j : model.model.joints) {
+    if (j.parent >= 0) continue;
+    for (const TransformAxis& a : j.axes) {
+      if (a.function.coordinate >= 0) base[a.function.coordinate] = true;
+    }
+  }
+  std::vector<const CoordinateActuatorSpec*> used;
+  for (int c : model.model.dofs()) {
+    if (base[c] || spanned[c]) continue;
+    const CoordinateActuatorSpec* actuator = nullptr;
+    for (const CoordinateActuatorSpec& a : model.actuators) {
+      if (a.coordinate == c) actuator = &a;
+    }
+    if (!actuator) {
+      m.fail("file", fmt::format("the model's coordinate '{}' has neither a muscle (in {}) nor an "
+                                 "actuator: add a CoordinateActuator on it to the .osim and import "
+                                 "it again, or hold it with model.lock",
+                                 model.model.coordinates[c].name, surrogates));
+    }
+    used.push_back(actuator);
+  }
+  if (used.empty()) return;
+  const auto tau = [](const CoordinateActuatorSpec* a) {
+    return a->activation_dynamics ? a->activation_time_constant : 0.035;
+  };
+  bool alike = true;
+  for (const CoordinateActuatorSpec* a : used) {
+    alike &= a->optimal_force == used.front()->optimal_force && tau(a) == tau(used.front());
+  }
+  if (alike) {
+    o.actuator_optimal_force = used.front()->optimal_force;
+    o.actuator_time_constant = tau(used.front());
+  } else if (!m.map("actuators").has("optimal_force") || !m.map("actuators").has("time_constant")) {
+    m.fail("actuators", "the model's torque actuators differ in optimal force or time constant; "
+                        "tracking3d drives them alike: give model.actuators.optimal_force and "
+                        "time_constant");
+  }
+}
+
 void read_passive(MapReader& model_keys, const ModelFile& model, Tracking3dOptions& o) {
   const auto entries = model_keys.list_of_maps("passive_torques");
   if (!model_keys.has("passive_torques")) {
@@ -226,9 +276,10 @@ void Tracking3dSection::read_problem(MapReader& top) {
   o.contact.transition_velocity = contact.number("transition_velocity", o.contact.transition_velocity, 1e-6, 100);
   contact.finish();
   read_passive(m, model, o);
+  check_actuated_dofs(m, model, files.surrogates, o);
   MapReader actuators = m.map("actuators");
-  o.actuator_optimal_force = actuators.number("optimal_force", 150.0, 1e-6, 1e6);
-  o.actuator_time_constant = actuators.number("time_constant", 0.035, 1e-4, 10);
+  o.actuator_optimal_force = actuators.number("optimal_force", o.actuator_optimal_force, 1e-6, 1e6);
+  o.actuator_time_constant = actuators.number("time_constant", o.actuator_time_constant, 1e-4, 10);
   actuators.finish();
   m.finish();
 
@@ -259,11 +310,16 @@ void Tracking3dSection::read_problem(MapReader& top) {
   }
   for (const std::string* file : {&files.ik, &files.id, &files.grf}) {
     // The window must lie inside every file's data: a located error now, not at solve time.
-    const MotionTable table = read_motion_table(*file);
+    const char* key = file == &files.ik ? "ik" : file == &files.id ? "id" : "grf";
+    MotionTable table;
+    try {
+      table = read_motion_table(*file);
+    } catch (const Error& e) {
+      t.fail(key, e.what());
+    }
     const int time = table.column("time");
     if (time < 0 || table.rows.empty()) {
-      t.fail(file == &files.ik ? "ik" : file == &files.id ? "id" : "grf",
-             fmt::format("'{}' has no time column or no rows", *file));
+      t.fail(key, fmt::format("'{}' has no time column or no rows", *file));
     }
     const double first = table.rows.front()[time], last = table.rows.back()[time];
     if (processing.window_start < first - 1e-9 || processing.window_end > last + 1e-9) {

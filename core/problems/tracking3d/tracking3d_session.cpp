@@ -54,8 +54,10 @@ class Tracking3dSession : public ProblemSession {
       actuated.push_back(problem_->trial().coordinates[problem_->actuator_dof(j)]);
     }
     if (!actuated.empty()) {
-      notes_.push_back(fmt::format("ideal torque actuators (no muscle spans them): {}",
-                                   fmt::join(actuated, ", ")));
+      notes_.push_back(fmt::format("torque actuators (the model's; no muscle spans these "
+                                   "coordinates), {:g} N·m, τ {:g} s: {}",
+                                   section_.options.actuator_optimal_force,
+                                   section_.options.actuator_time_constant, fmt::join(actuated, ", ")));
     }
     if (!section_.locks.empty()) notes_.push_back(coordinate_locks_note(section_.locks));
     for (const std::string& n : problem_->trial().notes) notes_.push_back(n);

@@ -1,0 +1,234 @@
+// Your own model and trial, as docs/own-model.md walks through it: an OpenSim model imported
+// (import-osim), its muscle paths fitted (fit-surrogates), then tracked on an OpenSim-format
+// trial at N = 10 with no edit of a model file: gait2392 with its mtp joints locked by the spec
+// and the seed paper's spheres chosen by name, the Falisse 2022 model with its own spheres and
+// an IK whose mtp angles are constant. And the located refusals on the way, and a report's
+// spec.yaml run again from another folder.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include <nlohmann/json.hpp>
+
+#include "core/ad/compiler.hpp"
+#include "tests/app/cli_support.hpp"
+#include "tests/test_support.hpp"
+
+namespace gaitopt {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+fs::path work_dir() {
+  const fs::path d = fs::temp_directory_path() / "gaitopt_own_model_cli";
+  fs::create_directories(d);
+  return d;
+}
+
+std::string compiler_setting() {
+  return ad::libtcc_available() ? " --set codegen.compiler=libtcc" : "";
+}
+
+void write_text(const fs::path& file, const std::string& text) {
+  std::ofstream out(file);
+  out << text;
+}
+
+/// `model`.osim of the shared data imported and its surrogates fitted over the trial's ranges,
+/// once per test run: {model YAML, surrogates}.
+std::pair<std::string, std::string> imported(const std::string& model) {
+  const fs::path yaml = work_dir() / (model + ".yaml"), fit = work_dir() / (model + "_surrogates.yaml");
+  if (!fs::exists(fit)) {
+    const testing::CliRun i = testing::gaitopt("import-osim " + testing::shared_data() + "/models/" +
+                                               model + ".osim -o " + yaml.string());
+    EXPECT_EQ(i.code, 0) << i.output;
+    const testing::CliRun f = testing::gaitopt("fit-surrogates " + yaml.string() + " -o " + fit.string() +
+                                               " --ranges " + testing::source_dir() +
+                                               "/data/tracking3d/ik_gait_1.mot");
+    EXPECT_EQ(f.code, 0) << f.output;
+  }
+  return {yaml.string(), fit.string()};
+}
+
+/// A copy of an OpenSim table with constant columns added (`suffix` after each name).
+std::string with_constant_columns(const std::string& table, const std::vector<std::string>& names,
+                                  const std::string& suffix, const fs::path& out) {
+  std::ifstream in(table);
+  std::ofstream o(out);
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (header && line.rfind("nColumns=", 0) == 0) {
+      line = "nColumns=" + std::to_string(std::stoi(line.substr(9)) + names.size());
+    } else if (!header && !line.empty()) {
+      for (std::size_t k = 0; k < names.size(); ++k) line += "\t0";
+    } else if (header && line.rfind("time", 0) == 0) {
+      for (const std::string& n : names) line += "\t" + n + suffix;
+      header = false;
+    }
+    o << line << "\n";
+  }
+  return out.string();
+}
+
+std::string validate(const std::string& spec_text, const std::string& name) {
+  const fs::path spec = work_dir() / (name + ".yaml");
+  write_text(spec, spec_text);
+  return testing::gaitopt("validate " + spec.string()).output;
+}
+
+// gait2392: its mtp coordinates have no IK column; model.lock holds them at 0 and the surrogate
+// fit (which spans them) is evaluated on that slice; the paper's spheres by name, as the model
+// has none. Measured: 612 iterations, R² 0.943 ± 0.165 (the paper's subject on its own model:
+// 0.95 ± 0.17), so 0.85 leaves room for IPOPT's path and still fails a wrong model or trial.
+TEST(OwnModel, Gait2392TracksWithItsMtpLockedAndThePaperSpheres) {
+  GAITOPT_REQUIRE_SHARED(testing::shared_data() + "/models/gait2392_thelen2003muscle.osim");
+  const auto [model, fit] = imported("gait2392_thelen2003muscle");
+  const fs::path spec = work_dir() / "gait2392.yaml";
+  write_text(spec, "problem: tracking3d\nmodel:\n  file: " + model + "\n  surrogates: " + fit +
+                       "\n  lock: [mtp_angle_r, mtp_angle_l]\n  contact: {spheres: paper_subject1}\n"
+                       "transcription: {intervals: 10}\n");
+  const std::string out = (work_dir() / "gait2392_report").string();
+  fs::remove_all(out);
+  const testing::CliRun r = testing::gaitopt("solve " + spec.string() + " -o " + out + " -q" + compiler_setting());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json m = testing::metrics(out);
+  EXPECT_EQ(m["solver"]["status"], "Solve_Succeeded");
+  EXPECT_GT(m["results"]["tracking"]["r2_mean"].get<double>(), 0.85);
+  EXPECT_FALSE(m["results"]["tracking"]["r2"].contains("mtp_angle_r"));
+  const std::string summary = testing::read_text(fs::path(out) / "summary.md");
+  EXPECT_THAT(summary, HasSubstr("contact spheres: the seed paper's 6 per foot for its subject1"));
+  EXPECT_THAT(summary, HasSubstr("mtp_angle_r at 0°"));
+  EXPECT_THAT(summary, Not(HasSubstr("the paper: 0.95")));  // not the paper's subject
+  EXPECT_THAT(summary, HasSubstr("no EMG file"));
+}
+
+// Falisse et al. 2022: 31 DOF with mtp joints and arm actuators of its own, 12 contact spheres;
+// the trial's IK holds mtp at 0 (a constant column), which gets bounds from its value ± 10°.
+// Measured: 820 iterations, R² 0.907 ± 0.174.
+TEST(OwnModel, Falisse2022TracksWithItsOwnSpheresAndAConstantMtp) {
+  GAITOPT_REQUIRE_SHARED(testing::shared_data() + "/models/Falisse_et_al_2022.osim");
+  const auto [model, fit] = imported("Falisse_et_al_2022");
+  const std::string data = testing::source_dir() + "/data/tracking3d/";
+  const std::string ik = with_constant_columns(data + "ik_gait_1.mot", {"mtp_angle_r", "mtp_angle_l"}, "",
+                                               work_dir() / "ik_mtp.mot");
+  const std::string id = with_constant_columns(data + "id_gait_1.sto", {"mtp_angle_r", "mtp_angle_l"},
+                                               "_moment", work_dir() / "id_mtp.sto");
+  const fs::path spec = work_dir() / "falisse.yaml";
+  write_text(spec, "problem: tracking3d\nmodel:\n  file: " + model + "\n  surrogates: " + fit +
+                       "\ntracking:\n  ik: " + ik + "\n  id: " + id + "\ntranscription: {intervals: 10}\n");
+  const testing::CliRun v = testing::gaitopt("validate " + spec.string());
+  ASSERT_EQ(v.code, 0) << v.output;
+  // The model's own spheres, as it places them (s1 at y = −10 mm; the paper's subject: −21.859).
+  EXPECT_THAT(v.output, HasSubstr("{name: s1, body: calcn_r, location: [0.001901157884, -0.01,"));
+  const std::string out = (work_dir() / "falisse_report").string();
+  fs::remove_all(out);
+  const testing::CliRun r = testing::gaitopt("solve " + spec.string() + " -o " + out + " -q" + compiler_setting());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json m = testing::metrics(out);
+  EXPECT_EQ(m["solver"]["status"], "Solve_Succeeded");
+  EXPECT_GT(m["results"]["tracking"]["r2_mean"].get<double>(), 0.85);
+  const std::string summary = testing::read_text(fs::path(out) / "summary.md");
+  EXPECT_THAT(summary, HasSubstr("contact spheres: the model's own (6 per foot"));
+  EXPECT_THAT(summary, HasSubstr("mtp_angle_r is near-constant in the IK"));
+  EXPECT_THAT(summary, HasSubstr("torque actuators (the model's"));
+}
+
+// The refusals a user meets on the way, each located at its key with what to do.
+TEST(OwnModel, ACoordinateWithoutAColumnSaysHowToLockOrMapIt) {
+  GAITOPT_REQUIRE_SHARED(testing::shared_data() + "/models/gait2392_thelen2003muscle.osim");
+  const auto [model, fit] = imported("gait2392_thelen2003muscle");
+  const std::string head = "problem: tracking3d\nmodel:\n  file: " + model + "\n  surrogates: " + fit + "\n";
+  EXPECT_THAT(validate(head + "  contact: {spheres: paper_subject1}\n", "nolock"),
+              AllOf(HasSubstr("tracking.ik"), HasSubstr("no column 'mtp_angle_r'"),
+                    HasSubstr("model.lock: [mtp_angle_r]"), HasSubstr("tracking.columns")));
+  EXPECT_THAT(validate(head + "  lock: [mtp_angle_r, mtp_angle_l]\n", "nospheres"),
+              AllOf(HasSubstr("model.contact.spheres"), HasSubstr("has no contact spheres"),
+                    HasSubstr("paper_subject1")));
+  EXPECT_THAT(validate(head + "  lock: [mtp_angle_r, mtp_angle_l]\n  contact: {spheres: paper_subject1}\n"
+                       "tracking:\n  columns: {mtp_angle_r: toe_r}\n", "badmap"),
+              AllOf(HasSubstr("tracking.columns.mtp_angle_r"), HasSubstr("not a degree of freedom")));
+  EXPECT_THAT(validate(head + "  lock: [mtp_angle_r, mtp_angle_l]\n  contact: {spheres: paper_subject1}\n"
+                       "tracking:\n  columns: {knee_angle_r: knee_flexion_r}\n", "missingmap"),
+              AllOf(HasSubstr("tracking.columns"), HasSubstr("no column 'knee_flexion_r'")));
+}
+
+TEST(OwnModel, ALockIsCheckedAgainstTheModel) {
+  const std::string head = "problem: tracking3d\nmodel:\n  file: " + testing::source_dir() +
+                           "/data/models/subject1_3d.yaml\n";
+  EXPECT_THAT(validate(head + "  lock: [knee_angle]\n", "lock_unknown"),
+              AllOf(HasSubstr("model.lock"), HasSubstr("'knee_angle' is not an unlocked coordinate"),
+                    HasSubstr("knee_angle_r")));
+  EXPECT_THAT(validate(head + "  lock: [pelvis_tx]\n", "lock_base"),
+              AllOf(HasSubstr("model.lock"), HasSubstr("moves the floating base")));
+  EXPECT_THAT(validate(head + "  lock: {knee_angle_r: 500}\n", "lock_range"),
+              AllOf(HasSubstr("model.lock"), HasSubstr("held at 500 deg is outside its range")));
+  // Held at a value: the effective spec writes it in degrees, the arm is then no DOF.
+  const std::string ok = validate(head + "  lock: {elbow_flex_r: 20}\n", "lock_ok");
+  EXPECT_THAT(ok, HasSubstr("lock: {elbow_flex_r: 20}"));
+  EXPECT_THAT(ok, HasSubstr("valid ("));
+}
+
+TEST(OwnModel, ADofWithNeitherAMuscleNorAnActuatorIsRefused) {
+  // The paper's subject without its arm actuators: the arms are spanned by no muscle.
+  std::ifstream in(testing::source_dir() + "/data/models/subject1_3d.yaml");
+  std::string text, line;
+  while (std::getline(in, line)) {
+    if (line.find("{name: actuator_") == std::string::npos && line != "actuators:") text += line + "\n";
+  }
+  const fs::path model = work_dir() / "subject1_no_actuators.yaml";
+  write_text(model, text);
+  EXPECT_THAT(validate("problem: tracking3d\nmodel:\n  file: " + model.string() + "\n", "noactuators"),
+              AllOf(HasSubstr("model.file"), HasSubstr("'arm_flex_r' has neither a muscle"),
+                    HasSubstr("CoordinateActuator"), HasSubstr("model.lock")));
+}
+
+TEST(OwnModel, ANotANumberInTheTrialIsALocatedErrorInValidate) {
+  const std::string data = testing::source_dir() + "/data/tracking3d/";
+  std::ifstream in(data + "ik_gait_1.mot");
+  std::string text, line;
+  int row = -1;
+  while (std::getline(in, line)) {
+    if (row >= 0 && ++row == 3) line = std::regex_replace(line, std::regex("^([^\t]*\t[^\t]*)\t[^\t]*"), "$1\tnan");
+    if (line.rfind("time", 0) == 0) row = 0;
+    text += line + "\n";
+  }
+  const fs::path ik = work_dir() / "ik_nan.mot";
+  write_text(ik, text);
+  EXPECT_THAT(validate("problem: tracking3d\ntracking:\n  ik: " + ik.string() + "\n", "nan"),
+              AllOf(HasSubstr("tracking.ik"), HasSubstr("ik_nan.mot:10:3 (pelvis_list): 'nan' is not a finite number")));
+}
+
+// A report's spec.yaml is the effective spec with absolute paths: solved again from another
+// folder, it gives the same solve. Before, its paths were relative to the first run's folder.
+TEST(OwnModel, AReportsSpecRunsAgainFromAnotherFolder) {
+  const fs::path first = work_dir() / "rerun_first", second = work_dir() / "rerun_second";
+  fs::remove_all(first);
+  fs::remove_all(second);
+  const fs::path folder = work_dir() / "specs_here";
+  fs::create_directories(folder / "models");
+  fs::copy_file(testing::source_dir() + "/data/models/gait2d.yaml", folder / "models" / "m.yaml",
+                fs::copy_options::overwrite_existing);
+  write_text(folder / "walk.yaml", "problem: predictive2d\nmodel:\n  file: models/m.yaml\n"
+                                   "transcription: {intervals: 10}\nsolver: {max_iter: 15}\n");
+  const testing::CliRun a = testing::gaitopt("solve walk.yaml -o " + first.string() + " -q",
+                                             "cd " + folder.string() + " &&");
+  ASSERT_THAT(a.code, ::testing::AnyOf(0, 1)) << a.output;
+  const std::string spec = testing::read_text(first / "spec.yaml");
+  EXPECT_THAT(spec, HasSubstr("file: " + (folder / "models" / "m.yaml").string()));
+  const testing::CliRun b = testing::gaitopt("solve " + (first / "spec.yaml").string() + " -o " +
+                                             second.string() + " -q", "cd / &&");
+  ASSERT_EQ(b.code, a.code) << b.output;
+  const nlohmann::json ma = testing::metrics(first.string()), mb = testing::metrics(second.string());
+  EXPECT_EQ(ma["solver"]["iterations"], mb["solver"]["iterations"]);
+  EXPECT_EQ(ma["solver"]["objective"], mb["solver"]["objective"]);
+  EXPECT_EQ(ma["spec_hash"], mb["spec_hash"]);
+}
+
+}  // namespace
+}  // namespace gaitopt
