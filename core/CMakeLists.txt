@@ -81,7 +81,7 @@ gaitopt_layer(problems
 
 gaitopt_layer(run
   SOURCES run/check_derivatives.cpp run/eval_paths.cpp run/fit_surrogates.cpp
-          run/memory_estimate.cpp run/solve.cpp run/spec.cpp
+          run/memory_estimate.cpp run/solve.cpp run/spec.cpp run/warm_start.cpp
   DEPENDS gaitopt_problems)
 
 gaitopt_layer(sweep

@@ -2,6 +2,8 @@
 // The sections of a spec that belong to its problem (docs/spec.md): `model:`, `ocp:` and
 // `initial_guess:`. The keys every spec shares are core/run's (core/run/spec.hpp).
 
+#include <filesystem>
+
 #include <yaml-cpp/yaml.h>
 
 #include "core/common/error.hpp"
@@ -32,6 +34,29 @@ class ProblemSection {
   /// shared keys (model, ocp) and the guess after them.
   virtual void emit_problem(YAML::Emitter& e) const = 0;
   virtual void emit_guess(YAML::Emitter& e) const = 0;
+
+  /// `initial_guess.from`: a report folder (or its solution.csv) whose solution replaces the
+  /// problem's guess where their variables match ("" = none; core/run/warm_start.hpp).
+  std::string guess_from;
+
+ protected:
+  /// Reads and writes `from` of the `initial_guess:` map, for every problem alike.
+  void read_guess_from(MapReader& guess) {
+    guess_from = guess.path("from", "");
+    if (guess_from.empty()) return;
+    namespace fs = std::filesystem;
+    const fs::path csv = fs::is_directory(guess_from) ? fs::path(guess_from) / "solution.csv" : fs::path(guess_from);
+    if (!fs::is_regular_file(csv)) {
+      guess.fail("from", fmt::format("'{}' is neither a report folder with a solution.csv nor a "
+                                     "solution.csv", guess_from));
+    }
+    guess.uses_file(csv.string());
+    const fs::path metrics = csv.parent_path() / "metrics.json";
+    if (fs::is_regular_file(metrics)) guess.uses_file(metrics.string());
+  }
+  void emit_guess_from(YAML::Emitter& e) const {
+    if (!guess_from.empty()) e << YAML::Key << "from" << YAML::Value << guess_from;
+  }
 };
 
 /// The problem's sections as its own type; InternalError when they are another problem's.

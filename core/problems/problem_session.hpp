@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/ocp/nlp.hpp"
+#include "core/ocp/ocp.hpp"
 #include "core/report/run_report.hpp"
 
 namespace gaitopt {
@@ -22,10 +23,25 @@ class ProblemSession {
   /// adds their descriptions, sections and metrics to `record`. Called for failed solves too.
   virtual void write_results(const std::string& dir, const std::vector<double>& x,
                              RunRecord& record) const = 0;
+  /// The transcribed problem's description and mesh (for what works on any problem: a warm
+  /// start, the solution's summary in metrics.json).
+  const OcpDescription& description() const { return *description_; }
+  int intervals() const { return intervals_of_mesh_; }
+  /// The NLP, for a warm start that replaces its starting point.
+  Nlp& nlp_to_start() { return nlp_; }
 
  protected:
+  /// Called by a session once it has transcribed `d` on `intervals` mesh intervals.
+  void transcribed(const OcpDescription& d, int intervals) {
+    description_ = &d;
+    intervals_of_mesh_ = intervals;
+  }
   Nlp nlp_;
   std::vector<std::string> notes_;
+
+ private:
+  const OcpDescription* description_ = nullptr;
+  int intervals_of_mesh_ = 0;
 };
 
 }  // namespace gaitopt

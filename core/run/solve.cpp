@@ -10,6 +10,7 @@
 #include "core/ocp/radau_transcription.hpp"
 #include "core/report/option_listing.hpp"
 #include "core/report/report_folder.hpp"
+#include "core/run/warm_start.hpp"
 #include "core/run/memory_estimate.hpp"
 
 #include "core/solve/derivative_backend.hpp"
@@ -64,6 +65,16 @@ void report_memory_failure(RunRecord& record) {
   record.result.status = "Insufficient_Memory";
 }
 
+// What a later solve needs beyond solution.csv to start from this one (core/run/warm_start):
+// the mesh, the final time and the static parameters in physical units.
+nlohmann::ordered_json solution_summary(const ProblemSession& session, const std::vector<double>& x) {
+  const OcpDescription& d = session.description();
+  const Trajectory t = extract_radau_trajectory(d, session.intervals(), x, true);
+  nlohmann::ordered_json parameters = nlohmann::ordered_json::object();
+  for (int i = 0; i < d.n_parameters; ++i) parameters[d.parameter_names[i]] = t.parameters[i];
+  return {{"intervals", session.intervals()}, {"final_time", t.final_time}, {"parameters", parameters}};
+}
+
 void write_report(ReportFolder& folder, RunRecord& record) {
   record.files.push_back("metrics.json — machine-readable results (keys in docs/reports.md)");
   record.files.push_back("spec.yaml — the effective spec, every default filled in and every path "
@@ -112,6 +123,11 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
     session = make_session(spec);
     record.problem_name = session->name();
     record.notes = session->notes();
+    if (!spec.problem_section->guess_from.empty()) {
+      const WarmStartSummary w = warm_start(spec.problem_section->guess_from, session->description(),
+                                            session->intervals(), session->nlp_to_start());
+      record.notes.push_back(w.note());
+    }
     BackendOptions options = backend_options(spec);
     options.on_progress = observers.message;
     backend = make_derivative_backend(spec.derivatives, options);
@@ -183,6 +199,7 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
                                        "iterate's", record.result.status));
   }
   try {
+    record.results["solution"] = solution_summary(*session, record.result.x);
     session->write_results(staging, record.result.x, record);
   } catch (const FileWriteError& e) {
     report_not_written(e, folder);

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -228,6 +229,69 @@ TEST(OwnModel, AReportsSpecRunsAgainFromAnotherFolder) {
   EXPECT_EQ(ma["solver"]["iterations"], mb["solver"]["iterations"]);
   EXPECT_EQ(ma["solver"]["objective"], mb["solver"]["objective"]);
   EXPECT_EQ(ma["spec_hash"], mb["spec_hash"]);
+}
+
+}  // namespace
+}  // namespace gaitopt
+
+namespace gaitopt {
+namespace {
+
+std::vector<std::vector<double>> solution_rows(const fs::path& report) {
+  std::ifstream in(report / "solution.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// initial_guess.from: a report's solution is the next solve's starting point — on the same
+// mesh the very point (IPOPT stopped at iteration 0 returns it), on a mesh twice as fine the
+// same states at the mesh points both have (interpolation at the report's own points).
+TEST(WarmStart, AReportSeedsTheSameMeshAndAFinerOne) {
+  const fs::path first = work_dir() / "warm_first", same = work_dir() / "warm_same", fine = work_dir() / "warm_fine";
+  for (const fs::path& p : {first, same, fine}) fs::remove_all(p);
+  const std::string spec = testing::source_dir() + "/specs/pendulum/pendulum3.yaml";
+  ASSERT_EQ(testing::gaitopt("solve " + spec + " --set transcription.intervals=25 -q -o " + first.string()).code, 0);
+  const testing::CliRun a = testing::gaitopt("solve " + spec + " --set transcription.intervals=25 --set initial_guess.from=" +
+                                             first.string() + " --set solver.max_iter=0 -q -o " + same.string());
+  ASSERT_EQ(a.code, 1) << a.output;  // Maximum_Iterations_Exceeded: the starting point is the result
+  EXPECT_THAT(testing::read_text(same / "summary.md"),
+              HasSubstr("initial guess from " + (first / "solution.csv").string() + " (76 time points): 6 states, 6 controls"));
+  const auto x0 = solution_rows(first), x1 = solution_rows(same);
+  ASSERT_EQ(x0.size(), 76u);
+  ASSERT_EQ(x1.size(), x0.size());
+  for (std::size_t r = 0; r < x0.size(); ++r) {
+    for (std::size_t c = 0; c < x0[r].size(); ++c) EXPECT_NEAR(x1[r][c], x0[r][c], 1e-9 * (1 + std::abs(x0[r][c])));
+  }
+  const testing::CliRun b = testing::gaitopt("solve " + spec + " --set transcription.intervals=50 --set initial_guess.from=" +
+                                             first.string() + " --set solver.max_iter=0 -q -o " + fine.string());
+  ASSERT_EQ(b.code, 1) << b.output;
+  const auto x2 = solution_rows(fine);
+  ASSERT_EQ(x2.size(), 151u);
+  for (int k = 0; k <= 25; ++k) {  // mesh point 2k of the fine mesh is mesh point k of the report
+    for (int c = 1; c <= 6; ++c) EXPECT_NEAR(x2[6 * k][c], x0[3 * k][c], 1e-9) << "mesh point " << k << " column " << c;
+  }
+}
+
+TEST(WarmStart, AMissingReportOrAnotherProblemsIsRefused) {
+  const std::string spec = testing::source_dir() + "/specs/pendulum/pendulum3.yaml";
+  EXPECT_THAT(testing::gaitopt("validate " + spec + " --set initial_guess.from=/nonexistent/report").output,
+              AllOf(HasSubstr("initial_guess.from"), HasSubstr("neither a report folder with a solution.csv")));
+  const fs::path other = work_dir() / "warm_other";
+  fs::create_directories(other);
+  write_text(other / "solution.csv", "time [s],a_soleus_r [-]\n0,0.1\n0.5,0.2\n");
+  const testing::CliRun r = testing::gaitopt("solve " + spec + " --set initial_guess.from=" + other.string() +
+                                             " -q -o " + (work_dir() / "warm_refused").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_THAT(r.output, HasSubstr("none of its columns is a state or control of this problem"));
 }
 
 }  // namespace

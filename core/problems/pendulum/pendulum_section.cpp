@@ -79,6 +79,7 @@ void PendulumSection::read_problem(MapReader& top) {
 
 void PendulumSection::read_guess(MapReader& top, const TranscriptionOptions&) {
   MapReader g = top.map("initial_guess");
+  read_guess_from(g);
   guess.number = g.integer("number", 1, 1, 1000000);
   guess.seed = static_cast<unsigned>(g.integer("seed", guess.number, 0, 2147483647));
   guess.amplitude_deg = g.number("amplitude_deg", 20.0, 0.0, 180.0);
@@ -126,6 +127,7 @@ void PendulumSection::emit_problem(YAML::Emitter& e) const {
 
 void PendulumSection::emit_guess(YAML::Emitter& e) const {
   e << YAML::Key << "initial_guess" << YAML::Value << YAML::BeginMap;
+  emit_guess_from(e);
   e << YAML::Key << "number" << YAML::Value << guess.number;
   e << YAML::Key << "file" << YAML::Value << (guess.file.empty() ? "none" : guess.file);
   e << YAML::Key << "seed" << YAML::Value << guess.seed;

@@ -48,6 +48,7 @@ class PendulumSession : public ProblemSession {
       : intervals_(intervals), problem_(section.options) {
     const OcpGuess guess = pendulum_guess(problem_, pendulum_joint_guess(section, intervals, notes_));
     nlp_ = transcribe_radau(problem_, intervals, guess);
+    transcribed(problem_.description(), intervals);
   }
   std::string name() const override { return problem_.name(); }
 

@@ -91,6 +91,7 @@ void Predictive2dSection::read_problem(MapReader& top) {
 
 void Predictive2dSection::read_guess(MapReader& top, const TranscriptionOptions&) {
   MapReader g = top.map("initial_guess");
+  read_guess_from(g);
   guess.number = g.integer("number", 2, 1, 3);
   const char* motions[] = {"", "ik_walking_half_cycle.mot", "ik_running_half_cycle.mot"};
   guess.file_was_default = !g.has("file");
@@ -137,6 +138,7 @@ void Predictive2dSection::emit_problem(YAML::Emitter& e) const {
 
 void Predictive2dSection::emit_guess(YAML::Emitter& e) const {
   e << YAML::Key << "initial_guess" << YAML::Value << YAML::BeginMap;
+  emit_guess_from(e);
   e << YAML::Key << "number" << YAML::Value << guess.number;
   if (guess.number > 1) {
     e << YAML::Key << "file" << YAML::Value << guess.file;

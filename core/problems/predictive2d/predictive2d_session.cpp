@@ -41,6 +41,7 @@ class Predictive2dSession : public ProblemSession {
                             section_.guess.motion, notes_);
     }
     nlp_ = transcribe_radau(problem_, N, predictive2d_guess(problem_, coords));
+    transcribed(problem_.description(), N);
   }
 
   std::string name() const override { return problem_.name(); }

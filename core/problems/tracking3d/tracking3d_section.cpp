@@ -405,6 +405,7 @@ void Tracking3dSection::read_problem(MapReader& top) {
 
 void Tracking3dSection::read_guess(MapReader& top, const TranscriptionOptions& transcription) {
   MapReader g = top.map("initial_guess");
+  read_guess_from(g);
   guess.number = g.integer("number", 2, 1, 3);
   guess.acceleration_cutoff_hz = processing.acceleration_cutoff_hz;
   if (guess.number >= 2 && transcription.intervals < 7) {
@@ -512,6 +513,7 @@ void Tracking3dSection::emit_problem(YAML::Emitter& e) const {
 
 void Tracking3dSection::emit_guess(YAML::Emitter& e) const {
   e << YAML::Key << "initial_guess" << YAML::Value << YAML::BeginMap;
+  emit_guess_from(e);
   e << YAML::Key << "number" << YAML::Value << guess.number;
   e << YAML::Key << "pelvis_height" << YAML::Value << guess.pelvis_height;
   if (guess.number == 3) {

@@ -48,6 +48,7 @@ class Tracking3dSession : public ProblemSession {
     const OcpGuess guess =
         tracking3d_guess(*problem_, intervals, section_.guess, muscles.get(), notes_);
     nlp_ = transcribe_radau(*problem_, intervals, guess);
+    transcribed(problem_->description(), intervals);
 
     std::vector<std::string> actuated;
     for (int j = 0; j < problem_->n_actuator(); ++j) {

@@ -1,0 +1,181 @@
+#include "core/run/warm_start.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.hpp"
+#include "core/common/numeric_table.hpp"
+#include "core/ocp/radau.hpp"
+#include "core/ocp/radau_transcription.hpp"
+
+namespace gaitopt {
+namespace fs = std::filesystem;
+
+namespace {
+
+// solution.csv: a header "time [s],name [unit],…" and rows of numbers.
+struct SolutionTable {
+  std::vector<std::string> names;  ///< without their units
+  std::vector<double> time;        ///< from 0 (the first row's time subtracted)
+  std::vector<std::vector<double>> columns;  ///< per column (the time excluded), per row
+};
+
+SolutionTable read_solution_csv(const std::string& file) {
+  std::ifstream in(file);
+  std::string header;
+  if (!in || !std::getline(in, header)) throw Error(fmt::format("{}: cannot read the file", file));
+  SolutionTable t;
+  for (std::string cell : split_table_line(header)) {
+    const auto unit = cell.rfind(" [");
+    t.names.push_back(unit == std::string::npos ? cell : cell.substr(0, unit));
+  }
+  if (t.names.empty() || t.names.front() != "time") {
+    throw Error(fmt::format("{}: expected a header starting with 'time [s]' (a gaitopt report's "
+                            "solution.csv)", file));
+  }
+  t.names.erase(t.names.begin());
+  t.columns.resize(t.names.size());
+  std::string line;
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split_table_line(line);
+    if (cells.size() != t.names.size() + 1) {
+      throw Error(fmt::format("{}:{}: {} cells, the header has {}", file, line_no, cells.size(),
+                              t.names.size() + 1));
+    }
+    t.time.push_back(parse_table_cell(cells[0], file, line_no, 1, "time"));
+    for (std::size_t c = 0; c < t.names.size(); ++c) {
+      t.columns[c].push_back(parse_table_cell(cells[c + 1], file, line_no, static_cast<int>(c) + 2, t.names[c]));
+    }
+  }
+  if (t.time.size() < 2) throw Error(fmt::format("{}: fewer than two rows", file));
+  for (std::size_t r = 1; r < t.time.size(); ++r) {
+    if (!(t.time[r] > t.time[r - 1])) {
+      throw Error(fmt::format("{}:{}: times must increase", file, r + 2));
+    }
+  }
+  const double t0 = t.time.front();
+  for (double& v : t.time) v -= t0;
+  return t;
+}
+
+double interpolate(const std::vector<double>& t, const std::vector<double>& y, double at) {
+  if (at <= t.front()) return y.front();
+  if (at >= t.back()) return y.back();
+  const std::size_t i = std::upper_bound(t.begin(), t.end(), at) - t.begin();
+  const double w = (at - t[i - 1]) / (t[i] - t[i - 1]);
+  return (1 - w) * y[i - 1] + w * y[i];
+}
+
+}  // namespace
+
+std::string WarmStartSummary::note() const {
+  std::string n = fmt::format("initial guess from {} ({} time points): {} states, {} controls{}{} "
+                              "interpolated onto this mesh", source, rows, matched_states,
+                              matched_controls,
+                              matched_parameters ? fmt::format(", {} parameters", matched_parameters) : "",
+                              final_time ? ", the final time" : "");
+  if (!not_found.empty()) {
+    const std::size_t shown = std::min<std::size_t>(not_found.size(), 8);
+    n += fmt::format("; not in the report, so from the problem's guess: {}{}",
+                     fmt::join(not_found.begin(), not_found.begin() + shown, ", "),
+                     not_found.size() > shown ? fmt::format(" and {} more", not_found.size() - shown) : "");
+  }
+  if (clipped > 0) n += fmt::format("; {} values moved onto the new bounds", clipped);
+  return n;
+}
+
+WarmStartSummary warm_start(const std::string& from, const OcpDescription& d, int intervals, Nlp& nlp) {
+  const fs::path csv = fs::is_directory(from) ? fs::path(from) / "solution.csv" : fs::path(from);
+  const SolutionTable table = read_solution_csv(csv.string());
+  WarmStartSummary s;
+  s.source = csv.string();
+  s.rows = static_cast<int>(table.time.size());
+
+  // The report's parameters and final time (metrics.json, results.solution), when present.
+  std::map<std::string, double> parameters;
+  double report_final_time = table.time.back();
+  const fs::path metrics = csv.parent_path() / "metrics.json";
+  if (fs::is_regular_file(metrics)) {
+    try {
+      std::ifstream in(metrics);
+      const nlohmann::json j = nlohmann::json::parse(in);
+      const nlohmann::json& sol = j.at("results").at("solution");
+      if (sol.contains("final_time")) report_final_time = sol.at("final_time").get<double>();
+      for (const auto& [name, value] : sol.at("parameters").items()) parameters[name] = value.get<double>();
+    } catch (const std::exception&) {
+      // A report without results.solution (written before it existed): no parameters.
+    }
+  }
+
+  const RadauLayout layout(d, intervals);
+  const double horizon = d.free_final_time ? std::clamp(report_final_time, d.final_time_lower, d.final_time_upper)
+                                           : d.duration;
+  std::vector<double>& x = nlp.x_start();
+  auto set = [&](int index, double physical, double scale, double offset = 0) {
+    const double v = (physical - offset) / scale;
+    const double clamped = std::clamp(v, nlp.x_lower()[index], nlp.x_upper()[index]);
+    s.clipped += clamped != v;
+    x[index] = clamped;
+  };
+  auto column_of = [&](const std::string& name) {
+    const auto it = std::find(table.names.begin(), table.names.end(), name);
+    return it == table.names.end() ? -1 : static_cast<int>(it - table.names.begin());
+  };
+  // Normalized time: a point at fraction f of this horizon reads the report at f of its own.
+  const double report_horizon = table.time.back();
+  auto at = [&](int column, double t) {
+    return interpolate(table.time, table.columns[column], t / horizon * report_horizon);
+  };
+  const RadauScheme& rs = radau3();
+  const double h = horizon / intervals;
+  for (int i = 0; i < d.nx; ++i) {
+    const int c = column_of(i < static_cast<int>(d.state_names.size()) ? d.state_names[i] : "");
+    if (c < 0) {
+      s.not_found.push_back(i < static_cast<int>(d.state_names.size()) ? d.state_names[i] : fmt::format("state {}", i));
+      continue;
+    }
+    ++s.matched_states;
+    set(layout.mesh_state(0) + i, at(c, 0.0), d.x_scale[i]);
+    for (int k = 0; k < intervals; ++k) {
+      for (int j = 1; j <= 3; ++j) set(layout.collocation_state(k, j) + i, at(c, (k + rs.tau[j]) * h), d.x_scale[i]);
+      set(layout.mesh_state(k + 1) + i, at(c, (k + 1) * h), d.x_scale[i]);
+    }
+  }
+  for (int i = 0; i < d.nu; ++i) {
+    const int c = column_of(i < static_cast<int>(d.control_names.size()) ? d.control_names[i] : "");
+    if (c < 0) {
+      s.not_found.push_back(i < static_cast<int>(d.control_names.size()) ? d.control_names[i] : fmt::format("control {}", i));
+      continue;
+    }
+    ++s.matched_controls;
+    for (int k = 0; k < intervals; ++k) set(layout.control(k) + i, at(c, (k + 0.5) * h), d.u_scale[i]);
+  }
+  for (int i = 0; i < d.n_parameters; ++i) {
+    const auto p = parameters.find(d.parameter_names[i]);
+    if (p == parameters.end()) {
+      s.not_found.push_back(d.parameter_names[i]);
+      continue;
+    }
+    ++s.matched_parameters;
+    set(layout.parameters() + i, p->second, d.p_scale[i], d.parameter_offset(i));
+  }
+  if (d.free_final_time) {
+    set(layout.final_time(), horizon, d.final_time_scale);
+    s.final_time = true;
+  }
+  if (s.matched_states + s.matched_controls == 0) {
+    throw Error(fmt::format("{}: none of its columns is a state or control of this problem (a "
+                            "report of another problem?)", s.source));
+  }
+  return s;
+}
+
+}  // namespace gaitopt
