@@ -61,6 +61,7 @@ gaitopt_layer(report
 
 gaitopt_layer(problems
   SOURCES problems/musculoskeletal/coordinate_locks.cpp problems/musculoskeletal/feet.cpp
+          problems/musculoskeletal/foot_contact_keys.cpp
           problems/musculoskeletal/gait_cycle.cpp
           problems/musculoskeletal/muscle_driven_layout.cpp
           problems/musculoskeletal/musculoskeletal_dynamics.cpp

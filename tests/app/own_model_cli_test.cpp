@@ -296,3 +296,61 @@ TEST(WarmStart, AMissingReportOrAnotherProblemsIsRefused) {
 
 }  // namespace
 }  // namespace gaitopt
+
+namespace gaitopt {
+namespace {
+
+const char* kGait10Feet =
+    "  contact:\n    stiffness: 3067776\n    spheres:\n"
+    "      - {name: heel, body: calcn_r, location: [0.03425614672, 0.01141871557, 0], radius: 0.035}\n"
+    "      - {name: front, body: calcn_r, location: [0.1941181647, -0.01712807336, 0.005709357787], radius: 0.015}\n";
+
+// OpenSim's gait10dof18musc as imported has neither contact nor a lumbar actuator: the spec
+// gives 2D_gait's two spheres per foot (scaled to this foot, data/README.md) and the actuator,
+// and the walk needs no model edit. Measured at N = 20: 298 iterations, a heel strike, stride
+// 1.27 m, 126 steps/min; the checks are a walking gait's ranges, which a model without
+// working contact (no heel strike, the "600 steps/min" of a shuffle) fails.
+TEST(OwnModel, Gait10dof18muscWalksFromItsSpecAlone) {
+  GAITOPT_REQUIRE_SHARED(testing::shared_data() + "/models/gait10dof18musc.osim");
+  const fs::path yaml = work_dir() / "g10.yaml", fit = work_dir() / "g10_surrogates.yaml";
+  ASSERT_EQ(testing::gaitopt("import-osim " + testing::shared_data() + "/models/gait10dof18musc.osim -o " +
+                             yaml.string()).code, 0);
+  const testing::CliRun f = testing::gaitopt("fit-surrogates " + yaml.string() + " -o " + fit.string() +
+                                             " --ranges " + testing::source_dir() +
+                                             "/data/predictive2d/ik_walking_half_cycle.mot");
+  ASSERT_EQ(f.code, 0) << f.output;
+  const std::string head = "problem: predictive2d\nmodel:\n  file: " + yaml.string() + "\n  surrogates: " + fit.string() + "\n";
+  const std::string actuator = "  actuators:\n    - {coordinate: lumbar_extension, optimal_force: 150}\n";
+  EXPECT_THAT(validate(head + actuator, "g10_nocontact"),
+              AllOf(HasSubstr("model.file"), HasSubstr("has no contact spheres"), HasSubstr("model.contact.spheres")));
+  EXPECT_THAT(validate(head + kGait10Feet, "g10_noactuator"),
+              AllOf(HasSubstr("'lumbar_extension' has neither a muscle"), HasSubstr("model.actuators")));
+  const fs::path spec = work_dir() / "g10_walk.yaml";
+  write_text(spec, head + kGait10Feet + actuator + "transcription: {intervals: 20}\n");
+  const std::string out = (work_dir() / "g10_report").string();
+  fs::remove_all(out);
+  const testing::CliRun r = testing::gaitopt("solve " + spec.string() + " -o " + out + " -q" + compiler_setting());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json m = testing::metrics(out);
+  EXPECT_EQ(m["solver"]["status"], "Solve_Succeeded");
+  EXPECT_TRUE(m["results"]["heel_strike_found"].get<bool>());
+  EXPECT_GT(m["results"]["cadence_steps_per_min"].get<double>(), 80);
+  EXPECT_LT(m["results"]["cadence_steps_per_min"].get<double>(), 160);
+  EXPECT_GT(m["results"]["stride_length_m"].get<double>(), 0.8);
+  EXPECT_LT(m["results"]["stride_length_m"].get<double>(), 1.8);
+  EXPECT_THAT(testing::read_text(fs::path(out) / "summary.md"),
+              AllOf(HasSubstr("contact spheres: the 2 per foot listed in the spec"),
+                    HasSubstr("torque actuator from the spec (model.actuators) on lumbar_extension")));
+}
+
+// A 3D model is not a 2D walker: predictive2d says which coordinate leaves the plane.
+TEST(OwnModel, A3dModelIsRefusedByPredictive2dWithTheReason) {
+  EXPECT_THAT(validate("problem: predictive2d\nmodel:\n  file: " + testing::source_dir() +
+                       "/data/models/subject1_3d.yaml\n  surrogates: " + testing::source_dir() +
+                       "/data/surrogates/subject1_3d.yaml\n", "planar"),
+              AllOf(HasSubstr("model.file"), HasSubstr("not planar: moving 'pelvis_list'"),
+                    HasSubstr("tracking3d")));
+}
+
+}  // namespace
+}  // namespace gaitopt

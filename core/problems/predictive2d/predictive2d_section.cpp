@@ -1,12 +1,15 @@
 #include "core/problems/predictive2d/predictive2d_section.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include "core/common/numeric_table.hpp"
+#include "core/dynamics/inverse_dynamics.hpp"
 #include "core/io/model_file.hpp"
+#include "core/io/surrogate_file.hpp"
 
 namespace gaitopt {
 namespace fs = std::filesystem;
@@ -49,6 +52,78 @@ std::vector<MetabolicMuscle> read_metabolic_table(const std::string& file, const
   return out;
 }
 
+// predictive2d walks in the sagittal (x–y) plane: every body must stay in it whatever each
+// degree of freedom does. Each DOF in turn is moved from the default pose, and every body's
+// orientation must remain a rotation about z and its z position unchanged.
+void check_planar(MapReader& m, const ModelFile& model) {
+  const MultibodyModel& mb = model.model;
+  std::vector<double> q0;
+  for (const Coordinate& c : mb.coordinates) q0.push_back(c.default_value);
+  std::vector<Mat3<double>> R0, R;
+  std::vector<Vec3<double>> p0, p;
+  body_poses(mb, q0, R0, p0);
+  for (int c : mb.dofs()) {
+    const Coordinate& co = mb.coordinates[c];
+    std::vector<double> q = q0;
+    q[c] = std::clamp(co.default_value + 0.3, co.range_min, co.range_max);
+    if (q[c] == co.default_value) q[c] = std::clamp(co.default_value - 0.3, co.range_min, co.range_max);
+    body_poses(mb, q, R, p);
+    for (std::size_t b = 0; b < mb.bodies.size(); ++b) {
+      // The rotation the move adds, R·R0ᵀ: about z for a planar motion (a body may rest at
+      // any orientation, a forearm's pronation say).
+      Mat3<double> added;
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          for (int k = 0; k < 3; ++k) added.m[i][j] += R[b].m[i][k] * R0[b].m[j][k];
+        }
+      }
+      const auto& r = added.m;
+      const double out_of_plane = std::max({std::abs(r[0][2]), std::abs(r[1][2]), std::abs(r[2][0]),
+                                            std::abs(r[2][1]), std::abs(p[b].z - p0[b].z)});
+      if (out_of_plane > 1e-9) {
+        m.fail("file", fmt::format(
+            "predictive2d simulates walking in the sagittal (x–y) plane, and this model is not "
+            "planar: moving '{}' takes body '{}' out of it. Hold the out-of-plane coordinates "
+            "(model.lock: [...]) or track the model in 3D (problem: tracking3d)",
+            co.name, mb.bodies[b].name));
+      }
+    }
+  }
+}
+
+// A muscle-driven walk needs foot contact, and every DOF but the floating base a muscle or
+// an actuator.
+void check_driven(MapReader& m, const ModelFile& model, const std::string& surrogates) {
+  if (model.contacts.empty()) {
+    m.fail("file", fmt::format(
+        "the model ({}) has no contact spheres, and a walking simulation needs foot contact: add "
+        "the right foot's spheres to the spec (model.contact.spheres: [{{name, body, location, "
+        "radius}}], mirrored onto the left foot) or SmoothSphereHalfSpaceForce spheres to the .osim "
+        "(docs/own-model.md)", model.model.name));
+  }
+  std::vector<bool> driven(model.model.coordinates.size(), false);
+  for (const MuscleSurrogate& s : read_surrogates_yaml(surrogates, model.model, model.muscles)) {
+    for (int c : s.coordinates) driven[c] = true;
+  }
+  for (const CoordinateActuatorSpec& a : model.actuators) driven[a.coordinate] = true;
+  for (const Joint& j : model.model.joints) {
+    if (j.parent >= 0) continue;
+    for (const TransformAxis& a : j.axes) {
+      if (a.function.coordinate >= 0) driven[a.function.coordinate] = true;
+    }
+  }
+  for (int c : model.model.dofs()) {
+    if (!driven[c]) {
+      m.fail("file", fmt::format("the model's coordinate '{}' has neither a muscle (in {}) nor an "
+                                 "actuator: give one in the spec (model.actuators: [{{coordinate: {}, "
+                                 "optimal_force: 150}}]) or the model (a CoordinateActuator), or "
+                                 "hold it with model.lock",
+                                 model.model.coordinates[c].name, surrogates,
+                                 model.model.coordinates[c].name));
+    }
+  }
+}
+
 }  // namespace
 
 void Predictive2dSection::read_problem(MapReader& top) {
@@ -59,6 +134,45 @@ void Predictive2dSection::read_problem(MapReader& top) {
   surrogate_file = model.existing_file("surrogates", (data / "surrogates" / "gait2d.yaml").string());
   o.paper_friction_min = model.choice("contact_friction", "smooth", {"smooth", "paper"}) == "paper";
   o.forward_coordinate = model.string("forward_coordinate", o.forward_coordinate);
+  const ModelFile file = load_model(model_file);
+  locks = read_coordinate_locks(model, file);
+  MapReader contact = model.map("contact");
+  if (!file.contacts.empty()) contact_law = file.contacts.front().parameters;
+  if (contact.has("spheres")) spheres = read_right_foot_spheres(contact, file);
+  read_contact_law(contact, contact_law);
+  if ((contact.has("stiffness") || contact.has("dissipation") || contact.has("static_friction") ||
+       contact.has("dynamic_friction") || contact.has("viscous_friction") ||
+       contact.has("transition_velocity")) && spheres.empty()) {
+    contact.fail("spheres", "the force law is given without spheres: the model's own keep their "
+                            "own law; list the spheres (on the right foot) to give them this one");
+  }
+  contact.finish();
+  for (MapReader a : model.list_of_maps("actuators")) {
+    CoordinateActuatorSpec spec;
+    if (!a.has("coordinate")) a.fail("coordinate", "required key missing: the coordinate it drives, e.g. lumbar_extension");
+    const std::string name = a.string("coordinate", "");
+    for (std::size_t c = 0; c < file.model.coordinates.size(); ++c) {
+      if (file.model.coordinates[c].name == name) spec.coordinate = static_cast<int>(c);
+    }
+    if (spec.coordinate < 0) a.fail("coordinate", fmt::format("the model has no coordinate '{}'", name));
+    for (const CoordinateActuatorSpec& existing : file.actuators) {
+      if (existing.coordinate == spec.coordinate) {
+        a.fail("coordinate", fmt::format("the model already has an actuator on '{}' ({})", name, existing.name));
+      }
+    }
+    spec.name = "spec_actuator_" + name;
+    if (!a.has("optimal_force")) a.fail("optimal_force", "required key missing: the torque at control 1 [N·m]");
+    spec.optimal_force = a.number("optimal_force", 1, 1e-6, 1e6);
+    const std::vector<double> control = a.has("control") ? a.numbers("control", 2) : std::vector<double>{-1, 1};
+    if (!(control[0] < control[1])) a.fail("control", "expected [lower, upper] with lower < upper");
+    spec.min_control = control[0];
+    spec.max_control = control[1];
+    a.finish();
+    actuators.push_back(spec);
+  }
+  const ModelFile m = this->model();
+  check_planar(model, m);
+  check_driven(model, m, surrogate_file);
   model.finish();
 
   MapReader ocp = top.map("ocp");
@@ -83,10 +197,23 @@ void Predictive2dSection::read_problem(MapReader& top) {
   o.weights.metabolic = metabolic_on ? metabolic_weight : 0.0;
   metabolics_file =
       metabolics.existing_file("parameters", (data / "muscle" / "gait2d_metabolics.csv").string());
-  const ModelFile m = load_model(model_file);
-  o.metabolics = read_metabolic_table(metabolics_file, m, metabolics, "parameters");
+  // On, every muscle needs its row. Off, the table serves only the report's cost of transport,
+  // when it covers the model's muscles; another model's need no rows.
+  try {
+    o.metabolics = read_metabolic_table(metabolics_file, m, metabolics, "parameters");
+  } catch (const Error&) {
+    if (metabolic_on) throw;
+    o.metabolics.clear();
+  }
   metabolics.finish();
   ocp.finish();
+}
+
+ModelFile Predictive2dSection::model() const {
+  ModelFile m = with_coordinate_locks(load_model(model_file), locks);
+  if (!spheres.empty()) m = with_mirrored_foot_spheres(std::move(m), spheres, contact_law, "predictive2d");
+  for (const CoordinateActuatorSpec& a : actuators) m.actuators.push_back(a);
+  return m;
 }
 
 void Predictive2dSection::read_guess(MapReader& top, const TranscriptionOptions&) {
@@ -118,6 +245,24 @@ void Predictive2dSection::emit_problem(YAML::Emitter& e) const {
   e << YAML::Key << "surrogates" << YAML::Value << surrogate_file;
   e << YAML::Key << "contact_friction" << YAML::Value << (o.paper_friction_min ? "paper" : "smooth");
   e << YAML::Key << "forward_coordinate" << YAML::Value << o.forward_coordinate;
+  emit_coordinate_locks(e, locks);
+  if (!spheres.empty()) {
+    e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap;
+    emit_contact_law(e, contact_law);
+    emit_right_foot_spheres(e, spheres);
+    e << YAML::EndMap;
+  }
+  if (!actuators.empty()) {
+    e << YAML::Key << "actuators" << YAML::Value << YAML::BeginSeq;
+    for (const CoordinateActuatorSpec& a : actuators) {
+      e << YAML::Flow << YAML::BeginMap << YAML::Key << "coordinate" << YAML::Value
+        << load_model(model_file).model.coordinates[a.coordinate].name << YAML::Key
+        << "optimal_force" << YAML::Value << a.optimal_force << YAML::Key << "control"
+        << YAML::Value << YAML::Flow << YAML::BeginSeq << a.min_control << a.max_control
+        << YAML::EndSeq << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+  }
   e << YAML::EndMap;
   e << YAML::Key << "ocp" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "speed" << YAML::Value << o.speed;

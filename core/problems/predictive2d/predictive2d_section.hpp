@@ -6,6 +6,8 @@
 #include <string>
 
 #include "core/io/data_dirs.hpp"
+#include "core/problems/musculoskeletal/coordinate_locks.hpp"
+#include "core/problems/musculoskeletal/foot_contact_keys.hpp"
 #include "core/problems/problem_section.hpp"
 #include "core/problems/predictive2d/predictive2d_guess.hpp"
 #include "core/problems/predictive2d/predictive2d_problem.hpp"
@@ -26,6 +28,16 @@ class Predictive2dSection : public ProblemSection {
   Predictive2dOptions options;  ///< metabolics filled from metabolics_file
   double metabolic_weight = 1e-4;  ///< ocp.metabolics.weight (options.weights.metabolic is 0 when off)
   Predictive2dGuessSpec guess;
+  std::vector<CoordinateLock> locks;  ///< model.lock: coordinates the spec holds fixed
+  /// model.contact.spheres: the right foot's spheres the spec gives (empty: the model's own),
+  /// with the force law of every sphere.
+  std::vector<FootSphere> spheres;
+  SmoothContactParameters contact_law;
+  /// model.actuators: torque actuators the spec adds to the model (e.g. the lumbar joint's).
+  std::vector<CoordinateActuatorSpec> actuators;
+
+  /// The model as the spec makes it: the file, its locks, spheres and actuators applied.
+  ModelFile model() const;
 
   void read_problem(MapReader& top) override;
   void read_guess(MapReader& top, const TranscriptionOptions& transcription) override;

@@ -27,7 +27,7 @@ class Predictive2dSession : public ProblemSession {
  public:
   Predictive2dSession(const Predictive2dSection& section, int intervals)
       : intervals_(intervals), section_(section),
-        model_(load_model(section_.model_file)),
+        model_(section_.model()),
         problem_(model_, read_surrogates_yaml(section_.surrogate_file, model_.model, model_.muscles),
                  section_.options) {
     const int N = intervals;
@@ -42,6 +42,18 @@ class Predictive2dSession : public ProblemSession {
     }
     nlp_ = transcribe_radau(problem_, N, predictive2d_guess(problem_, coords));
     transcribed(problem_.description(), N);
+    if (!section_.locks.empty()) notes_.push_back(coordinate_locks_note(section_.locks));
+    notes_.push_back(section_.spheres.empty()
+                         ? fmt::format("contact spheres: the model's own ({})", model_.contacts.size())
+                         : fmt::format("contact spheres: the {} per foot listed in the spec "
+                                       "(model.contact.spheres), replacing the model's {}",
+                                       section_.spheres.size(), load_model(section_.model_file).contacts.size()));
+    for (const CoordinateActuatorSpec& a : section_.actuators) {
+      notes_.push_back(fmt::format("torque actuator from the spec (model.actuators) on {}: optimal "
+                                   "force {:g}, control [{:g}, {:g}]",
+                                   model_.model.coordinates[a.coordinate].name, a.optimal_force,
+                                   a.min_control, a.max_control));
+    }
   }
 
   std::string name() const override { return problem_.name(); }

@@ -8,6 +8,7 @@
 #include "core/io/motion_file.hpp"
 #include "core/io/surrogate_file.hpp"
 #include "core/problems/musculoskeletal/coordinate_locks.hpp"
+#include "core/problems/musculoskeletal/foot_contact_keys.hpp"
 
 namespace gaitopt {
 namespace fs = std::filesystem;
@@ -103,33 +104,7 @@ void read_spheres(MapReader& contact, const ModelFile& model, Tracking3dOptions&
     }
     return;
   }
-  const auto spheres = contact.list_of_maps("spheres");
-  o.spheres.clear();
-  for (MapReader s : spheres) {
-    FootSphere f;
-    if (!s.has("name")) s.fail("name", "required key missing: a name such as s1");
-    f.name = s.string("name", "");
-    for (const FootSphere& other : o.spheres) {
-      if (other.name == f.name) s.fail("name", fmt::format("a second sphere named '{}'", f.name));
-    }
-    if (!s.has("body")) s.fail("body", "required key missing: the right foot's body, e.g. calcn_r");
-    f.body = s.string("body", "");
-    if (!f.body.ends_with("_r")) {
-      s.fail("body", fmt::format("'{}': spheres are given on the right foot (a body ending in _r); "
-                                 "the left foot gets their mirror images", f.body));
-    }
-    for (const std::string& body : {f.body, f.body.substr(0, f.body.size() - 2) + "_l"}) {
-      if (model.model.body_index(body) < 0) {
-        std::vector<std::string> names;
-        for (const Body& b : model.model.bodies) names.push_back(b.name);
-        s.fail("body", fmt::format("the model has no body '{}'; bodies: {}", body, fmt::join(names, ", ")));
-      }
-    }
-    f.location = vec3(s.numbers("location", 3));
-    f.radius = s.number("radius", 0.032, 1e-4, 1.0);
-    s.finish();
-    o.spheres.push_back(f);
-  }
+  o.spheres = read_right_foot_spheres(contact, model);
   o.sphere_set = "spec";
 }
 
@@ -268,12 +243,7 @@ void Tracking3dSection::read_problem(MapReader& top) {
   MapReader contact = m.map("contact");
   read_spheres(contact, model, o);  // first: the model's spheres bring their force law
   o.contact.paper_friction_min = m.choice("contact_friction", "smooth", {"smooth", "paper"}) == "paper";
-  o.contact.stiffness = contact.number("stiffness", o.contact.stiffness, 1, 1e12);
-  o.contact.dissipation = contact.number("dissipation", o.contact.dissipation, 1e-6, 1e3);
-  o.contact.static_friction = contact.number("static_friction", o.contact.static_friction, 0, 10);
-  o.contact.dynamic_friction = contact.number("dynamic_friction", o.contact.dynamic_friction, 0, 10);
-  o.contact.viscous_friction = contact.number("viscous_friction", o.contact.viscous_friction, 0, 1e3);
-  o.contact.transition_velocity = contact.number("transition_velocity", o.contact.transition_velocity, 1e-6, 100);
+  read_contact_law(contact, o.contact);
   contact.finish();
   read_passive(m, model, o);
   check_actuated_dofs(m, model, files.surrogates, o);
@@ -439,20 +409,9 @@ void Tracking3dSection::emit_problem(YAML::Emitter& e) const {
   emit_vec3(e, o.gravity);
   e << YAML::Key << "contact_friction" << YAML::Value << (o.contact.paper_friction_min ? "paper" : "smooth");
   e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "stiffness" << YAML::Value << o.contact.stiffness;
-  e << YAML::Key << "dissipation" << YAML::Value << o.contact.dissipation;
-  e << YAML::Key << "static_friction" << YAML::Value << o.contact.static_friction;
-  e << YAML::Key << "dynamic_friction" << YAML::Value << o.contact.dynamic_friction;
-  e << YAML::Key << "viscous_friction" << YAML::Value << o.contact.viscous_friction;
-  e << YAML::Key << "transition_velocity" << YAML::Value << o.contact.transition_velocity;
-  e << YAML::Key << "spheres" << YAML::Value << YAML::BeginSeq;
-  for (const FootSphere& f : o.spheres) {
-    e << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << f.name << YAML::Key
-      << "body" << YAML::Value << f.body << YAML::Key << "location" << YAML::Value;
-    emit_vec3(e, f.location);
-    e << YAML::Key << "radius" << YAML::Value << f.radius << YAML::EndMap;
-  }
-  e << YAML::EndSeq << YAML::Comment(sphere_set_text(o));
+  emit_contact_law(e, o.contact);
+  emit_right_foot_spheres(e, o.spheres);
+  e << YAML::Comment(sphere_set_text(o));
   e << YAML::EndMap;
   e << YAML::Key << "passive_torques" << YAML::Value << YAML::BeginSeq;
   for (const auto& [name, t] : o.passive_torques) {
