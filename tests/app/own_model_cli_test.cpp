@@ -354,3 +354,20 @@ TEST(OwnModel, A3dModelIsRefusedByPredictive2dWithTheReason) {
 
 }  // namespace
 }  // namespace gaitopt
+
+namespace gaitopt {
+namespace {
+
+// A filter cutoff the trial's sampling cannot carry names its key (before: "Butterworth
+// filter: the cutoff 80 Hz must lie in (0, 50 Hz)", from no key, at solve time).
+TEST(OwnModel, AFilterCutoffAboveTheTrialsNyquistNamesItsKey) {
+  const std::string spec = testing::source_dir() + "/specs/tracking3d/track.yaml";
+  EXPECT_THAT(testing::gaitopt("validate " + spec + " --set tracking.ik_cutoff_hz=80").output,
+              AllOf(HasSubstr("tracking.ik_cutoff_hz"), HasSubstr("80 Hz is at or above half the sampling rate")));
+  EXPECT_THAT(testing::gaitopt("validate " + spec + " --set tracking.acceleration_cutoff_hz=50").output,
+              HasSubstr("tracking.acceleration_cutoff_hz"));
+  EXPECT_EQ(testing::gaitopt("validate " + spec + " --set tracking.ik_cutoff_hz=12").code, 0);
+}
+
+}  // namespace
+}  // namespace gaitopt

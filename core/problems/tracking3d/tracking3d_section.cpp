@@ -303,6 +303,21 @@ void Tracking3dSection::read_problem(MapReader& top) {
                             : TrackingSampling::kMesh;
   processing.ik_cutoff_hz = t.number("ik_cutoff_hz", 6.0, 0.01, 1e4);
   processing.acceleration_cutoff_hz = t.number("acceleration_cutoff_hz", 10.0, 0.01, 1e4);
+  {
+    // Both filters run on the IK's samples: a cutoff at or above half their rate has no filter.
+    const MotionTable ik = read_motion_table(files.ik);
+    const int time = ik.column("time");
+    const double rate = (ik.rows.size() - 1) / (ik.rows.back()[time] - ik.rows.front()[time]);
+    for (const char* key : {"ik_cutoff_hz", "acceleration_cutoff_hz"}) {
+      const double cutoff = std::string(key) == "ik_cutoff_hz" ? processing.ik_cutoff_hz
+                                                               : processing.acceleration_cutoff_hz;
+      if (cutoff >= rate / 2) {
+        t.fail(key, fmt::format("{:g} Hz is at or above half the sampling rate of '{}' ({:.4g} Hz "
+                                "sampled, so below {:.4g} Hz); a low-pass cutoff for gait is "
+                                "typically 6–15 Hz", cutoff, files.ik, rate, rate / 2));
+      }
+    }
+  }
   MapReader plates = t.map("grf_prefixes");
   processing.grf_prefix_right = plates.string("right", "1_ground_");
   processing.grf_prefix_left = plates.string("left", "ground_");
