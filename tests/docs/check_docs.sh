@@ -26,5 +26,12 @@ for doc in README.md docs/*.md docs/measurements/*.md; do
     fi
   done
 done
-[ $status -eq 0 ] && echo "every formulation citation and relative link resolves"
+# Every gaitopt command of the own-model walkthrough runs in scripts/own_model.sh.
+while IFS= read -r command; do
+  if ! grep -qF -- "\"\$gaitopt\" ${command#gaitopt }" scripts/own_model.sh; then
+    echo "docs/own-model.md runs '$command', which scripts/own_model.sh does not"
+    status=1
+  fi
+done < <(awk '/^```sh/{on=1; next} /^```/{on=0} on && /^gaitopt /' docs/own-model.md)
+[ $status -eq 0 ] && echo "every formulation citation and relative link resolves; the walkthrough's commands are in its script"
 exit $status
