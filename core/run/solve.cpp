@@ -118,15 +118,17 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   std::unique_ptr<ProblemSession> session;
   std::unique_ptr<DerivativeBackend> backend;
   std::unique_ptr<NlpEvaluator> evaluator;
+  std::optional<PrimalDualStart> restart;  // a warm start on the same NLP, with multipliers
   try {
     throw_if_stop_requested("reading the problem");
     session = make_session(spec);
     record.problem_name = session->name();
     record.notes = session->notes();
     if (!spec.problem_section->guess_from.empty()) {
-      const WarmStartSummary w = warm_start(spec.problem_section->guess_from, session->description(),
-                                            session->intervals(), session->nlp_to_start());
+      WarmStartSummary w = warm_start(spec.problem_section->guess_from, session->description(),
+                                      session->intervals(), session->nlp_to_start());
       record.notes.push_back(w.note());
+      restart = std::move(w.restart);
     }
     BackendOptions options = backend_options(spec);
     options.on_progress = observers.message;
@@ -176,8 +178,18 @@ RunOutcome solve_spec(const Spec& spec, const std::string& output_dir,
   }
   record.result = solve_with_ipopt(*evaluator, spec.solver,
                                    (folder.staging() / "ipopt.log").string(),
-                                   observers.progress, observers.hooks);
+                                   observers.progress, observers.hooks,
+                                   restart ? &*restart : nullptr);
   report_memory_failure(record);
+  try {
+    write_restart_point((folder.staging() / kRestartPointFile).string(), record.result);
+    if (!record.result.x_is_start) {
+      record.files.push_back(std::string(kRestartPointFile) + " — IPOPT's last point with its "
+                             "multipliers: initial_guess.from resumes there on the same mesh");
+    }
+  } catch (const FileWriteError& e) {
+    report_not_written(e, folder);
+  }
   record.files.push_back("ipopt.log — IPOPT's own output");
   if (record.result.finish.ran) {
     record.files.push_back("ipopt_finish.log — IPOPT's output for the exact-Hessian finish");

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
 #include "core/common/numeric_table.hpp"
 #include "core/ocp/radau.hpp"
@@ -74,9 +75,58 @@ double interpolate(const std::vector<double>& t, const std::vector<double>& y, d
   return (1 - w) * y[i - 1] + w * y[i];
 }
 
+// ipopt_point.txt of a report, when its NLP has `n` variables and `m` constraints.
+std::optional<PrimalDualStart> read_restart_point(const fs::path& file, std::size_t n, std::size_t m) {
+  std::ifstream in(file);
+  if (!in) return std::nullopt;
+  std::string line, word;
+  PrimalDualStart p;
+  std::size_t variables = 0, constraints = 0;
+  std::getline(in, line);  // the comment
+  if (!(in >> word >> p.mu) || word != "mu" || !(in >> word >> variables) || word != "variables") {
+    throw Error(fmt::format("{}: not a gaitopt restart point (expected 'mu', 'variables')", file.string()));
+  }
+  if (variables != n) return std::nullopt;
+  p.x.resize(n);
+  p.z_lower.resize(n);
+  p.z_upper.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(in >> p.x[i] >> p.z_lower[i] >> p.z_upper[i])) {
+      throw Error(fmt::format("{}: variable {} of {} cannot be read", file.string(), i + 1, n));
+    }
+  }
+  if (!(in >> word >> constraints) || word != "constraints") {
+    throw Error(fmt::format("{}: expected 'constraints' after the variables", file.string()));
+  }
+  if (constraints != m) return std::nullopt;
+  p.lambda.resize(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    if (!(in >> p.lambda[i])) throw Error(fmt::format("{}: constraint multiplier {} cannot be read", file.string(), i + 1));
+  }
+  return p;
+}
+
 }  // namespace
 
+void write_restart_point(const std::string& path, const SolveResult& r) {
+  if (r.x_is_start || r.z_lower.size() != r.x.size()) return;
+  std::string text = fmt::format("# IPOPT's last iterate of this report: scaled variables with their "
+                                 "bound multipliers, then the constraint multipliers (initial_guess.from)\n"
+                                 "mu {:.17g}\nvariables {}\n", r.final_mu, r.x.size());
+  for (std::size_t i = 0; i < r.x.size(); ++i) {
+    text += fmt::format("{:.17g} {:.17g} {:.17g}\n", r.x[i], r.z_lower[i], r.z_upper[i]);
+  }
+  text += fmt::format("constraints {}\n", r.lambda.size());
+  for (double l : r.lambda) text += fmt::format("{:.17g}\n", l);
+  write_file_atomically(path, text);
+}
+
 std::string WarmStartSummary::note() const {
+  if (restart) {
+    return fmt::format("initial guess from {}: the same problem on the same mesh, so IPOPT "
+                       "resumes at the report's point with its multipliers (barrier parameter "
+                       "{:.3g})", fs::path(source).parent_path().string(), restart->mu);
+  }
   std::string n = fmt::format("initial guess from {} ({} time points): {} states, {} controls{}{} "
                               "interpolated onto this mesh", source, rows, matched_states,
                               matched_controls,
@@ -103,11 +153,13 @@ WarmStartSummary warm_start(const std::string& from, const OcpDescription& d, in
   std::map<std::string, double> parameters;
   double report_final_time = table.time.back();
   const fs::path metrics = csv.parent_path() / "metrics.json";
+  int report_intervals = -1;
   if (fs::is_regular_file(metrics)) {
     try {
       std::ifstream in(metrics);
       const nlohmann::json j = nlohmann::json::parse(in);
       const nlohmann::json& sol = j.at("results").at("solution");
+      report_intervals = sol.at("intervals").get<int>();
       if (sol.contains("final_time")) report_final_time = sol.at("final_time").get<double>();
       for (const auto& [name, value] : sol.at("parameters").items()) parameters[name] = value.get<double>();
     } catch (const std::exception&) {
@@ -170,6 +222,10 @@ WarmStartSummary warm_start(const std::string& from, const OcpDescription& d, in
   if (d.free_final_time) {
     set(layout.final_time(), horizon, d.final_time_scale);
     s.final_time = true;
+  }
+  if (report_intervals == intervals) {
+    s.restart = read_restart_point(csv.parent_path() / kRestartPointFile, x.size(), nlp.g_lower().size());
+    if (s.restart) x = s.restart->x;
   }
   if (s.matched_states + s.matched_controls == 0) {
     throw Error(fmt::format("{}: none of its columns is a state or control of this problem (a "

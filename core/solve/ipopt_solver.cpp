@@ -159,7 +159,7 @@ void check_linear_system_available(const SolverOptions& options, const std::stri
 
 SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
                              const std::string& log_file, const ProgressCallback& progress,
-                             const SolveHooks& hooks) {
+                             const SolveHooks& hooks, const PrimalDualStart* start) {
   SolveResult result;
   const bool exact = needs_second_derivatives(options.hessian);
   const FinishOptions& finish = options.finish;
@@ -174,6 +174,10 @@ SolveResult solve_with_ipopt(NlpEvaluator& ev, const SolverOptions& options,
   auto app = configured_application(options);
   if (!log_file.empty()) app->Options()->SetStringValue("output_file", log_file);
   const auto tnlp = stages.adapter(options);
+  if (start != nullptr) {
+    set_warm_start(*app, start->mu);
+    tnlp->warm_start_from({start->x, start->z_lower, start->z_upper, start->lambda});
+  }
   if (finish.enabled()) tnlp->stop_when(finish.mu, finish.error);
   ev.reset_times();
   const MumpsInterposer* mumps = mumps_interposer();

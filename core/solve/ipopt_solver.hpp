@@ -21,10 +21,11 @@ std::string stage_log_path(const std::string& log_file, const std::string& stage
 /// finish (options.finish) writes its own to stage_log_path(log_file, "finish"), and L-BFGS
 /// resumed after a failed finish to stage_log_path(log_file, "resumed"). Without gaitopt's
 /// MUMPS interposer in the program, `result.mumps` stays empty (and KktOrdering::kMetis is
-/// refused: check_linear_system_available).
+/// refused: check_linear_system_available). With `start`, IPOPT starts from it instead,
+/// multipliers included (warm_start_init_point, at its barrier parameter).
 SolveResult solve_with_ipopt(NlpEvaluator& evaluator, const SolverOptions& options,
                              const std::string& log_file, const ProgressCallback& progress,
-                             const SolveHooks& hooks = {});
+                             const SolveHooks& hooks = {}, const PrimalDualStart* start = nullptr);
 
 /// Throws gaitopt::Error naming `where` when `options` need what this program lacks:
 /// solver.ordering: metis without the MUMPS interposer.

@@ -142,6 +142,10 @@ void GaitoptTnlp::finalize_solution(Ipopt::SolverReturn, Index n, const Number* 
                                     const Number*, const Number* lambda, Number obj_value,
                                     const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
   result_.x.assign(x, x + n);
+  result_.z_lower.assign(z_lower, z_lower + n);
+  result_.z_upper.assign(z_upper, z_upper + n);
+  result_.lambda.assign(lambda, lambda + m);
+  result_.final_mu = last_mu_;
   result_.objective = obj_value;
   final_point_.x.assign(x, x + n);
   final_point_.z_lower.assign(z_lower, z_lower + n);

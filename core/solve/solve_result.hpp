@@ -44,6 +44,13 @@ struct FinishRecord {
   int resumed_iterations = 0;
 };
 
+/// A start for IPOPT with its multipliers (a restart of an earlier solve of the same NLP):
+/// scaled variables, bound and constraint multipliers, and the barrier parameter to resume at.
+struct PrimalDualStart {
+  std::vector<double> x, z_lower, z_upper, lambda;
+  double mu = 0.1;
+};
+
 struct SolveResult {
   std::string status;   ///< IPOPT's return status, e.g. "Solve_Succeeded"
   bool success = false; ///< converged to the requested (or acceptable) tolerance
@@ -52,6 +59,10 @@ struct SolveResult {
   double inf_pr = 0, inf_du = 0;
   std::vector<double> x;  ///< final (scaled) variables, the last iterate if not converged
   bool x_is_start = false;  ///< IPOPT returned no point (e.g. CPU time exceeded): x = the start
+  /// IPOPT's multipliers at x (bounds, constraints) and its last barrier parameter: with x, what
+  /// a restart on the same NLP needs (empty when IPOPT returned no point).
+  std::vector<double> z_lower, z_upper, lambda;
+  double final_mu = 0;
   CallbackTimes times;
   MumpsActivity mumps;  ///< MUMPS's analyses, factorizations and solves (linear_solver: mumps)
   FinishRecord finish;

@@ -260,11 +260,13 @@ TEST(WarmStart, AReportSeedsTheSameMeshAndAFinerOne) {
   for (const fs::path& p : {first, same, fine}) fs::remove_all(p);
   const std::string spec = testing::source_dir() + "/specs/pendulum/pendulum3.yaml";
   ASSERT_EQ(testing::gaitopt("solve " + spec + " --set transcription.intervals=25 -q -o " + first.string()).code, 0);
+  // The same NLP: IPOPT resumes at the report's point with its multipliers, converged already.
   const testing::CliRun a = testing::gaitopt("solve " + spec + " --set transcription.intervals=25 --set initial_guess.from=" +
-                                             first.string() + " --set solver.max_iter=0 -q -o " + same.string());
-  ASSERT_EQ(a.code, 1) << a.output;  // Maximum_Iterations_Exceeded: the starting point is the result
+                                             first.string() + " -q -o " + same.string());
+  ASSERT_EQ(a.code, 0) << a.output;
+  EXPECT_EQ(testing::metrics(same.string())["solver"]["iterations"], 0);
   EXPECT_THAT(testing::read_text(same / "summary.md"),
-              HasSubstr("initial guess from " + (first / "solution.csv").string() + " (76 time points): 6 states, 6 controls"));
+              HasSubstr("the same problem on the same mesh, so IPOPT resumes at the report's point with its multipliers"));
   const auto x0 = solution_rows(first), x1 = solution_rows(same);
   ASSERT_EQ(x0.size(), 76u);
   ASSERT_EQ(x1.size(), x0.size());
@@ -273,12 +275,31 @@ TEST(WarmStart, AReportSeedsTheSameMeshAndAFinerOne) {
   }
   const testing::CliRun b = testing::gaitopt("solve " + spec + " --set transcription.intervals=50 --set initial_guess.from=" +
                                              first.string() + " --set solver.max_iter=0 -q -o " + fine.string());
-  ASSERT_EQ(b.code, 1) << b.output;
+  ASSERT_EQ(b.code, 1) << b.output;  // Maximum_Iterations_Exceeded: the starting point is the result
+  EXPECT_THAT(testing::read_text(fine / "summary.md"),
+              HasSubstr("initial guess from " + (first / "solution.csv").string() + " (76 time points): 6 states, 6 controls"));
   const auto x2 = solution_rows(fine);
   ASSERT_EQ(x2.size(), 151u);
   for (int k = 0; k <= 25; ++k) {  // mesh point 2k of the fine mesh is mesh point k of the report
     for (int c = 1; c <= 6; ++c) EXPECT_NEAR(x2[6 * k][c], x0[3 * k][c], 1e-9) << "mesh point " << k << " column " << c;
   }
+}
+
+// An interrupted solve goes on: stopped after 5 iterations, resumed from its report, it ends at
+// the optimum of an uninterrupted solve.
+TEST(WarmStart, AnInterruptedSolveGoesOnToTheSameOptimum) {
+  const fs::path whole = work_dir() / "warm_whole", cut = work_dir() / "warm_cut", rest = work_dir() / "warm_rest";
+  for (const fs::path& p : {whole, cut, rest}) fs::remove_all(p);
+  const std::string spec = testing::source_dir() + "/specs/pendulum/pendulum4.yaml";
+  ASSERT_EQ(testing::gaitopt("solve " + spec + " -q -o " + whole.string()).code, 0);
+  ASSERT_EQ(testing::gaitopt("solve " + spec + " --set solver.max_iter=5 -q -o " + cut.string()).code, 1);
+  const testing::CliRun r = testing::gaitopt("solve " + spec + " --set initial_guess.from=" + cut.string() +
+                                             " -q -o " + rest.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const double a = testing::metrics(whole.string())["solver"]["objective"];
+  const double b = testing::metrics(rest.string())["solver"]["objective"];
+  EXPECT_NEAR(b, a, 1e-6 * std::abs(a));
+  EXPECT_THAT(testing::read_text(rest / "summary.md"), HasSubstr("resumes at the report's point"));
 }
 
 TEST(WarmStart, AMissingReportOrAnotherProblemsIsRefused) {
