@@ -29,7 +29,8 @@ gaitopt_layer(ad
           ad/op.cpp ad/sym.cpp
   DEPENDS gaitopt_common ${CMAKE_DL_LIBS})
 
-gaitopt_layer(dynamics SOURCES dynamics/multibody_model.cpp DEPENDS gaitopt_common)
+gaitopt_layer(dynamics SOURCES dynamics/body_inertia.cpp dynamics/multibody_model.cpp
+  DEPENDS gaitopt_common)
 
 gaitopt_layer(muscle SOURCES muscle/surrogate.cpp DEPENDS gaitopt_ad gaitopt_dynamics)
 

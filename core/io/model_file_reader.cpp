@@ -1,13 +1,14 @@
 // Reading gaitopt's model YAML (docs/models.md): one reader per section, each checking its
 // keys with MapReader so that every error names the file, line, key path and expectation.
 
-#include <Eigen/Dense>
-
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <map>
 
 #include "core/common/error.hpp"
+#include "core/dynamics/body_inertia.hpp"
 #include "core/io/model_file.hpp"
 #include "core/io/yaml_reader.hpp"
 
@@ -17,12 +18,9 @@ namespace {
 // Why an inertia (about the COM) cannot be a rigid body's, or "" when it can: its principal
 // moments must be non-negative and each at most the sum of the other two.
 std::string inertia_problem(const Mat3<double>& inertia) {
-  Eigen::Matrix3d J;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) J(i, j) = inertia.m[i][j];
-  const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(J, Eigen::EigenvaluesOnly).eigenvalues();
-  const double tol = 1e-9 * std::max(1e-12, p.cwiseAbs().sum());
-  if (p.minCoeff() < -tol) {
+  const std::array<double, 3> p = principal_moments(inertia);
+  const double tol = 1e-9 * std::max(1e-12, std::abs(p[0]) + std::abs(p[1]) + std::abs(p[2]));
+  if (p[0] < -tol) {
     return fmt::format("expected a positive semi-definite inertia; its principal moments are "
                        "{:.6g}, {:.6g}, {:.6g}", p[0], p[1], p[2]);
   }

@@ -1,6 +1,7 @@
 #include "core/io/osim_import.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -8,9 +9,11 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/ranges.h>
 #include <pugixml.hpp>
 
 #include "core/common/error.hpp"
+#include "core/dynamics/body_inertia.hpp"
 
 namespace gaitopt {
 namespace {
@@ -137,6 +140,41 @@ class Importer {
   }
 
  private:
+  // An inertia no mass distribution has (a principal moment above the sum of the other two)
+  // cannot be simulated: Simbody refuses it, gaitopt's model reader too. It is replaced by the
+  // closest one that is a rigid body's (core/dynamics/body_inertia.hpp): the second moment of
+  // mass along the offending principal axis, negative as given, becomes zero and the other two
+  // are kept, so the largest principal moment and the principal axes stay and the two smaller
+  // moments each rise by half the excess. Falisse et al. 2022's toes (0.179 kg; Ixx, Iyy, Izz
+  // = 6.9e-5, 1.38e-4, 6.89e-4 kg·m²) keep Izz, their moment about the axis of the mtp joint (a
+  // PinJoint about their z axis), and get Ixx, Iyy = 3.10e-4, 3.79e-4 kg·m², less than the rest
+  // of the foot has about those axes (calcn: 9.6e-4, 2.7e-3 kg·m²). docs/models.md.
+  void make_rigid_body_inertia(Body& body, int line) {
+    const Mat3<double> valid = nearest_rigid_body_inertia(body.inertia);
+    auto six = [](const Mat3<double>& m) {
+      return std::array<double, 6>{m.m[0][0], m.m[1][1], m.m[2][2], m.m[0][1], m.m[0][2], m.m[1][2]};
+    };
+    const std::array<double, 6> given = six(body.inertia), made = six(valid);
+    if (given == made) return;
+    const std::array<double, 3> p = principal_moments(body.inertia);
+    std::string change;
+    const char* names[6] = {"Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"};
+    for (int k = 0; k < 6; ++k) {
+      if (made[k] == given[k]) continue;
+      change += fmt::format("{}{} {:+.3g}", change.empty() ? "" : ", ", names[k], made[k] - given[k]);
+    }
+    out_.messages.push_back(
+        {ImportMessage::Severity::kWarning, body.name, "Body", line,
+         fmt::format("inertia (Ixx Iyy Izz Ixy Ixz Iyz) [{:.6g}] kg·m² is no rigid body's: its "
+                     "principal moments violate the triangle inequality ({:.6g} > {:.6g} + {:.6g}; "
+                     "the second moment of mass along that principal axis would be {:.3g} kg·m²); "
+                     "imported as the closest rigid body's, flat along that axis: [{:.6g}] "
+                     "({}; docs/models.md)",
+                     fmt::join(given, " "), p[2], p[0], p[1], (p[0] + p[1] - p[2]) / 2,
+                     fmt::join(made, " "), change)});
+    body.inertia = valid;
+  }
+
   void read_body(const pugi::xml_node& b, bool v4) {
     Body body;
     body.name = b.attribute("name").as_string();
@@ -151,15 +189,7 @@ class Importer {
       for (int k = 0; k < 6; ++k) I[k] = r_.number(b, names[k], 0.0);
     }
     body.inertia = inertia_from_moments(I);
-    for (int k = 0; k < 3; ++k) {
-      if (I[k] > I[(k + 1) % 3] + I[(k + 2) % 3] * (1 + 1e-9)) {
-        out_.messages.push_back({ImportMessage::Severity::kWarning, body.name, "Body", r_.line(b),
-                                 fmt::format("principal moments ({}, {}, {}) violate the triangle "
-                                             "inequality (physically impossible); kept as given",
-                                             I[0], I[1], I[2])});
-        break;
-      }
-    }
+    make_rigid_body_inertia(body, r_.line(b));
     out_.model.bodies.push_back(body);
   }
 

@@ -524,22 +524,38 @@ TEST(Cli, ImportOsimWritesTheModelAndListsWhatItSkipped) {
   EXPECT_EQ(gaitopt("import-osim /no/such.osim -o " + out).code, 2);
 }
 
-// Issue 14: the generic models stopped at their spline knees; they import now, with one note
-// per muscle class, and the written model loads.
-TEST(Cli, ImportOsimReadsTheStandardModels) {
-  for (const char* file : {"gait10dof18musc.osim", "gait2392_thelen2003muscle.osim", "Falisse_et_al_2022.osim"}) {
+// What import-osim writes loads: the model reader takes it and fit-surrogates fits it (on a
+// small sample: this checks that the file loads, not the fit). The generic models import with
+// one note per muscle class; the 2022 model's toes, whose inertias violate the triangle
+// inequality, with the rigid body's inertia that replaces them.
+TEST(Cli, ImportedStandardModelsLoadAndFit) {
+  const std::map<std::string, std::string> sizes{
+      {"2D_gait.osim", "12 bodies, 12 joints, 10 coordinates (10 degrees of freedom), 18 muscles"},
+      {"gait10dof18musc.osim", "12 bodies, 12 joints, 10 coordinates (10 degrees of freedom), 18 muscles"},
+      {"gait2392_thelen2003muscle.osim", "12 bodies, 12 joints, 23 coordinates (23 degrees of freedom), 92 muscles"},
+      {"subject1_3d.osim", "20 bodies, 20 joints, 37 coordinates (29 degrees of freedom), 92 muscles"},
+      {"Falisse_et_al_2022.osim", "12 contact spheres, 8 coordinate actuators (8 with activation dynamics)"}};
+  for (const auto& [file, size] : sizes) {
     const std::string osim = testing::shared_data() + "/models/" + file;
     if (!testing::shared_file_present(osim)) continue;
-    const std::string out = tmp(std::string(file) + ".yaml");
+    const std::string out = tmp(file + ".yaml");
     const CliRun r = gaitopt("import-osim " + osim + " -o " + out);
     EXPECT_EQ(r.code, 0) << r.output;
-    EXPECT_THAT(r.output, HasSubstr("muscle(s) imported as De Groote et al. 2016 muscles")) << file;
-    if (std::string(file) == "Falisse_et_al_2022.osim") {
-      EXPECT_THAT(r.output, HasSubstr("12 contact spheres, 8 coordinate actuators (8 with activation dynamics)"));
-      continue;  // its toes' inertias violate the triangle inequality: the model reader refuses them
+    EXPECT_THAT(r.output, HasSubstr(size)) << file;
+    if (file != "2D_gait.osim") {
+      EXPECT_THAT(r.output, HasSubstr("muscle(s) imported as De Groote et al. 2016 muscles")) << file;
     }
-    EXPECT_THAT(r.output, HasSubstr("12 bodies, 12 joints"));
+    if (file == "Falisse_et_al_2022.osim") {
+      EXPECT_THAT(r.output, HasSubstr("Body 'toes_r': inertia (Ixx Iyy Izz Ixy Ixz Iyz)"));
+      EXPECT_THAT(r.output, HasSubstr("imported as the closest rigid body's"));
+    }
     EXPECT_NO_THROW(read_model_file(out)) << file;
+    const CliRun fit = gaitopt("fit-surrogates " + out + " -o " + tmp(file + ".surrogates.yaml") + " --samples 60");
+    EXPECT_NE(fit.code, 2) << file << ": " << fit.output;
+    EXPECT_THAT(fit.output, HasSubstr(size.find("92 muscles") != std::string::npos || file == "Falisse_et_al_2022.osim"
+                                          ? "of 92 muscles within 3 mm RMS"
+                                          : "of 18 muscles within 3 mm RMS"))
+        << file;
   }
 }
 

@@ -375,16 +375,9 @@ TEST(InverseDynamicsVsSimbody, ImportedOpenSimModels) {
       }
       continue;
     }
-    MultibodyModel m = import_osim(path).model;
-    // Simbody refuses inertias that violate the triangle inequality (one toes body of the
-    // 2022 model does; the importer warns). Both sides get the same repaired inertia.
-    for (Body& b : m.bodies) {
-      double* d[3] = {&b.inertia.m[0][0], &b.inertia.m[1][1], &b.inertia.m[2][2]};
-      for (int k = 0; k < 3; ++k) {
-        const double others = *d[(k + 1) % 3] + *d[(k + 2) % 3];
-        if (*d[k] > others) *d[k] = others;
-      }
-    }
+    // Simbody refuses an inertia that violates the triangle inequality (the 2022 model's toes
+    // do in the file): the importer's replacement must be one it accepts.
+    const MultibodyModel m = import_osim(path).model;
     compare(m, rng, true, file);
   }
 }

@@ -119,6 +119,43 @@ TEST(OsimImport, Falisse2022Has31DegreesOfFreedom) {
               ::testing::HasSubstr("92 muscle(s) imported as De Groote et al. 2016 muscles"));
 }
 
+// The 2022 model's toes have principal moments 6.9e-5, 1.38e-4, 6.89e-4 kg·m² (Izz above the
+// sum of the other two): imported as the closest rigid body's, Izz kept and Ixx, Iyy raised by
+// half the excess each, with a warning that gives both inertias and the change.
+TEST(OsimImport, Falisse2022ToesGetARigidBodysInertia) {
+  REQUIRE_MODEL("Falisse_et_al_2022.osim");
+  const OsimImport imp = import_osim(model_path("Falisse_et_al_2022.osim"));
+  const double Ixx = 6.8896770091018202e-05, Iyy = 0.0001377935401820364, Izz = 0.00068896770091018207;
+  const double half_excess = (Izz - Ixx - Iyy) / 2;
+  for (const char* name : {"toes_r", "toes_l"}) {
+    const int b = imp.model.body_index(name);
+    ASSERT_GE(b, 0) << name;
+    const Mat3<double>& I = imp.model.bodies[b].inertia;
+    EXPECT_NEAR(I.m[0][0], Ixx + half_excess, 1e-15) << name;
+    EXPECT_NEAR(I.m[1][1], Iyy + half_excess, 1e-15) << name;
+    EXPECT_EQ(I.m[2][2], Izz) << name;
+    EXPECT_EQ(I.m[0][1], 0) << name;
+    EXPECT_EQ(I.m[0][2], 0) << name;
+    EXPECT_EQ(I.m[1][2], 0) << name;
+    EXPECT_NEAR(I.m[2][2], I.m[0][0] + I.m[1][1], 1e-18) << name;  // flat: on the boundary
+    std::string warning;
+    for (const auto& m : imp.messages) {
+      if (m.component == name) warning = m.what;
+    }
+    EXPECT_THAT(warning, ::testing::HasSubstr("[6.88968e-05 0.000137794 0.000688968 0 0 0] kg·m² is no "
+                                              "rigid body's"));
+    EXPECT_THAT(warning, ::testing::HasSubstr("0.000688968 > 6.88968e-05 + 0.000137794"));
+    EXPECT_THAT(warning, ::testing::HasSubstr("[0.000310035 0.000378932 0.000688968 0 0 0] (Ixx +0.000241, "
+                                              "Iyy +0.000241;"));
+  }
+  // Every other body is kept bit for bit: the talus's three equal moments, the calcaneus's.
+  EXPECT_EQ(imp.model.bodies[imp.model.body_index("calcn_r")].inertia.m[0][0], 0.00096455478127425477);
+  EXPECT_EQ(imp.model.bodies[imp.model.body_index("talus_r")].inertia.m[2][2], 0.00068896770091018207);
+  int warnings = 0;
+  for (const auto& m : imp.messages) warnings += m.type == "Body";
+  EXPECT_EQ(warnings, 2);
+}
+
 // OpenSim's generic models: knees whose translations are SimmSplines of the knee angle.
 TEST(OsimImport, Gait10dof18muscHasSplineKneesAndMillardMuscles) {
   REQUIRE_MODEL("gait10dof18musc.osim");
@@ -285,13 +322,7 @@ TEST(ModelFile, RoundTripIsExact) {
   GAITOPT_REQUIRE_SHARED(testing::shared_data() + "/models");
   for (const char* file : {"2D_gait.osim", "subject1_3d.osim", "gait10dof18musc.osim", "Falisse_et_al_2022.osim"}) {
     if (!testing::shared_file_present(model_path(file))) continue;
-    OsimImport imp = import_osim(model_path(file));
-    // One toes body of the 2022 model violates the triangle inequality (the importer warns,
-    // the model reader refuses it): repaired before writing.
-    for (Body& b : imp.model.bodies) {
-      double* d[3] = {&b.inertia.m[0][0], &b.inertia.m[1][1], &b.inertia.m[2][2]};
-      for (int k = 0; k < 3; ++k) *d[k] = std::min(*d[k], *d[(k + 1) % 3] + *d[(k + 2) % 3]);
-    }
+    const OsimImport imp = import_osim(model_path(file));
     const MultibodyModel& m = imp.model;
     const auto out = (std::filesystem::temp_directory_path() / "gaitopt_model_roundtrip.yaml").string();
     write_model_yaml({m, imp.muscles, imp.contacts, imp.actuators}, out, file);
