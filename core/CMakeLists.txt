@@ -19,7 +19,7 @@ function(gaitopt_layer layer)
 endfunction()
 
 gaitopt_layer(common
-  SOURCES common/atomic_file.cpp common/coloring.cpp common/file_lock.cpp common/numeric_table.cpp common/signal.cpp
+  SOURCES common/atomic_file.cpp common/closest_names.cpp common/coloring.cpp common/file_lock.cpp common/numeric_table.cpp common/signal.cpp
           common/spline.cpp common/statistics.cpp common/subprocess.cpp
   DEPENDS fmt::fmt Eigen3::Eigen)
 

@@ -5,31 +5,13 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <sstream>
 
 namespace gaitopt {
 namespace {
 
 std::string join_path(const std::string& base, const std::string& key) {
   return base.empty() ? key : base + "." + key;
-}
-
-// Optimal string alignment distance: insertions, deletions, substitutions and swaps of
-// neighbouring letters ("mumsp" → "mumps") each cost 1.
-int edit_distance(const std::string& a, const std::string& b) {
-  const std::size_t n = a.size(), m = b.size();
-  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1));
-  for (std::size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
-  for (std::size_t j = 0; j <= m; ++j) d[0][j] = static_cast<int>(j);
-  for (std::size_t i = 1; i <= n; ++i) {
-    for (std::size_t j = 1; j <= m; ++j) {
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
-                          d[i - 1][j - 1] + (a[i - 1] != b[j - 1])});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    }
-  }
-  return d[n][m];
 }
 
 std::string describe(const YAML::Node& n) {
@@ -113,25 +95,25 @@ YAML::Node load_yaml_file(const std::string& path, const std::string& what, cons
   return root;
 }
 
-std::string closest_match(const std::string& word, const std::vector<std::string>& choices) {
-  std::string best;
-  int best_d = 1 << 30;
-  for (const auto& c : choices) {
-    const int d = edit_distance(word, c);
-    if (d < best_d) {
-      best_d = d;
-      best = c;
-    }
-  }
-  const int limit = std::max(1, static_cast<int>(word.size()) / 3);
-  return best_d <= limit ? best : "";
-}
-
 MapReader::MapReader(YAML::Node node, std::string path, std::shared_ptr<const SpecSource> source)
-    : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {
+    : MapReader(node, std::move(path), std::move(source), node) {}
+
+MapReader::MapReader(YAML::Node node, std::string path, std::shared_ptr<const SpecSource> source,
+                     YAML::Node root)
+    : node_(std::move(node)), root_(std::move(root)), path_(std::move(path)), source_(std::move(source)) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) {
     throw Error(fmt::format("{}: expected a map of keys, got {}", location(), describe(node_)));
   }
+}
+
+MapReader& MapReader::operator=(const MapReader& other) {
+  if (this == &other) return *this;
+  node_.reset(other.node_);
+  root_.reset(other.root_);
+  path_ = other.path_;
+  source_ = other.source_;
+  read_ = other.read_;
+  return *this;
 }
 
 bool MapReader::has(const std::string& key) const {
@@ -142,19 +124,57 @@ std::string MapReader::path_of(const std::string& key) const { return join_path(
 
 std::string MapReader::location(const std::string& key) const {
   const std::string p = key.empty() ? path_ : path_of(key);
-  // A key replaced on the command line (or inside a replaced map) is reported as such.
-  for (const auto& o : source_->overridden) {
-    if (p == o || p.rfind(o + ".", 0) == 0) return fmt::format("--set {}: {}", o, p);
+  const YAML::Node n = !key.empty() && has(key) ? node_[key] : node_;
+  if (const std::string set = command_line_origin(p, n); !set.empty()) {
+    return fmt::format("{}: {}", set, p);
   }
-  YAML::Mark mark = YAML::Mark::null_mark();
-  if (!key.empty() && has(key)) {
-    mark = node_[key].Mark();
-  } else if (node_) {
-    mark = node_.Mark();
-  }
+  const YAML::Mark mark = n ? n.Mark() : YAML::Mark::null_mark();
   const std::string where = p.empty() ? "(top level)" : p;
   if (mark.is_null()) return fmt::format("{}: {}", source_->file, where);
   return fmt::format("{}:{}:{}: {}", source_->file, mark.line + 1, mark.column + 1, where);
+}
+
+std::string MapReader::command_line_origin(const std::string& p, const YAML::Node& n) const {
+  // The key itself, or a map or list holding it, replaced on the command line: the innermost
+  // replacement. Its value's marks are positions in the --set text, not in the spec file.
+  const std::string* origin = nullptr;
+  for (const std::string& o : source_->overridden) {
+    const bool inside = p == o || p.rfind(o + ".", 0) == 0 || p.rfind(o + "[", 0) == 0;
+    if (inside && (!origin || o.size() > origin->size())) origin = &o;
+  }
+  // Else a map that only --set created (it has no place in the file) on the way to its key.
+  if (!origin && !p.empty() && (!n || n.Mark().is_null())) {
+    for (const std::string& o : source_->overridden) {
+      if (o.rfind(p + ".", 0) == 0) {
+        origin = &o;
+        break;
+      }
+    }
+  }
+  if (!origin) return "";
+  // The argument as a shell takes it: the value as YAML (the document holds it as parsed).
+  // reset, not =: assigning a YAML::Node writes into the node it refers to; a const lookup
+  // adds no key.
+  YAML::Node value = root_;
+  bool found = true;
+  std::stringstream keys(*origin);
+  for (std::string k; found && std::getline(keys, k, '.');) {
+    found = value.IsMap() && static_cast<const YAML::Node&>(value)[k];
+    if (found) value.reset(static_cast<const YAML::Node&>(value)[k]);
+  }
+  std::string text;
+  if (found && value.IsScalar()) {
+    text = value.Scalar();
+  } else if (found) {
+    YAML::Emitter e;
+    e << YAML::Flow << value;
+    text = e.c_str();
+  }
+  std::string quoted = *origin + "=" + text;
+  for (auto at = quoted.find('\''); at != std::string::npos; at = quoted.find('\'', at + 4)) {
+    quoted.replace(at, 1, "'\\''");
+  }
+  return fmt::format("--set '{}'", quoted);
 }
 
 void MapReader::fail(const std::string& key, const std::string& message) const {
@@ -290,7 +310,7 @@ std::vector<double> MapReader::numbers(const std::string& key, std::size_t count
 
 MapReader MapReader::map(const std::string& key) {
   read_.insert(key);
-  return MapReader(has(key) ? node_[key] : YAML::Node(), path_of(key), source_);
+  return MapReader(has(key) ? node_[key] : YAML::Node(), path_of(key), source_, root_);
 }
 
 std::vector<MapReader> MapReader::list_of_maps(const std::string& key) {
@@ -300,7 +320,7 @@ std::vector<MapReader> MapReader::list_of_maps(const std::string& key) {
   YAML::Node n = node_[key];
   if (!n.IsSequence()) fail(key, fmt::format("expected a list, got {}", describe(n)));
   for (std::size_t i = 0; i < n.size(); ++i) {
-    out.emplace_back(n[i], fmt::format("{}[{}]", path_of(key), i), source_);
+    out.push_back(MapReader(n[i], fmt::format("{}[{}]", path_of(key), i), source_, root_));
   }
   return out;
 }

@@ -12,6 +12,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/common/closest_names.hpp"
 #include "core/common/error.hpp"
 
 namespace gaitopt {
@@ -31,6 +32,10 @@ struct SpecSource {
 class MapReader {
  public:
   MapReader(YAML::Node node, std::string path, std::shared_ptr<const SpecSource> source);
+  MapReader(const MapReader&) = default;
+  /// Rebinds to `other`'s map (YAML::Node's own assignment would write into the node this
+  /// reader refers to, i.e. into the document).
+  MapReader& operator=(const MapReader& other);
 
   bool has(const std::string& key) const;
   std::string path_of(const std::string& key) const;
@@ -68,7 +73,9 @@ class MapReader {
   /// Throws for keys that were never read, listing the valid ones.
   void finish() const;
 
-  /// "file:line:col: key.path" (or "--set key.path") of a key or of this map.
+  /// "file:line:col: key.path" of a key or of this map, or "--set 'key=value': key.path" when
+  /// the key (or a map or list holding it, or a map only --set created) came from the command
+  /// line.
   std::string location(const std::string& key = "") const;
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
@@ -76,8 +83,13 @@ class MapReader {
   /// The scalar at key, or nullopt when the key is absent (or null).
   std::optional<YAML::Node> scalar_node(const std::string& key, const char* expected);
   std::string resolve(const std::string& key, const std::string& text) const;
+  /// The `--set key=value` that key path `p` (whose node is `n`) comes from, or "".
+  std::string command_line_origin(const std::string& p, const YAML::Node& n) const;
+  /// A reader of a map at `path` of the document `root`.
+  MapReader(YAML::Node node, std::string path, std::shared_ptr<const SpecSource> source, YAML::Node root);
 
   YAML::Node node_;
+  YAML::Node root_;  ///< the whole document, where --set values are looked up
   std::string path_;
   std::shared_ptr<const SpecSource> source_;
   std::set<std::string> read_;
@@ -102,8 +114,5 @@ YAML::Node load_yaml_file(const std::string& path, const std::string& what, cons
 /// The checks of load_yaml_file on a parsed document (`file` names it in errors, e.g. "--set
 /// solver.ipopt"): keys given twice, values and lists beyond `limits`.
 void check_yaml_document(const YAML::Node& root, const std::string& file, const YamlLimits& limits = {});
-
-/// The closest of `choices` to `word` if it is a plausible typo, else "".
-std::string closest_match(const std::string& word, const std::vector<std::string>& choices);
 
 }  // namespace gaitopt

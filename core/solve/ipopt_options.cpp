@@ -4,6 +4,9 @@
 
 #include <fmt/ranges.h>
 
+#include <IpoptConfig.h>
+
+#include "core/common/closest_names.hpp"
 #include "core/common/error.hpp"
 
 namespace gaitopt {
@@ -32,14 +35,31 @@ const char* ipopt_value(LbfgsSystem l) {
   return l == LbfgsSystem::kShermanMorrison ? "sherman-morrison" : "extended";
 }
 
+// An option IPOPT does not know: the registered names nearest to it (an option gaitopt sets
+// itself named with the key that sets it) and where IPOPT's options are described.
+[[noreturn]] void unknown_option(Ipopt::IpoptApplication& app, const IpoptOption& opt) {
+  std::vector<std::string> names;
+  for (const auto& [name, registered] : app.RegOptions()->RegisteredOptionsList()) names.push_back(name);
+  std::vector<std::string> hints;
+  for (const std::string& name : closest_matches(opt.name, names, 3)) {
+    std::string hint = "'" + name + "'";
+    for (const auto& [option, instead] : ipopt_options_with_own_keys()) {
+      if (option == name) hint += " (set through " + instead + ")";
+    }
+    hints.push_back(hint);
+  }
+  throw Error(fmt::format("{}: '{}' is not an IPOPT {}.{} option{}; IPOPT's options are "
+                          "described at https://coin-or.github.io/Ipopt/OPTIONS.html (the newest "
+                          "IPOPT's; gaitopt runs {})",
+                          opt.location, opt.name, IPOPT_VERSION_MAJOR, IPOPT_VERSION_MINOR,
+                          hints.empty() ? "" : fmt::format(" (did you mean {}?)", fmt::join(hints, " or ")),
+                          IPOPT_VERSION));
+}
+
 // Sets one pass-through option with the type IPOPT registered for it.
 void set_extra_option(Ipopt::IpoptApplication& app, const IpoptOption& opt) {
   auto reg = app.RegOptions()->GetOption(opt.name);
-  if (!Ipopt::IsValid(reg)) {
-    throw Error(fmt::format("{}: '{}' is not an IPOPT 3.11 option (see `gaitopt solve --help` "
-                            "or IPOPT's option list)",
-                            opt.location, opt.name));
-  }
+  if (!Ipopt::IsValid(reg)) unknown_option(app, opt);
   auto options = app.Options();
   bool ok = false;
   const char* b = opt.text.data();

@@ -12,6 +12,7 @@
 #include "core/io/option_reader.hpp"
 #include "core/report/option_listing.hpp"
 #include "core/run/spec.hpp"
+#include "core/solve/ipopt_options.hpp"
 #include "tests/test_support.hpp"
 
 namespace gaitopt {
@@ -170,11 +171,30 @@ TEST(SpecErrors, OrderingAndBlasChoices) {
 TEST(SpecErrors, SetErrorsPointAtTheCommandLine) {
   const std::string f = write_spec("seterr", kMinimal);
   EXPECT_THAT(error_of(f, {"solver.tol=abc"}),
-              HasSubstr("--set solver.tol: solver.tol: expected a number, got 'abc'"));
+              HasSubstr("--set 'solver.tol=abc': solver.tol: expected a number, got 'abc'"));
   EXPECT_THAT(error_of(f, {"solver.tolerance=1"}),
-              HasSubstr("--set solver.tolerance: solver.tolerance: unknown key 'tolerance'"));
+              HasSubstr("--set 'solver.tolerance=1': solver.tolerance: unknown key 'tolerance'"));
   EXPECT_THAT(error_of(f, {"solver"}), HasSubstr("expected key.path=value"));
   EXPECT_THAT(error_of(f, {"model.dofs.x=1"}), HasSubstr("'model.dofs' is a single value"));
+}
+
+// Before, a value inside a list given with --set was located in the spec file at the line and
+// column it has in the --set text ("seterr_list.yaml:1:9: model.links[0].mass"), and a map that
+// only --set created was located in the spec file without a line.
+TEST(SpecErrors, SetErrorsInsideListsAndNewMapsPointAtTheCommandLine) {
+  const std::string f = write_spec("seterr_list", "problem: pendulum\nmodel:\n  dofs: 2\n");
+  const std::string in_list = error_of(f, {"model.links=[{mass: abc}, {mass: 1}]"});
+  EXPECT_THAT(in_list, HasSubstr("--set 'model.links=[{mass: abc}, {mass: 1}]': "
+                                 "model.links[0].mass: expected a number, got 'abc'"));
+  EXPECT_THAT(in_list, Not(HasSubstr("seterr_list.yaml")));
+  const std::string new_map = error_of(f, {"solver.tol=1e-7", "solver.nosuch.x=1"});
+  EXPECT_THAT(new_map, HasSubstr("--set 'solver.nosuch.x=1': solver.nosuch: unknown key 'nosuch'"));
+  EXPECT_THAT(new_map, Not(HasSubstr("seterr_list.yaml")));
+  // A map of the spec file on the way to a --set key stays located in the file.
+  const std::string g = write_spec("seterr_file", "problem: pendulum\nmodel:\n  dofs: 2\nsolver:\n  tool: 1\n");
+  EXPECT_THAT(error_of(g, {"solver.tol=1e-7"}), HasSubstr("seterr_file.yaml:5:3: solver.tool: unknown key 'tool'"));
+  // A value with a quote is quoted as a shell would take it back.
+  EXPECT_THAT(error_of(f, {"output.dir=[it's]"}), HasSubstr("--set 'output.dir=[it'\\''s]': output.dir"));
 }
 
 TEST(SpecErrors, ManagedIpoptOptionsHaveTheirOwnKeys) {
@@ -182,6 +202,36 @@ TEST(SpecErrors, ManagedIpoptOptionsHaveTheirOwnKeys) {
   EXPECT_THAT(error_of(f, {"solver.ipopt.linear_solver=ma27"}),
               HasSubstr("'linear_solver' is set through solver.linear_solver, not solver.ipopt"));
   EXPECT_THAT(error_of(f, {"solver.ipopt.output_file=x.log"}), HasSubstr("gaitopt solve -o"));
+}
+
+std::string ipopt_error_of(const std::string& file, const std::vector<std::string>& sets) {
+  try {
+    check_ipopt_options(load_spec(file, sets).solver);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// Before: "'acceptible_tol' is not an IPOPT 3.11 option (see `gaitopt solve --help` or IPOPT's
+// option list)", and that help lists no IPOPT option.
+TEST(SpecErrors, AMisspelledIpoptOptionGetsTheNearestNamesAndWhereTheyAreListed) {
+  const std::string f = write_spec("ipopt_typo", kMinimal);
+  const std::string typo = ipopt_error_of(f, {"solver.ipopt.acceptible_tol=1e-4"});
+  EXPECT_THAT(typo, HasSubstr("--set 'solver.ipopt.acceptible_tol=1e-4': solver.ipopt.acceptible_tol: "
+                              "'acceptible_tol' is not an IPOPT 3.11 option (did you mean "
+                              "'acceptable_tol'?)"));
+  EXPECT_THAT(typo, HasSubstr("https://coin-or.github.io/Ipopt/OPTIONS.html"));
+  // A part of a name finds the options that hold it.
+  EXPECT_THAT(ipopt_error_of(f, {"solver.ipopt.print_timing=yes"}),
+              HasSubstr("did you mean 'print_timing_statistics'?"));
+  // An option gaitopt sets itself is suggested with the key that sets it.
+  EXPECT_THAT(ipopt_error_of(f, {"solver.ipopt.max_iters=5"}),
+              HasSubstr("'max_iter' (set through solver.max_iter)"));
+  // Nothing near: no guess, still the list.
+  const std::string far = ipopt_error_of(f, {"solver.ipopt.zzzz=1"});
+  EXPECT_THAT(far, AllOf(Not(HasSubstr("did you mean")), HasSubstr("OPTIONS.html")));
+  EXPECT_EQ(ipopt_error_of(f, {"solver.ipopt.acceptable_tol=1e-4"}), "(no error)");
 }
 
 TEST(SpecErrors, LbfgsSystemIsAChoiceWithItsOwnKey) {
