@@ -20,7 +20,7 @@ endfunction()
 
 gaitopt_layer(common
   SOURCES common/atomic_file.cpp common/closest_names.cpp common/coloring.cpp common/file_lock.cpp common/numeric_table.cpp common/signal.cpp
-          common/spline.cpp common/statistics.cpp common/subprocess.cpp
+          common/spline.cpp common/statistics.cpp common/subprocess.cpp common/warning.cpp
   DEPENDS fmt::fmt Eigen3::Eigen)
 
 gaitopt_layer(ad

@@ -1,12 +1,17 @@
 #include "core/io/model_file.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
+
+#include <fmt/ranges.h>
 
 #include <yaml-cpp/yaml.h>
 
 #include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
+#include "core/common/warning.hpp"
 #include "core/io/osim_import.hpp"
 
 namespace gaitopt {
@@ -198,9 +203,45 @@ void write_model_yaml(const ModelFile& file, const std::string& path, const std:
   write_file_atomically(path, model_yaml(file, origin));
 }
 
+GravityCheck check_gravity(const Vec3<double>& g) {
+  GravityCheck c;
+  const double magnitude = std::sqrt(dot(g, g));
+  const std::string given = fmt::format("[{:.6g}, {:.6g}, {:.6g}]", g.x, g.y, g.z);
+  if (magnitude == 0) {
+    c.warning = fmt::format("{} is no gravity: the model presses on no ground (Earth's is "
+                            "[0, -9.80665, 0])", given);
+    return c;
+  }
+  const double degrees_from_down = std::acos(std::clamp(-g.y / magnitude, -1.0, 1.0)) * 180 / M_PI;
+  if (degrees_from_down > 45) {
+    c.error = fmt::format("got {}, {:.0f}° from -y; gaitopt's ground is the plane y = 0 with y up "
+                          "(contact presses on it, the walk is along x), so gravity must point "
+                          "along -y: expected [0, -g, 0], e.g. [0, -9.80665, 0] (a model written "
+                          "z-up, or with the components in another order, must be rotated to y-up)",
+                          given, degrees_from_down);
+    return c;
+  }
+  std::vector<std::string> doubts;
+  if (degrees_from_down > 0.1) {
+    doubts.push_back(fmt::format("points {:.2g}° away from -y, so the ground y = 0 acts as a slope "
+                                 "of {:.2g}° (expected [0, -g, 0] unless that is meant)",
+                                 degrees_from_down, degrees_from_down));
+  }
+  if (magnitude < 9.7 || magnitude > 9.9) {
+    doubts.push_back(fmt::format("has a magnitude of {:.6g} m/s², not Earth's 9.78–9.83 (a unit "
+                                 "mistake? 981 is cm/s², 1 is g; expected e.g. [0, -9.80665, 0])",
+                                 magnitude));
+  }
+  if (!doubts.empty()) c.warning = fmt::format("{} {}", given, fmt::join(doubts, "; and it "));
+  return c;
+}
+
 ModelFile load_model(const std::string& path) {
   if (std::filesystem::path(path).extension() == ".osim") {
     OsimImport imp = import_osim(path);
+    const GravityCheck g = check_gravity(imp.model.gravity);
+    if (!g.error.empty()) throw Error(fmt::format("{}: <gravity>: {}", path, g.error));
+    if (!g.warning.empty()) warn_once(fmt::format("{}: <gravity>: {}", path, g.warning));
     return {std::move(imp.model), std::move(imp.muscles), std::move(imp.contacts), std::move(imp.actuators)};
   }
   return read_model_file(path);

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "core/common/error.hpp"
+#include "core/common/warning.hpp"
 #include "core/io/model_file.hpp"
 #include "core/io/yaml_reader.hpp"
 
@@ -50,6 +51,9 @@ class ModelReader {
     m_.name = top_.string("name", "");
     const auto g = top_.numbers("gravity", 3);
     m_.gravity = {g[0], g[1], g[2]};
+    const GravityCheck gravity = check_gravity(m_.gravity);
+    if (!gravity.error.empty()) top_.fail("gravity", gravity.error);
+    if (!gravity.warning.empty()) warn_once(fmt::format("{}: {}", top_.location("gravity"), gravity.warning));
     for (MapReader c : top_.list_of_maps("coordinates")) read_coordinate(c);
     for (MapReader b : top_.list_of_maps("bodies")) read_body(b);
     has_joint_.assign(m_.bodies.size(), false);

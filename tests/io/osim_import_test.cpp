@@ -405,5 +405,33 @@ TEST(ModelFile, LoadTimeChecksNameTheComponent) {
   EXPECT_THAT(model_error("parent: ground", "parent: nowhere"), HasSubstr("joints[0].parent"));
 }
 
+// Before, any gravity was read: a planar walking model with gravity along x, or in cm/s², was
+// solved as given.
+TEST(ModelFile, GravityAlongAnotherAxisIsAnErrorAndAnUnusualOneAWarning) {
+  using ::testing::HasSubstr;
+  const std::string shipped = "gravity: [0, -9.8100000000000005, 0]";
+  EXPECT_THAT(model_error(shipped, "gravity: [9.81, 0, 0]"),
+              HasSubstr("edited_model.yaml:3:10: gravity: got [9.81, 0, 0], 90° from -y; gaitopt's "
+                        "ground is the plane y = 0 with y up"));
+  EXPECT_THAT(model_error(shipped, "gravity: [0, 0, -9.81]"), HasSubstr("expected [0, -g, 0]"));
+  EXPECT_THAT(model_error(shipped, "gravity: [0, 9.81, 0]"), HasSubstr("180° from -y"));
+  // Doubtful but possible (a slope, another planet): the model loads, with a warning that says why.
+  for (const auto& [gravity, says] :
+       {std::pair{"[0.5, -9.8, 0]", "points 2.9° away from -y"},
+        std::pair{"[0, -981, 0]", "a magnitude of 981 m/s², not Earth's 9.78–9.83"},
+        std::pair{"[0, -1.62, 0]", "a magnitude of 1.62 m/s²"},
+        std::pair{"[0, 0, 0]", "is no gravity"}}) {
+    ::testing::internal::CaptureStderr();
+    EXPECT_EQ(model_error(shipped, fmt::format("gravity: {}", gravity)), "") << gravity;
+    const std::string warning = ::testing::internal::GetCapturedStderr();
+    EXPECT_THAT(warning, HasSubstr("gaitopt: warning: "));
+    EXPECT_THAT(warning, HasSubstr("edited_model.yaml:3:10: gravity: "));
+    EXPECT_THAT(warning, HasSubstr(says));
+  }
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(model_error(shipped, "gravity: [0, -9.80665, 0]"), "");
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+}
+
 }  // namespace
 }  // namespace gaitopt
