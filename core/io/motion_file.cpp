@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/common/warning.hpp"
 #include "core/common/numeric_table.hpp"
 
 namespace gaitopt {
@@ -33,6 +35,7 @@ MotionTable read_motion_table(const std::string& path) {
       if (it->rfind("inDegrees", 0) == 0) {
         t.in_degrees = it->find("yes") != std::string::npos;
         t.degrees_declared = true;
+        t.degrees_line = static_cast<int>(it - lines.begin()) + 1;
       }
     }
     first = static_cast<std::size_t>(end - lines.begin()) + 1;
@@ -72,6 +75,50 @@ MotionTable read_motion_table(const std::string& path) {
     t.rows.push_back(std::move(row));
   }
   return t;
+}
+
+std::string radians_read_as_degrees(const MotionTable& t, const std::vector<std::string>& rotational) {
+  constexpr double kPi = 3.14159265358979323846;
+  constexpr double kMovesAsRadians = 0.2;  // 11° as radians, 0.2° as degrees
+  double largest_value = 0, largest_range = 0;
+  std::string widest;
+  int columns = 0;
+  for (const std::string& name : rotational) {
+    const int col = t.column(name);
+    if (col < 0 || t.rows.empty()) continue;
+    ++columns;
+    double lo = t.rows.front()[col], hi = lo;
+    for (const auto& row : t.rows) {
+      lo = std::min(lo, row[col]);
+      hi = std::max(hi, row[col]);
+    }
+    largest_value = std::max({largest_value, std::abs(lo), std::abs(hi)});
+    if (hi - lo > largest_range) {
+      largest_range = hi - lo;
+      widest = name;
+    }
+  }
+  if (columns == 0 || largest_value > kPi || largest_range < kMovesAsRadians) return "";
+  const std::string header =
+      t.degrees_declared ? fmt::format("{}:{}: inDegrees=yes", t.file, t.degrees_line)
+                         : fmt::format("{}: no inDegrees line (read as degrees)", t.file);
+  return fmt::format(
+      "{}, but its values look like radians: all {} rotational columns lie within ±π (largest "
+      "|value| {:.3g}), and the widest, {}, ranges over {:.3g}: {:.3g}° if degrees (a gait trial "
+      "in degrees spans tens), {:.0f}° if radians. If they are radians, write inDegrees=no in its "
+      "header",
+      header, columns, largest_value, widest, largest_range, largest_range,
+      largest_range * 180 / kPi);
+}
+
+std::string warn_if_radians_read_as_degrees(const MotionTable& t,
+                                            const std::vector<std::string>& rotational,
+                                            std::vector<std::string>* notes) {
+  const std::string why = radians_read_as_degrees(t, rotational);
+  if (why.empty()) return why;
+  warn_once(why);
+  if (notes) notes->push_back("warning: " + why);
+  return why;
 }
 
 }  // namespace gaitopt

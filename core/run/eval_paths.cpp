@@ -15,6 +15,13 @@ PathTable evaluate_paths(const ModelFile& imp, const MotionTable& input,
                          const std::vector<MuscleSurrogate>* surrogates) {
   const MultibodyModel& m = imp.model;
   const int nc = static_cast<int>(m.coordinates.size());
+  if (input.in_degrees) {
+    std::vector<std::string> rotational;
+    for (const Coordinate& c : m.coordinates) {
+      if (c.rotational) rotational.push_back(c.name);
+    }
+    warn_if_radians_read_as_degrees(input, rotational);
+  }
   // Coordinate values per input row.
   std::vector<std::vector<double>> q(input.rows.size());
   for (std::size_t r = 0; r < input.rows.size(); ++r) {

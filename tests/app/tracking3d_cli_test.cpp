@@ -7,9 +7,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -139,6 +141,44 @@ TEST(Tracking3dCli, SpecErrorsNameTheKeyAndTheChoices) {
               HasSubstr("tracking.untracked: 'pelvis_tyy' is not a degree of freedom of the model"));
   std::ofstream(bad) << "problem: tracking3d\ninitial_guess:\n  number: 2\n  muscles:\n    activation: a.csv\n";
   EXPECT_THAT(testing::gaitopt("validate " + bad).output, HasSubstr("only initial guess 3 reads muscle states"));
+}
+
+// The shipped trial with its rotations converted to radians and the header left at
+// inDegrees=yes: before, it was tracked as angles of about 1°, without a word.
+TEST(Tracking3dCli, AnIkFileInRadiansThatSaysDegreesIsFlagged) {
+  const std::string dir = (fs::temp_directory_path() / "gaitopt_tracking3d_cli").string();
+  fs::create_directories(dir);
+  std::istringstream shipped(read_file(testing::source_dir() + "/data/tracking3d/ik_gait_1.mot"));
+  std::ostringstream radians;
+  std::vector<std::string> columns;
+  bool in_data = false;
+  for (std::string line; std::getline(shipped, line);) {
+    if (!in_data) {
+      radians << line << '\n';
+      if (line.rfind("time", 0) == 0) {
+        std::istringstream names(line);
+        for (std::string c; names >> c;) columns.push_back(c);
+        in_data = true;
+      }
+      continue;
+    }
+    std::istringstream values(line);
+    double v = 0;
+    for (std::size_t k = 0; values >> v; ++k) {
+      const bool translation = k == 0 || columns[k].ends_with("_tx") || columns[k].ends_with("_ty") ||
+                               columns[k].ends_with("_tz");
+      radians << (k ? "\t" : "") << (translation ? v : v * M_PI / 180);
+    }
+    radians << '\n';
+  }
+  const std::string file = dir + "/ik_radians.mot";
+  std::ofstream(file) << radians.str();
+  const std::string spec = testing::source_dir() + "/specs/tracking3d/track.yaml";
+  const testing::CliRun r = testing::gaitopt("validate " + spec + " --set tracking.ik=" + file);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("gaitopt: warning: " + file + ":5: inDegrees=yes, but its values look like radians"));
+  EXPECT_THAT(r.output, HasSubstr("write inDegrees=no in its header"));
+  EXPECT_THAT(testing::gaitopt("validate " + spec).output, ::testing::Not(HasSubstr("warning")));
 }
 
 }  // namespace

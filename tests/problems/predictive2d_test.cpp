@@ -2,6 +2,7 @@
 // at a point computed by hand, the guesses, and the transcription's exact derivatives
 // (Jacobian, gradient and Lagrangian Hessian) against differences.
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -121,6 +122,26 @@ TEST(Predictive2d, WalkingGuessFromMeasuredHalfCycle) {
     EXPECT_NEAR(c.q[r][knee_dof] * 180 / M_PI, motion.rows[r][knee], 1.0) << r;
   }
   EXPECT_FALSE(notes.empty());
+}
+
+// The half cycle in radians under a header that says degrees: before, the guess was a walk
+// with joints moving about 1°, without a word.
+TEST(Predictive2d, AGuessInRadiansThatSaysDegreesIsFlaggedInTheNotes) {
+  const Gait2d g;
+  MotionTable motion =
+      read_motion_table(testing::source_dir() + "/data/predictive2d/ik_walking_half_cycle.mot");
+  std::vector<std::string> notes;
+  (void)motion_guess(g.problem, motion, 50, {}, notes);
+  for (const std::string& n : notes) EXPECT_THAT(n, ::testing::Not(::testing::HasSubstr("radians"))) << n;
+  for (std::size_t col = 0; col < motion.columns.size(); ++col) {  // lumbar_extension too
+    const std::string& name = motion.columns[col];
+    if (name == "time" || name == "pelvis_tx" || name == "pelvis_ty") continue;
+    for (auto& row : motion.rows) row[col] *= M_PI / 180;
+  }
+  notes.clear();
+  (void)motion_guess(g.problem, motion, 50, {}, notes);
+  EXPECT_THAT(notes, ::testing::Contains(::testing::HasSubstr(
+                         "ik_walking_half_cycle.mot:5: inDegrees=yes, but its values look like radians")));
 }
 
 // Small mesh; the NLP's Jacobian and gradient (vm) against central differences of g and f,

@@ -66,6 +66,7 @@ CoordinateGuess motion_guess(const Predictive2dProblem& problem, const MotionTab
   }
   const Biquad filter = butterworth2_lowpass(options.cutoff_hz, rate);
   CoordinateGuess g = zero_guess(n, intervals);
+  std::vector<std::string> rotational_columns;
   for (int k = 0; k < n; ++k) {
     const Coordinate& c = model.coordinates[problem.dynamics_model().dofs()[k]];
     const auto alias = options.columns.find(c.name);
@@ -76,6 +77,7 @@ CoordinateGuess motion_guess(const Predictive2dProblem& problem, const MotionTab
       throw Error(fmt::format("{}: no column for coordinate '{}' (looked for '{}'); columns: {}",
                               motion.file, c.name, column, fmt::join(motion.columns, ", ")));
     }
+    if (c.rotational) rotational_columns.push_back(motion.columns[col]);
     std::vector<double> y;
     const double unit = c.rotational && degrees ? M_PI / 180 : 1.0;
     for (const auto& row : motion.rows) y.push_back(row[col] * unit);
@@ -94,6 +96,7 @@ CoordinateGuess motion_guess(const Predictive2dProblem& problem, const MotionTab
       g.qddot[r][k] = linear_at(time, qdd, at);
     }
   }
+  if (degrees) warn_if_radians_read_as_degrees(motion, rotational_columns, &notes);
   const int fwd = problem.forward_dof();
   const double start = g.q[0][fwd];
   for (auto& row : g.q) row[fwd] -= start;

@@ -23,10 +23,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::unique_ptr<Tracking3dProblem> make_problem(const Tracking3dSection& s, int intervals) {
+std::unique_ptr<Tracking3dProblem> make_problem(const Tracking3dSection& s, int intervals,
+                                                std::vector<std::string>& notes) {
   const ModelFile model = load_model(s.files.model);
+  const MotionTable ik = read_motion_table(s.files.ik);
+  if (!ik.degrees_declared || ik.in_degrees) {  // read in degrees (tracked_trial.cpp)
+    std::vector<std::string> rotational;
+    for (const Coordinate& c : model.model.coordinates) {
+      if (c.rotational) rotational.push_back(c.name);
+    }
+    warn_if_radians_read_as_degrees(ik, rotational, &notes);
+  }
   TrackedTrial trial = process_trial(
-      read_motion_table(s.files.ik), read_motion_table(s.files.id), read_motion_table(s.files.grf),
+      ik, read_motion_table(s.files.id), read_motion_table(s.files.grf),
       Tracking3dProblem::dof_names(model), Tracking3dProblem::dof_rotational(model),
       intervals, s.processing);
   return std::make_unique<Tracking3dProblem>(model, read_surrogates_yaml(s.files.surrogates, model.model, model.muscles),
@@ -36,7 +45,7 @@ std::unique_ptr<Tracking3dProblem> make_problem(const Tracking3dSection& s, int 
 class Tracking3dSession : public ProblemSession {
  public:
   Tracking3dSession(const Tracking3dSection& section, int intervals)
-      : intervals_(intervals), section_(section), problem_(make_problem(section_, intervals)) {
+      : intervals_(intervals), section_(section), problem_(make_problem(section_, intervals, notes_)) {
     std::unique_ptr<MuscleRedundancyGuess> muscles;
     if (section_.guess.number == 3) {
       muscles = std::make_unique<MuscleRedundancyGuess>(MuscleRedundancyGuess{
