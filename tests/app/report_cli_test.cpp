@@ -94,7 +94,8 @@ CliRun solve_with_file_size_limit(int kib, const std::string& args) {
 }
 
 TEST(ReportCli, AFileThatCannotBeWrittenEndsTheRunAndLeavesThePreviousReport) {
-  // solution.csv (190 KiB) passes the limit, the other files do not. Before, the solve exited 0
+  // solution.csv (190 KiB) and ipopt_point.txt (written first) pass the limit, the other files
+  // do not. Before, the solve exited 0
   // with solution.csv cut mid-row beside a complete-looking metrics.json; and when summary.md
   // failed, the previous metrics.json was gone and the message read "(Success)".
   const std::string out = tmp("limited");
@@ -106,7 +107,7 @@ TEST(ReportCli, AFileThatCannotBeWrittenEndsTheRunAndLeavesThePreviousReport) {
   }
   const CliRun r = solve_with_file_size_limit(64, spec(10) + " -q --set initial_guess.number=2 -o " + out);
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("solution.csv: cannot write the file: File too large"));
+  EXPECT_THAT(r.output, HasSubstr("ipopt_point.txt: cannot write the file: File too large"));
   EXPECT_THAT(r.output, HasSubstr("the report was not written (" + out + " keeps its previous report"));
   for (const auto& [f, text] : before) EXPECT_EQ(read_text(fs::path(out) / f), text) << f;
   for (const auto& e : fs::directory_iterator(out)) {
