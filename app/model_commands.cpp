@@ -47,11 +47,12 @@ int run_fit_surrogates(const ModelCommands& c) {
   request.samples = c.fit_samples;
   request.ranges_file = c.ranges_file;
   request.margin_deg = c.margin_deg;
+  request.model_ranges = c.model_ranges;
   const gaitopt::SurrogateFitSummary s = gaitopt::fit_model_surrogates(request);
-  fmt::print("{}{}: {} of {} muscles within {:.0f} mm RMS -> {} (report {}.md)\n", s.report,
+  fmt::print("{}\n{}: {} of {} muscles within {:.0f} mm RMS -> {} (report {}.md)\n", s.report,
              std::filesystem::path(c.model_file).filename().string(), s.within_tolerance,
              s.muscles, 1e3 * s.tolerance, request.output_file, request.output_file);
-  return s.within_tolerance == s.muscles ? kSolved : kNotConverged;
+  return s.misses.empty() ? kSolved : kNotConverged;
 }
 
 int run_eval_paths(const ModelCommands& c) {
@@ -94,23 +95,34 @@ ModelCommands& add_model_commands(CLI::App& app) {
       "fit-surrogates",
       "Fit polynomial muscle-path surrogates (docs/formulation.md §2.7) to a model's muscle "
       "geometry: per muscle, the coordinates it spans, order raised from 3 to 9 until the RMS "
-      "errors of length and every moment arm are within 3 mm; writes coefficients and a report");
+      "errors of length and every moment arm are within 3 mm, on the fitted samples and on as "
+      "many fresh ones; writes coefficients and a report. "
+      "Each coordinate is sampled over a range that serves gait: the gait table's "
+      "(data/surrogates/gait_ranges.yaml, PredSim's ranges) for the coordinates it names, else "
+      "the model's range within 90° of the default value; the ranges used are listed");
   c.fit->add_option("MODEL", c.model_file, "gaitopt model YAML or OpenSim .osim")->required()->check(CLI::ExistingFile);
   c.fit->add_option("-o,--output", c.surrogate_output, "Coefficient file (YAML)")->capture_default_str();
-  c.fit->add_option("--samples", c.fit_samples, "Samples per muscle")
+  c.fit->add_option("--samples", c.fit_samples, "Samples per muscle (fitted; as many fresh ones check the fit)")
       ->check(CLI::Range(50, 1000000))
       ->capture_default_str();
-  c.fit->add_option("--ranges", c.ranges_file,
-                    "Sample each coordinate over its range in this motion (.mot/.sto or CSV with "
-                    "a header of coordinate names) widened by --margin, instead of its full range")
-      ->check(CLI::ExistingFile);
+  CLI::Option* ranges =
+      c.fit->add_option("--ranges", c.ranges_file,
+                        "Sample each coordinate this motion holds (.mot/.sto or CSV with a header "
+                        "of coordinate names) over its range there widened by --margin; the others "
+                        "as by default")
+          ->check(CLI::ExistingFile);
   c.fit->add_option("--margin", c.margin_deg, "Margin around --ranges [deg]")->capture_default_str();
-  c.fit->footer(std::string("Example:\n"
+  c.fit->add_flag("--model-ranges", c.model_ranges,
+                  "Sample every coordinate over its full range in the model instead")
+      ->excludes(ranges);
+  c.fit->footer(std::string("Examples:\n"
+                            "  gaitopt fit-surrogates gait2392.yaml -o gait2392_surrogates.yaml\n"
                             "  gaitopt fit-surrogates data/models/subject1_3d.yaml -o fit.yaml "
                             "--ranges data/tracking3d/ik_gait_1.mot\n\n"
                             "Exit codes:\n"
                             "  0  every muscle within 3 mm RMS\n"
-                            "  1  some muscle above (the report lists them; the file is written)\n"
+                            "  1  some muscle above (each is named with its errors; the file is "
+                            "written)\n"
                             "  2  bad input\n") +
                 kInternalErrorLine);
 

@@ -14,6 +14,7 @@ struct ModelCommands {
   int fit_samples = 1500;
   std::string ranges_file;
   double margin_deg = 10;
+  bool model_ranges = false;  ///< fit-surrogates --model-ranges
   std::string coordinates_file, surrogate_file;
 };
 

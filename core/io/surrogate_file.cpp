@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -104,17 +105,44 @@ std::vector<MuscleSurrogate> read_surrogates_yaml(const std::string& path, const
   return ordered;
 }
 
+std::vector<CoordinateRangeDeg> read_coordinate_ranges_deg(const std::string& path) {
+  const YAML::Node root = load_yaml_file(path, "range table");
+  auto source = std::make_shared<SpecSource>();
+  source->file = path;
+  MapReader top(root, "", source);
+  if (!top.has("coordinates")) {
+    top.fail("coordinates", "required key missing: expected a map of coordinate names to [lower, upper] in degrees");
+  }
+  MapReader table = top.map("coordinates");
+  std::vector<CoordinateRangeDeg> out;
+  for (const std::string& name : table.keys()) {
+    const std::vector<double> v = table.numbers(name, 2);
+    if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && v[0] < v[1] && v[0] >= -360 && v[1] <= 360)) {
+      table.fail(name, fmt::format("expected [lower, upper] in degrees with lower < upper, both within "
+                                   "[-360, 360], got [{}, {}]", v[0], v[1]));
+    }
+    out.push_back({name, v[0], v[1]});
+  }
+  if (out.empty()) {
+    top.fail("coordinates", "expected a map of coordinate names to [lower, upper] in degrees, with one entry at least");
+  }
+  table.finish();
+  top.finish();
+  return out;
+}
+
 std::string surrogate_fit_report(const MultibodyModel& model, const std::vector<MuscleSurrogate>& fits) {
-  std::string r = "| muscle | coordinates | order | terms | RMS l_MT [mm] | max l_MT [mm] | worst RMS moment arm [mm] | worst max moment arm [mm] |\n"
-                  "|---|---|---|---|---|---|---|---|\n";
+  std::string r = "| muscle | coordinates | order | terms | RMS l_MT [mm] | max l_MT [mm] | worst RMS moment arm [mm] | "
+                  "worst max moment arm [mm] | on fresh samples: RMS l_MT, worst RMS moment arm [mm] |\n"
+                  "|---|---|---|---|---|---|---|---|---|\n";
+  auto largest = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); };
   for (const auto& s : fits) {
     std::string names;
     for (int c : s.coordinates) names += (names.empty() ? "" : ", ") + model.coordinates[c].name;
-    double rms = 0, mx = 0;
-    for (double v : s.rms_moment_arm) rms = std::max(rms, v);
-    for (double v : s.max_moment_arm) mx = std::max(mx, v);
-    r += fmt::format("| {} | {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n", s.muscle, names, s.order,
-                     s.coefficients.size(), 1e3 * s.rms_length, 1e3 * s.max_length, 1e3 * rms, 1e3 * mx);
+    r += fmt::format("| {} | {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f}, {:.3f} |\n", s.muscle, names,
+                     s.order, s.coefficients.size(), 1e3 * s.rms_length, 1e3 * s.max_length,
+                     1e3 * largest(s.rms_moment_arm), 1e3 * largest(s.max_moment_arm), 1e3 * s.fresh_rms_length,
+                     1e3 * largest(s.fresh_rms_moment_arm));
   }
   return r;
 }

@@ -18,6 +18,16 @@ std::vector<MuscleSurrogate> read_surrogates_yaml(const std::string& path, const
 /// gaitopt::Error naming the file (and the line).
 std::vector<MuscleSurrogate> read_surrogates_yaml(const std::string& path, const MultibodyModel& model,
                                                   const std::vector<Muscle>& muscles);
+/// One coordinate's row of a range table: [lower, upper] in degrees.
+struct CoordinateRangeDeg {
+  std::string name;
+  double lower = 0, upper = 0;  ///< deg
+};
+/// A table of ranges of rotational coordinates (data/surrogates/gait_ranges.yaml): the key
+/// `coordinates` maps each name to [lower, upper] in degrees, lower < upper, within ±360°.
+/// Errors name the file, line and key.
+std::vector<CoordinateRangeDeg> read_coordinate_ranges_deg(const std::string& path);
+
 std::string surrogate_fit_report(const MultibodyModel& model, const std::vector<MuscleSurrogate>& fits);
 
 }  // namespace gaitopt

@@ -1,5 +1,6 @@
 #include "core/muscle/surrogate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -60,6 +61,38 @@ struct LengthAndGradient {
   }
 };
 
+// Coordinates of the spanned coordinates, l_MT and moment arms at each sample.
+struct Samples {
+  std::vector<std::vector<double>> q, arm;  // per sample, per spanned coordinate
+  std::vector<double> length;
+};
+
+struct FitErrors {
+  double rms_length = 0, max_length = 0;
+  std::vector<double> rms_arm, max_arm;  // per spanned coordinate
+};
+
+FitErrors errors(const MuscleSurrogate& s, const Samples& set) {
+  const std::size_t n = s.coordinates.size(), count = set.q.size();
+  FitErrors e;
+  e.rms_arm.assign(n, 0.0);
+  e.max_arm.assign(n, 0.0);
+  if (count == 0) return e;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double el = s.length(set.q[k].data()) - set.length[k];
+    e.rms_length += el * el;
+    e.max_length = std::max(e.max_length, std::abs(el));
+    for (std::size_t i = 0; i < n; ++i) {
+      const double ea = s.moment_arm(set.q[k].data(), i) - set.arm[k][i];
+      e.rms_arm[i] += ea * ea;
+      e.max_arm[i] = std::max(e.max_arm[i], std::abs(ea));
+    }
+  }
+  e.rms_length = std::sqrt(e.rms_length / count);
+  for (double& r : e.rms_arm) r = std::sqrt(r / count);
+  return e;
+}
+
 }  // namespace
 
 MuscleSurrogate fit_surrogate(const MultibodyModel& m, const Muscle& mu,
@@ -95,22 +128,24 @@ MuscleSurrogate fit_surrogate(const MultibodyModel& m, const Muscle& mu,
   }
   const int n = static_cast<int>(s.coordinates.size());
 
-  // Samples over the spanned coordinates.
-  std::vector<std::vector<double>> qs;
-  std::vector<double> lengths;
-  std::vector<std::vector<double>> arms;  // per sample, per spanned coordinate
-  for (int k = 0; k < o.samples; ++k) {
-    const std::vector<double> q = sample(s.coordinates);
-    path(q, out);
-    std::vector<double> qi, ai;
-    for (int c : s.coordinates) {
-      qi.push_back(q[c]);
-      ai.push_back(-out[1 + c]);
+  // Samples over the spanned coordinates: those the fit is made on, then fresh ones to check it.
+  auto draw = [&](int count) {
+    Samples set;
+    for (int k = 0; k < count; ++k) {
+      const std::vector<double> q = sample(s.coordinates);
+      path(q, out);
+      std::vector<double> qi, ai;
+      for (int c : s.coordinates) {
+        qi.push_back(q[c]);
+        ai.push_back(-out[1 + c]);
+      }
+      set.q.push_back(qi);
+      set.length.push_back(out[0]);
+      set.arm.push_back(ai);
     }
-    qs.push_back(qi);
-    lengths.push_back(out[0]);
-    arms.push_back(ai);
-  }
+    return set;
+  };
+  const Samples fit = draw(o.samples), fresh = draw(o.check_samples);
 
   for (int p = o.min_order; p <= o.max_order; ++p) {
     MuscleSurrogate t = s;
@@ -121,49 +156,44 @@ MuscleSurrogate fit_surrogate(const MultibodyModel& m, const Muscle& mu,
     Eigen::MatrixXd A(rows, nb);
     Eigen::VectorXd b(rows);
     for (int k = 0; k < o.samples; ++k) {
+      const std::vector<double>& q = fit.q[k];
       for (int j = 0; j < nb; ++j) {
         // Basis value and its negated partial derivatives (the moment-arm rows).
         double value = 1.0;
-        for (int i = 0; i < n; ++i) value *= std::pow(qs[k][i], t.exponents[j][i]);
+        for (int i = 0; i < n; ++i) value *= std::pow(q[i], t.exponents[j][i]);
         A(k * (1 + n), j) = value;
         for (int i = 0; i < n; ++i) {
           const int e = t.exponents[j][i];
           double d = 0;
           if (e > 0) {
             d = e;
-            for (int r = 0; r < n; ++r) d *= std::pow(qs[k][r], t.exponents[j][r] - (r == i ? 1 : 0));
+            for (int r = 0; r < n; ++r) d *= std::pow(q[r], t.exponents[j][r] - (r == i ? 1 : 0));
           }
           A(k * (1 + n) + 1 + i, j) = -d;
         }
       }
-      b(k * (1 + n)) = lengths[k];
-      for (int i = 0; i < n; ++i) b(k * (1 + n) + 1 + i) = arms[k][i];
+      b(k * (1 + n)) = fit.length[k];
+      for (int i = 0; i < n; ++i) b(k * (1 + n) + 1 + i) = fit.arm[k][i];
     }
     const Eigen::VectorXd c = A.colPivHouseholderQr().solve(b);
     t.coefficients.assign(c.data(), c.data() + nb);
-    // Errors on the samples.
-    double sl = 0, ml = 0;
-    std::vector<double> sa(n, 0.0), ma(n, 0.0);
-    for (int k = 0; k < o.samples; ++k) {
-      const double el = t.length(qs[k].data()) - lengths[k];
-      sl += el * el;
-      ml = std::max(ml, std::abs(el));
-      for (int i = 0; i < n; ++i) {
-        const double ea = t.moment_arm(qs[k].data(), i) - arms[k][i];
-        sa[i] += ea * ea;
-        ma[i] = std::max(ma[i], std::abs(ea));
-      }
-    }
-    t.rms_length = std::sqrt(sl / o.samples);
-    t.max_length = ml;
-    t.rms_moment_arm.clear();
-    for (int i = 0; i < n; ++i) t.rms_moment_arm.push_back(std::sqrt(sa[i] / o.samples));
-    t.max_moment_arm = ma;
-    bool ok = t.rms_length <= o.tolerance;
-    for (double r : t.rms_moment_arm) ok = ok && r <= o.tolerance;
-    if (ok || p == o.max_order) return t;
+    const FitErrors on_fit = errors(t, fit), on_fresh = errors(t, fresh);
+    t.rms_length = on_fit.rms_length;
+    t.max_length = on_fit.max_length;
+    t.rms_moment_arm = on_fit.rms_arm;
+    t.max_moment_arm = on_fit.max_arm;
+    t.fresh_rms_length = on_fresh.rms_length;
+    t.fresh_rms_moment_arm = on_fresh.rms_arm;
+    if (within_tolerance(t, o.tolerance) || p == o.max_order) return t;
   }
   return s;
+}
+
+bool within_tolerance(const MuscleSurrogate& s, double tolerance) {
+  bool ok = s.rms_length <= tolerance && s.fresh_rms_length <= tolerance;
+  for (double r : s.rms_moment_arm) ok = ok && r <= tolerance;
+  for (double r : s.fresh_rms_moment_arm) ok = ok && r <= tolerance;
+  return ok;
 }
 
 }  // namespace gaitopt

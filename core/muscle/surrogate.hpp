@@ -3,7 +3,8 @@
 // l_MT(q) = Σ_k c_k Π_i q_i^{e_ki} over the coordinates a muscle spans, with all monomials of
 // total degree ≤ p enumerated by nested loops (e1 = 0..p, e2 = 0..p−e1, …); moment arms are
 // the exact derivatives −∂l_MT/∂q_i of the same polynomial. Fitting raises p from 3 to at most
-// 9 until the RMS errors of the length and of every moment arm are ≤ 3 mm.
+// 9 until the RMS errors of the length and of every moment arm are ≤ 3 mm, on the fitted
+// samples and on fresh ones.
 
 #include <map>
 #include <string>
@@ -23,8 +24,11 @@ struct MuscleSurrogate {
   int order = 0;
   std::vector<std::vector<int>> exponents;
   std::vector<double> coefficients;
-  double rms_length = 0, max_length = 0;                ///< fit errors [m]
+  double rms_length = 0, max_length = 0;                ///< errors on the fit's samples [m]
   std::vector<double> rms_moment_arm, max_moment_arm;   ///< per spanned coordinate [m]
+  /// RMS errors on fresh samples, drawn like the fit's but not fitted [m].
+  double fresh_rms_length = 0;
+  std::vector<double> fresh_rms_moment_arm;             ///< per spanned coordinate [m]
 
   /// l_MT at the spanned coordinates' values (dim coordinates.size()).
   template <class S>
@@ -57,7 +61,8 @@ struct MuscleSurrogate {
 };
 
 struct SurrogateFitOptions {
-  int samples = 1500;
+  int samples = 1500;        ///< fitted
+  int check_samples = 1500;  ///< fresh samples the errors are checked on too
   unsigned seed = 1;
   int min_order = 3, max_order = 9;
   double tolerance = 0.003;         ///< RMS target for length and moment arms [m]
@@ -67,9 +72,15 @@ struct SurrogateFitOptions {
 };
 
 /// Fits one muscle: finds the coordinates it spans (moment arms above the threshold at some
-/// sample), samples them uniformly over their ranges (others at their defaults), and fits.
-/// `candidates` are the coordinates to consider (e.g. all but the floating base).
+/// sample), samples them uniformly over their ranges (others at their defaults), and fits at
+/// the lowest order whose RMS errors are within the tolerance both on the fitted samples and
+/// on `check_samples` fresh ones (the errors have long tails where paths bend sharply, so an order can
+/// meet the tolerance on its own samples and not elsewhere). `candidates` are the coordinates
+/// to consider (e.g. all but the floating base).
 MuscleSurrogate fit_surrogate(const MultibodyModel& model, const Muscle& muscle,
                               const std::vector<int>& candidates, const SurrogateFitOptions& options);
+
+/// Whether every RMS error of `s`, on the fitted and on the fresh samples, is ≤ tolerance [m].
+bool within_tolerance(const MuscleSurrogate& s, double tolerance);
 
 }  // namespace gaitopt

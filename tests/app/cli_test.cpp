@@ -559,6 +559,33 @@ TEST(Cli, ImportedStandardModelsLoadAndFit) {
   }
 }
 
+// fit-surrogates says which range each coordinate was sampled over, and when it exits 1 it
+// names every muscle above 3 mm and by how much.
+TEST(Cli, FitSurrogatesListsItsRangesAndNamesItsMisses) {
+  const std::string osim = testing::shared_data() + "/models/gait10dof18musc.osim";
+  GAITOPT_REQUIRE_SHARED(osim);
+  const std::string out = tmp("g10.yaml");
+  const CliRun r = gaitopt("fit-surrogates " + osim + " -o " + out);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("| hip_flexion_r | -50° | 50° | gait table |"));
+  EXPECT_THAT(r.output, HasSubstr("| knee_angle_r | -90° | 0° | gait table |"));
+  EXPECT_THAT(r.output, HasSubstr("| ankle_angle_r | -30° | 30° | gait table |"));
+  EXPECT_THAT(r.output, HasSubstr("18 of 18 muscles within 3 mm RMS"));
+  EXPECT_THAT(read_text(out + ".md"), HasSubstr("| lumbar_extension | -30° | 30° | gait table |"));
+
+  const CliRun full = gaitopt("fit-surrogates " + osim + " -o " + tmp("g10_full.yaml") + " --model-ranges");
+  EXPECT_EQ(full.code, 1) << full.output;
+  EXPECT_THAT(full.output, HasSubstr("| hip_flexion_r | -120° | 120° | model's range |"));
+  EXPECT_THAT(full.output, HasSubstr("Above 3 mm RMS (2 of 18 muscles):"));
+  EXPECT_THAT(full.output, HasSubstr("- iliopsoas_r: l_MT 4."));
+  EXPECT_THAT(full.output, HasSubstr("- iliopsoas_l: l_MT 4."));
+  EXPECT_THAT(full.output, HasSubstr("16 of 18 muscles within 3 mm RMS"));
+
+  const CliRun both = gaitopt("fit-surrogates " + osim + " --model-ranges --ranges " + osim);
+  EXPECT_EQ(both.code, 2) << both.output;
+  EXPECT_THAT(both.output, HasSubstr("excludes"));
+}
+
 TEST(Cli, EvalPathsFromGeometryAndSurrogatesAgree) {
   const std::string osim = testing::shared_data() + "/models/2D_gait.osim";
   GAITOPT_REQUIRE_SHARED(osim);

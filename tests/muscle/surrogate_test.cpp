@@ -83,6 +83,9 @@ TEST(Surrogate, RecoversAPolynomialPathExactly) {
   }
   EXPECT_LT(s.rms_length, 1e-12);
   EXPECT_LT(s.max_moment_arm[0], 1e-10);
+  EXPECT_LT(s.fresh_rms_length, 1e-12);  // and on the fresh samples
+  ASSERT_EQ(s.fresh_rms_moment_arm.size(), 2u);
+  EXPECT_LT(s.fresh_rms_moment_arm[1], 1e-10);
 }
 
 TEST(Surrogate, EveryMuscleOfThe2dSubjectWithin3mm) {
