@@ -8,8 +8,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "core/common/error.hpp"
+#include "core/sweep/sweep_plots.hpp"
 #include "core/sweep/sweep_report.hpp"
 #include "core/sweep/slurm.hpp"
 #include "core/sweep/sweep_definition.hpp"
@@ -226,6 +228,66 @@ TEST(SweepComparison, RepeatsAreReducedToTheirMedianAndDistinctOptimaWarned) {
   EXPECT_DOUBLE_EQ(groups[0].ratios.at("fd").at("total")[0], 2.0);  // median of 1, 10, 2
   ASSERT_EQ(groups[0].warnings.size(), 1u);
   EXPECT_THAT(groups[0].warnings[0], HasSubstr("differ by 3.0 %"));
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Before, plots/runs.png squeezed its bars into a strip under ids rotated by 60°, drew '_' in
+// the ids as subscripts and started the iteration axis at the fewest iterations (14), so runs
+// of 14 iterations had no bar.
+TEST(SweepPlots, RunsAreRowsWithTheirIdsAsWrittenAndBarsFromZero) {
+  Made m;
+  m.runs.reserve(40);
+  for (int g = 1; g <= 3; ++g) m.add("codegen", g, 1, 0.1 * g, 1.0);
+  m.add("fd", 1, 1, 0.2, 1.0);
+  m.add("fd", 2, 1, 0.4, 1.0, false);  // not converged
+  m.add("fd", 3, 1, 0.6, 1.0);
+  std::vector<SweepRow>& rows = m.finish();
+  rows[5].has_report = false;  // no report: no bar
+  rows[5].success = false;
+  rows[5].metrics.clear();
+  SweepSpec spec = derivative_comparison();
+  spec.name = "made_up";
+  const fs::path dir = fs::temp_directory_path() / "gaitopt_sweep_plots";
+  fs::remove_all(dir);
+  std::vector<std::string> notes;
+  const bool drawn = write_sweep_plots(spec, rows, compare_runs(spec, rows), dir.string(), notes);
+
+  const std::string script = read_text(dir / "plots.gp");
+  const std::string runs = script.substr(0, script.find("set output 'ratios.png'"));
+  const std::string ratios = script.substr(runs.size());
+  ASSERT_FALSE(ratios.empty());
+  for (const std::string* part : {&runs, &ratios}) {
+    EXPECT_THAT(*part, HasSubstr("set termoption noenhanced"));  // 'fd_1_1' is printed as written
+  }
+  // One row per run (6 × 18 px, at least 320 px), bars from 0 on both axes, ids not rotated.
+  EXPECT_THAT(runs, HasSubstr("set terminal pngcairo size 1400,320 "));
+  EXPECT_THAT(runs, HasSubstr("set xrange [0:*]"));
+  EXPECT_THAT(runs, HasSubstr("set xlabel 'IPOPT iterations'"));
+  EXPECT_THAT(runs, HasSubstr("set xlabel 'CPU time of the solve [s]"));
+  EXPECT_THAT(runs, HasSubstr(":ytic(2)"));
+  EXPECT_THAT(runs, ::testing::Not(HasSubstr("rotate")));
+  EXPECT_THAT(ratios, HasSubstr("set yrange [0:*]"));
+  EXPECT_THAT(ratios, HasSubstr("set ylabel \"CPU time of the solve (total) relative to codegen\""));
+  const std::string dat = read_text(dir / "runs.dat");
+  EXPECT_THAT(dat, HasSubstr("0 \"codegen_1_1\" 0.1 10 1\n"));
+  EXPECT_THAT(dat, HasSubstr("4 \"fd_2_1\" 0.4 20 0\n"));
+  EXPECT_THAT(dat, HasSubstr("5 \"fd_3_1\" NaN NaN -1\n"));
+  if (drawn) {
+    EXPECT_TRUE(fs::is_regular_file(dir / "runs.png"));
+    EXPECT_EQ(read_text(dir / "gnuplot.log"), "");  // no warning from gnuplot either
+  }
+
+  // The rows grow with the runs: 40 runs, 18 px each.
+  Made many;
+  many.runs.reserve(40);
+  for (int i = 0; i < 40; ++i) many.add("codegen", i + 1, 1, 0.1, 1.0);
+  EXPECT_THAT(sweep_runs_plot_script(spec, many.finish()), HasSubstr("size 1400,850 "));
 }
 
 }  // namespace
