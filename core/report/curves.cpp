@@ -60,6 +60,51 @@ bool run_gnuplot(const std::string& plots_dir, const std::string& script,
   return true;
 }
 
+CurveSheet emg_activation_sheet() {
+  return {"muscle activations",
+          "EMG envelopes, mean ± 2 SD scaled to the simulated peak (grey band, dashed mean; not "
+          "tracked)",
+          "activation (0–1)", true};
+}
+
+std::string axis_label(const std::string& unit) {
+  // The units of gaitopt's curves (core/problems/*: angles, joint moments, ground reactions).
+  static const std::map<std::string, std::string> quantities{
+      {"deg", "angle [deg]"},         {"rad", "angle [rad]"},
+      {"N·m", "moment [N·m]"},        {"N·m/kg", "moment [N·m/kg]"},
+      {"N", "force [N]"},             {"%BW", "force [% body weight]"},
+      {"m", "position [m]"},          {"m/s", "velocity [m/s]"}};
+  const auto it = quantities.find(unit);
+  return it != quantities.end() ? it->second : "[" + unit + "]";
+}
+
+std::string coordinate_title(const std::string& coordinate, bool moment) {
+  std::string name = coordinate, side;
+  if (name.ends_with("_r")) side = " (right)";
+  if (name.ends_with("_l")) side = " (left)";
+  if (!side.empty()) name.resize(name.size() - 2);
+  for (char& ch : name) ch = ch == '_' ? ' ' : ch;
+  if (moment) {
+    if (name.ends_with(" angle")) name.resize(name.size() - 6);
+    name += " moment";
+  }
+  return name + side;
+}
+
+namespace {
+
+// gnuplot's double-quoted text: backslashes and quotes escaped.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '\\' || c == '"') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
 std::vector<std::string> write_gait_plots(const std::string& dir, const std::vector<GaitCurve>& curves,
                                           std::vector<std::string>& notes,
                                           const CurvePlotLayout& layout) {
@@ -83,33 +128,44 @@ std::vector<std::string> write_gait_plots(const std::string& dir, const std::vec
   }
   std::vector<std::string> files;
   {
+    // Titles and labels are printed as written (noenhanced): '_' and '^' are no sub- or
+    // superscripts.
     std::ostringstream gp;
     gp << "# gnuplot script written by gaitopt; run `gnuplot " << layout.script
        << "` in this folder\n"
           "set datafile missing 'NaN'\nset key off\nset grid\nset xrange ["
        << layout.x_min << ':' << layout.x_max << "]\n"
           "set style fill transparent solid 0.35 noborder\n"
-       << "set xlabel \"" << layout.x_label << "\"\n";
+       << "set xlabel " << quoted(layout.x_label) << "\n";
     for (double x : layout.vertical_lines) {
       gp << "set arrow from " << x << ", graph 0 to " << x << ", graph 1 nohead dt 3 lc rgb '#2c3e50'\n";
     }
     for (const auto& [sheet, members] : sheets) {
+      const auto style = layout.sheets.find(sheet);
+      const CurveSheet look = style != layout.sheets.end() ? style->second : CurveSheet{};
+      std::string name = look.title.empty() ? sheet : look.title;
+      for (char& ch : name) ch = ch == '_' ? ' ' : ch;
+      const std::string title =
+          fmt::format("gaitopt {} (red) vs {}{}", name, look.against.empty() ? layout.against : look.against,
+                      layout.caption.empty() ? "" : "; " + layout.caption);
       const int n = static_cast<int>(members.size());
       const int cols = 3, rows = (n + cols - 1) / cols;
       for (const auto& [term, ext] : {std::pair{"pngcairo size 1500," , "png"}, std::pair{"svg size 1500,", "svg"}}) {
-        gp << "set terminal " << term << 330 * rows << " font 'Sans,10'\n";
+        gp << "set terminal " << term << 330 * rows << " noenhanced font 'Sans,10'\n";
         gp << "set output '" << sheet << '.' << ext << "'\n";
-        std::string title = sheet;
-        for (char& ch : title) ch = ch == '_' ? ' ' : ch;  // '_' would be a subscript in gnuplot
-        gp << "set multiplot layout " << rows << ',' << cols << " title 'gaitopt " << title
-           << " (red) vs " << layout.against << "'\n";
+        gp << (look.y_from_zero ? "set yrange [0:*]\n" : "set yrange [*:*]\n");
+        gp << "set multiplot layout " << rows << ',' << cols << " title " << quoted(title) << "\n";
         for (const GaitCurve* c : members) {
-          std::string title = c->title;
-          if (c->has_measurement()) title += fmt::format("  R^2 = {:.2f}", c->r2);
-          gp << "set title \"" << title << "\"\nset ylabel \"" << c->unit << "\"\n";
-          gp << "plot 'data/" << c->id << ".dat' using 1:4:5 with filledcurves lc rgb '#888888', "
-             << "'' using 1:3 with lines dt 2 lc rgb '#444444', "
-             << "'' using 1:2 with lines lw 2 lc rgb '#c0392b'\n";
+          std::string plot_title = c->title;
+          if (c->has_measurement()) plot_title += fmt::format("  R² = {:.2f}", c->r2);
+          gp << "set title " << quoted(plot_title) << "\nset ylabel "
+             << quoted(look.y_label.empty() ? axis_label(c->unit) : look.y_label) << "\n";
+          gp << "plot 'data/" << c->id << ".dat' ";
+          if (c->has_measurement()) {  // else no band: gnuplot warns of a file without points
+            gp << "using 1:4:5 with filledcurves lc rgb '#888888', "
+               << "'' using 1:3 with lines dt 2 lc rgb '#444444', '' ";
+          }
+          gp << "using 1:2 with lines lw 2 lc rgb '#c0392b'\n";
         }
         gp << "unset multiplot\nset output\n";
       }

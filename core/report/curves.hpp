@@ -2,6 +2,7 @@
 // Curves of a simulation against measurements: R² and RMSE (docs/formulation.md §4.2), a Markdown
 // table, and plots drawn by gnuplot against the measured mean ± 2 SD.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,15 +27,37 @@ struct GaitCurve {
 /// skipped); a measurement with no finite sample is dropped.
 void compare_with_measurement(GaitCurve& c);
 
-/// What the plots' axes and titles say. The defaults are those of a gait cycle.
+/// One sheet of plots (the curves of one GaitCurve::group).
+struct CurveSheet {
+  std::string title = {};    ///< what it shows, e.g. "joint angles"; empty: the group's name
+  std::string against = {};  ///< what the grey band is; empty: CurvePlotLayout::against
+  std::string y_label = {};  ///< every plot's y axis, e.g. "activation (0–1)"; empty: from the unit
+  bool y_from_zero = false;  ///< the y axes start at 0 (activations)
+};
+
+/// What the plots' axes and titles say. The defaults are those of a gait cycle. A sheet's
+/// title reads "gaitopt <sheet title> (red) vs <against>; <caption>".
 struct CurvePlotLayout {
   std::string x_label = "% gait cycle";
   double x_min = 0, x_max = 100;
-  /// The sheet title after "gaitopt <sheet> (red) vs ".
-  std::string against = "measured mean ± 2 SD (grey), % gait cycle from right heel strike";
+  std::string against = "measured mean ± 2 SD (grey band, dashed mean)";
+  std::string caption = "% gait cycle from right heel strike";
+  std::map<std::string, CurveSheet> sheets;  ///< by group; a group not listed: its name
   std::vector<double> vertical_lines;  ///< e.g. heel strikes and toe offs, at x
   std::string script = "gait.gp";
 };
+
+/// The sheet of muscle activations against EMG, as both walking problems draw it: EMG
+/// envelopes are not activations (nor tracked); they are scaled to the simulated peak.
+CurveSheet emg_activation_sheet();
+
+/// A y axis for a curve's unit: its quantity and the unit ("deg" → "angle [deg]", "%BW" →
+/// "force [% body weight]"); an unknown unit in brackets.
+std::string axis_label(const std::string& unit);
+
+/// A coordinate's name as a plot title: "knee_angle_r" → "knee angle (right)"; for its
+/// generalized force, `moment`: "knee moment (right)" (" angle" dropped, as gait papers say).
+std::string coordinate_title(const std::string& coordinate, bool moment = false);
 
 /// Writes plots/<sheet>.{png,svg} with gnuplot (and the data and script it used). Returns the
 /// files written; when gnuplot is missing or fails, a note says so and only the data and the

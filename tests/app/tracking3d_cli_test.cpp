@@ -23,6 +23,7 @@ namespace gaitopt {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 std::string read_file(const fs::path& p) {
@@ -99,6 +100,15 @@ TEST(Tracking3dCli, CoarseTrackingSolvesCalibratesAndWritesTheReport) {
   const std::string csv = read_file(fs::path(out) / "tracking.csv");
   EXPECT_THAT(csv, HasSubstr("angle_knee_angle_r_tracked,angle_knee_angle_r_simulated"));
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 11);
+  // The activations are compared with EMG, which is not tracked (before, their sheet said
+  // "tracked data" and each plot's y axis "-").
+  const std::string script = read_file(fs::path(out) / "plots" / "tracking.gp");
+  const std::string activations = script.substr(script.find("set output 'activations.png'"));
+  EXPECT_THAT(activations, HasSubstr("gaitopt muscle activations (red) vs EMG envelopes"));
+  EXPECT_THAT(activations.substr(0, activations.find("unset multiplot")),
+              AllOf(HasSubstr("not tracked"), ::testing::Not(HasSubstr("tracked trial")),
+                    HasSubstr("set ylabel \"activation (0–1)\""), ::testing::Not(HasSubstr("set ylabel \"-\""))));
+  EXPECT_THAT(script, HasSubstr("set title \"knee moment (right)  R² = "));
   const std::string summary = read_file(fs::path(out) / "summary.md");
   EXPECT_THAT(summary, HasSubstr("## Tracking"));
   EXPECT_THAT(summary, HasSubstr("## Contact spheres"));

@@ -129,13 +129,11 @@ std::vector<GaitCurve> gait_curves(const Predictive2dProblem& p, const GaitCycle
       const Coordinate& c = model.coordinates[dyn.dofs()[k]];
       if (!c.rotational || !c.name.ends_with("_r")) continue;
       const std::string base = strip_side(c.name);
-      std::string title = base;
-      for (char& ch : title) ch = ch == '_' ? ' ' : ch;
       if (pass == 0) {
-        add(make_curve("angle_" + c.name, title, "deg", "kinematics"), dof_series(s.q, k, 180.0 / M_PI),
-            qs, base, 1.0);
+        add(make_curve("angle_" + c.name, coordinate_title(base), "deg", "kinematics"),
+            dof_series(s.q, k, 180.0 / M_PI), qs, base, 1.0);
       } else {
-        add(make_curve("torque_" + c.name, title + " moment", "N·m/kg", "kinematics"),
+        add(make_curve("torque_" + c.name, coordinate_title(base, true), "N·m/kg", "kinematics"),
             dof_series(s.torque, k, 1.0 / cycle.body_mass), torques, base,
             1.0 / cycle.body_mass);
       }

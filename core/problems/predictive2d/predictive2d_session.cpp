@@ -83,7 +83,10 @@ class Predictive2dSession : public ProblemSession {
 
     const std::string experimental = (fs::path(shared_data_dir()) / "experimental" / "subject1").string();
     const std::vector<GaitCurve> curves = gait_curves(problem_, cycle, experimental, record.notes);
-    for (const auto& f : write_gait_plots(dir, curves, record.notes)) record.files.push_back(f);
+    CurvePlotLayout layout;
+    layout.sheets = {{"kinematics", {.title = "right leg angles, moments and ground reactions"}},
+                     {"activations", emg_activation_sheet()}};
+    for (const auto& f : write_gait_plots(dir, curves, record.notes, layout)) record.files.push_back(f);
 
     std::string gait = "## Gait\n\n| | |\n|---|---|\n";
     gait += fmt::format("| speed | {:.4f} m/s |\n", cycle.speed);

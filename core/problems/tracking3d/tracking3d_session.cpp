@@ -106,8 +106,12 @@ class Tracking3dSession : public ProblemSession {
     layout.x_label = "time [s]";
     layout.x_min = p.trial().window_start;
     layout.x_max = p.trial().window_end;
-    layout.against = "tracked data (grey, dashed); dotted lines: right and left heel strike and "
-                     "toe off (vertical GRF 20 N)";
+    layout.against = "the tracked trial (grey, dashed)";
+    layout.caption = "dotted lines: right and left heel strike and toe off (vertical GRF 20 N)";
+    layout.sheets = {{"angles", {.title = "joint angles"}},
+                     {"torques", {.title = "joint moments"}},
+                     {"ground_reactions", {.title = "ground reactions"}},
+                     {"activations", emg_activation_sheet()}};
     for (int side = 0; side < 2; ++side) {
       for (double t : contact_events(s, side)) layout.vertical_lines.push_back(t);
     }

@@ -26,10 +26,8 @@ int dof_index(const Tracking3dProblem& p, const std::string& name) {
   return -1;
 }
 
-std::string readable(std::string s) {
-  for (char& c : s) c = c == '_' ? ' ' : c;  // '_' would be a subscript in gnuplot
-  return s;
-}
+// A coordinate's or muscle's name in plot titles: "knee_angle_r" → "knee angle (right)".
+std::string readable(const std::string& s) { return coordinate_title(s); }
 
 // A CSV file's text, built in memory and written by write_file_atomically.
 std::ostringstream csv_text() {
@@ -97,7 +95,7 @@ std::vector<GaitCurve> tracking_curves(const Tracking3dProblem& p, const Trackin
   for (const char* j : joints) {
     const int k = dof_index(p, j);
     if (k < 0) continue;
-    add(fmt::format("torque_{}", j), readable(j) + " moment", "N·m", "torques",
+    add(fmt::format("torque_{}", j), coordinate_title(j, true), "N·m", "torques",
         [&](int i) { return s.mesh[i].generalized_forces[k]; },
         [&](int i) { return t.generalized_force[i][k]; });
   }
