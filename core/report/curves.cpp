@@ -91,19 +91,14 @@ std::string coordinate_title(const std::string& coordinate, bool moment) {
   return name + side;
 }
 
-namespace {
-
-// gnuplot's double-quoted text: backslashes and quotes escaped.
-std::string quoted(const std::string& s) {
+std::string gnuplot_string(const std::string& text) {
   std::string out = "\"";
-  for (char c : s) {
+  for (char c : text) {
     if (c == '\\' || c == '"') out += '\\';
     out += c;
   }
   return out + "\"";
 }
-
-}  // namespace
 
 std::vector<std::string> write_gait_plots(const std::string& dir, const std::vector<GaitCurve>& curves,
                                           std::vector<std::string>& notes,
@@ -136,7 +131,7 @@ std::vector<std::string> write_gait_plots(const std::string& dir, const std::vec
           "set datafile missing 'NaN'\nset key off\nset grid\nset xrange ["
        << layout.x_min << ':' << layout.x_max << "]\n"
           "set style fill transparent solid 0.35 noborder\n"
-       << "set xlabel " << quoted(layout.x_label) << "\n";
+       << "set xlabel " << gnuplot_string(layout.x_label) << "\n";
     for (double x : layout.vertical_lines) {
       gp << "set arrow from " << x << ", graph 0 to " << x << ", graph 1 nohead dt 3 lc rgb '#2c3e50'\n";
     }
@@ -154,12 +149,13 @@ std::vector<std::string> write_gait_plots(const std::string& dir, const std::vec
         gp << "set terminal " << term << 330 * rows << " noenhanced font 'Sans,10'\n";
         gp << "set output '" << sheet << '.' << ext << "'\n";
         gp << (look.y_from_zero ? "set yrange [0:*]\n" : "set yrange [*:*]\n");
-        gp << "set multiplot layout " << rows << ',' << cols << " title " << quoted(title) << "\n";
+        gp << "set multiplot layout " << rows << ',' << cols << " title " << gnuplot_string(title)
+           << "\n";
         for (const GaitCurve* c : members) {
           std::string plot_title = c->title;
           if (c->has_measurement()) plot_title += fmt::format("  R² = {:.2f}", c->r2);
-          gp << "set title " << quoted(plot_title) << "\nset ylabel "
-             << quoted(look.y_label.empty() ? axis_label(c->unit) : look.y_label) << "\n";
+          gp << "set title " << gnuplot_string(plot_title) << "\nset ylabel "
+             << gnuplot_string(look.y_label.empty() ? axis_label(c->unit) : look.y_label) << "\n";
           gp << "plot 'data/" << c->id << ".dat' ";
           if (c->has_measurement()) {  // else no band: gnuplot warns of a file without points
             gp << "using 1:4:5 with filledcurves lc rgb '#888888', "

@@ -67,6 +67,9 @@ std::vector<std::string> write_gait_plots(const std::string& dir,
                                           std::vector<std::string>& notes,
                                           const CurvePlotLayout& layout = {});
 
+/// `text` as a gnuplot string: in double quotes, its backslashes and quotes escaped.
+std::string gnuplot_string(const std::string& text);
+
 /// Runs `script` with gnuplot in `plots_dir`; false (and a note) when gnuplot is missing or
 /// fails, its messages in plots_dir/gnuplot.log.
 bool run_gnuplot(const std::string& plots_dir, const std::string& script,

@@ -64,16 +64,6 @@ int integer_tic_step(double top) {
   return step;
 }
 
-// gnuplot's double-quoted string: backslashes and quotes escaped.
-std::string gnuplot_text(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '\\' || c == '"') out += '\\';
-    out += c;
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string sweep_runs_plot_script(const SweepSpec& sweep, const std::vector<SweepRow>& rows) {
@@ -102,7 +92,7 @@ std::string sweep_runs_plot_script(const SweepSpec& sweep, const std::vector<Swe
                  {"MIDDLE_RIGHT", fmt::format("{:.4f}", left + panel + 0.05)},
                  {"YTIC", ids ? ":ytic(2)" : ""},
                  {"ITERATION_STEP", std::to_string(integer_tic_step(most_iterations))},
-                 {"TITLE", gnuplot_text(fmt::format(
+                 {"TITLE", gnuplot_string(fmt::format(
                                "sweep {}: {} runs, top to bottom as in runs.csv (purple: converged; "
                                "orange: not converged)",
                                sweep.name, n))}});
@@ -141,9 +131,9 @@ bool write_sweep_plots(const SweepSpec& sweep, const std::vector<SweepRow>& rows
         sweep_plots::kRatios,
         {{"X_MAX", fmt::format("{}", k - 0.4)},
          {"XTICS_ROTATION", k > 8 ? "rotate by 30 right" : "norotate"},
-         {"TITLE", gnuplot_text(fmt::format("sweep {}: {} against {}, mean ± SD{} (dashed: equal)",
+         {"TITLE", gnuplot_string(fmt::format("sweep {}: {} against {}, mean ± SD{} (dashed: equal)",
                                             sweep.name, sweep.compare.axis, sweep.compare.reference, per))},
-         {"Y_LABEL", gnuplot_text(fmt::format("{} relative to {}", metric_title(metric),
+         {"Y_LABEL", gnuplot_string(fmt::format("{} relative to {}", metric_title(metric),
                                               sweep.compare.reference))}});
     const int width = std::max(1000, 200 + 70 * k);
     script += fmt::format("set terminal pngcairo size {},600 font ',10'\nset output 'ratios.png'\n", width) +

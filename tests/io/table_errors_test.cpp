@@ -7,7 +7,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "core/common/error.hpp"
 #include "core/common/numeric_table.hpp"
@@ -107,10 +106,7 @@ TEST(MotionUnits, RadiansReadAsDegreesAreFlaggedAndTheShippedTrialsAreNot) {
   // and line.
   const std::string radian_trial = shared + "predictive3d/IK_Guess_Full_GC.mot";
   if (testing::shared_file_present(radian_trial)) {
-    std::ifstream in(radian_trial);
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string says_degrees = text.str();
+    std::string says_degrees = testing::read_text(radian_trial);
     const auto at = says_degrees.find("inDegrees=no");
     ASSERT_NE(at, std::string::npos);
     says_degrees.replace(at, 12, "inDegrees=yes");

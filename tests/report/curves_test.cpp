@@ -5,10 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/report/curves.hpp"
+#include "tests/test_support.hpp"
 
 namespace gaitopt {
 namespace {
@@ -36,13 +35,6 @@ GaitCurve curve(std::string id, std::string title, std::string unit, std::string
   return c;
 }
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Before, every plot's y label was the bare unit ("deg", "-" for activations), titles were
 // enhanced text (R^2, and '_' a subscript) and the activations' sheet said what the others did.
 TEST(GaitPlots, LabelsAreLiteralWithQuantityAndUnitAndActivationsAreAgainstEmgFromZero) {
@@ -56,7 +48,7 @@ TEST(GaitPlots, LabelsAreLiteralWithQuantityAndUnitAndActivationsAreAgainstEmgFr
                     curve("grf_vertical_r", "GRF vertical (right)", "%BW", "kinematics", false),
                     curve("activation_soleus_r", "soleus", "-", "activations", true)},
                    notes, layout);
-  const std::string gp = read_text(dir / "plots" / "gait.gp");
+  const std::string gp = testing::read_text(dir / "plots" / "gait.gp");
   const std::string activations = gp.substr(0, gp.rfind("set terminal", gp.find("set output 'kinematics.png'")));
   const std::string kinematics = gp.substr(activations.size());
   ASSERT_THAT(activations, HasSubstr("set output 'activations.png'"));

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "core/common/error.hpp"
 #include "core/sweep/sweep_plots.hpp"
@@ -230,13 +229,6 @@ TEST(SweepComparison, RepeatsAreReducedToTheirMedianAndDistinctOptimaWarned) {
   EXPECT_THAT(groups[0].warnings[0], HasSubstr("differ by 3.0 %"));
 }
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Before, plots/runs.png squeezed its bars into a strip under ids rotated by 60°, drew '_' in
 // the ids as subscripts and started the iteration axis at the fewest iterations (14), so runs
 // of 14 iterations had no bar.
@@ -258,7 +250,7 @@ TEST(SweepPlots, RunsAreRowsWithTheirIdsAsWrittenAndBarsFromZero) {
   std::vector<std::string> notes;
   const bool drawn = write_sweep_plots(spec, rows, compare_runs(spec, rows), dir.string(), notes);
 
-  const std::string script = read_text(dir / "plots.gp");
+  const std::string script = testing::read_text(dir / "plots.gp");
   const std::string runs = script.substr(0, script.find("set output 'ratios.png'"));
   const std::string ratios = script.substr(runs.size());
   ASSERT_FALSE(ratios.empty());
@@ -274,13 +266,13 @@ TEST(SweepPlots, RunsAreRowsWithTheirIdsAsWrittenAndBarsFromZero) {
   EXPECT_THAT(runs, ::testing::Not(HasSubstr("rotate")));
   EXPECT_THAT(ratios, HasSubstr("set yrange [0:*]"));
   EXPECT_THAT(ratios, HasSubstr("set ylabel \"CPU time of the solve (total) relative to codegen\""));
-  const std::string dat = read_text(dir / "runs.dat");
+  const std::string dat = testing::read_text(dir / "runs.dat");
   EXPECT_THAT(dat, HasSubstr("0 \"codegen_1_1\" 0.1 10 1\n"));
   EXPECT_THAT(dat, HasSubstr("4 \"fd_2_1\" 0.4 20 0\n"));
   EXPECT_THAT(dat, HasSubstr("5 \"fd_3_1\" NaN NaN -1\n"));
   if (drawn) {
     EXPECT_TRUE(fs::is_regular_file(dir / "runs.png"));
-    EXPECT_EQ(read_text(dir / "gnuplot.log"), "");  // no warning from gnuplot either
+    EXPECT_EQ(testing::read_text(dir / "gnuplot.log"), "");  // no warning from gnuplot either
   }
 
   // The rows grow with the runs: 40 runs, 18 px each.

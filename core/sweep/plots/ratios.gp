@@ -6,8 +6,8 @@ set style fill solid 0.6 border
 set boxwidth 0.7
 set key off
 set xtics %XTICS_ROTATION% font ',9'
-set title "%TITLE%"
-set ylabel "%Y_LABEL%"
+set title %TITLE%
+set ylabel %Y_LABEL%
 set yrange [0:*]
 set offsets 0, 0, graph 0.08, 0
 set xrange [-0.6:%X_MAX%]

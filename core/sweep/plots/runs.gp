@@ -11,7 +11,7 @@ set yrange [%Y_MAX%:-0.6]
 set xrange [0:*]
 set offsets 0, graph 0.12, 0, 0
 color(state) = state > 0 ? 0x8e44ad : 0xe67e22
-set multiplot title "%TITLE%"
+set multiplot title %TITLE%
 set tmargin at screen %TOP%
 set bmargin at screen %BOTTOM%
 set lmargin at screen %LEFT%
