@@ -392,5 +392,12 @@ TEST(OwnModel, AFilterCutoffAboveTheTrialsNyquistNamesItsKey) {
   EXPECT_EQ(testing::gaitopt("validate " + spec + " --set tracking.ik_cutoff_hz=12").code, 0);
 }
 
+// The spec's gravity is checked as a model file's is.
+TEST(OwnModel, TheSpecsGravityIsCheckedLikeAModels) {
+  const std::string spec = testing::source_dir() + "/specs/tracking3d/track.yaml";
+  EXPECT_THAT(testing::gaitopt("validate " + spec + " --set 'model.gravity=[9.81, 0, 0]'").output,
+              AllOf(HasSubstr("model.gravity"), HasSubstr("90° from -y")));
+}
+
 }  // namespace
 }  // namespace gaitopt

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/common/warning.hpp"
 #include "core/io/model_file.hpp"
 #include "core/io/motion_file.hpp"
 #include "core/io/surrogate_file.hpp"
@@ -239,7 +240,12 @@ void Tracking3dSection::read_problem(MapReader& top) {
   const ModelFile model = with_coordinate_locks(unlocked, locks);
   // The model's gravity unless the spec gives one (the paper's specs give its 9.81 m/s²).
   o.gravity = model.model.gravity;
-  if (m.has("gravity")) o.gravity = vec3(m.numbers("gravity", 3));
+  if (m.has("gravity")) {
+    o.gravity = vec3(m.numbers("gravity", 3));
+    const GravityCheck gravity = check_gravity(o.gravity);  // as a model file's
+    if (!gravity.error.empty()) m.fail("gravity", gravity.error);
+    if (!gravity.warning.empty()) warn_once(fmt::format("{}: {}", m.location("gravity"), gravity.warning));
+  }
   MapReader contact = m.map("contact");
   read_spheres(contact, model, o);  // first: the model's spheres bring their force law
   o.contact.paper_friction_min = m.choice("contact_friction", "smooth", {"smooth", "paper"}) == "paper";
