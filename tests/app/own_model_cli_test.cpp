@@ -401,3 +401,46 @@ TEST(OwnModel, TheSpecsGravityIsCheckedLikeAModels) {
 
 }  // namespace
 }  // namespace gaitopt
+
+namespace gaitopt {
+namespace {
+
+std::string renamed(const std::string& file, const fs::path& out) {
+  std::string text = testing::read_text(file);
+  for (const char* side : {"_r", "_l"}) {
+    const std::string from = std::string("knee_angle") + side, to = std::string("knee_flex") + side;
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+      text.replace(at, from.size(), to);
+    }
+  }
+  write_text(out, text);
+  return out.string();
+}
+
+// A planar model whose coordinates are named otherwise: model.roles says which 2D gait
+// coordinate each one is, and the problem is the same NLP as with the usual names.
+TEST(OwnModel, Predictive2dRolesMapCoordinatesNamedOtherwise) {
+  const std::string data = testing::source_dir() + "/data/";
+  const std::string model = renamed(data + "models/gait2d.yaml", work_dir() / "gait2d_renamed.yaml");
+  const std::string fit = renamed(data + "surrogates/gait2d.yaml", work_dir() / "gait2d_renamed_surrogates.yaml");
+  const std::string head = "problem: predictive2d\nmodel:\n  file: " + model + "\n  surrogates: " + fit + "\n";
+  const std::string tail = "transcription: {intervals: 10}\nsolver: {max_iter: 3}\ninitial_guess: {number: 1}\n";
+  EXPECT_THAT(validate(head + tail, "roles_missing"),
+              AllOf(HasSubstr("model.roles"), HasSubstr("'knee_flex_l' has no role"), HasSubstr("knee_angle_l")));
+  const fs::path spec = work_dir() / "roles.yaml";
+  write_text(spec, head + "  roles: {knee_flex_r: knee_angle_r, knee_flex_l: knee_angle_l}\n" + tail);
+  const fs::path a = work_dir() / "roles_renamed", b = work_dir() / "roles_usual";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  const testing::CliRun r = testing::gaitopt("solve " + spec.string() + " -q -o " + a.string());
+  ASSERT_EQ(r.code, 1) << r.output;  // 3 iterations: Maximum_Iterations_Exceeded
+  fs::path usual = work_dir() / "roles_usual.yaml";
+  write_text(usual, "problem: predictive2d\n" + tail);
+  ASSERT_EQ(testing::gaitopt("solve " + usual.string() + " -q -o " + b.string()).code, 1);
+  const nlohmann::json ma = testing::metrics(a.string()), mb = testing::metrics(b.string());
+  EXPECT_EQ(ma["problem"]["variables"], mb["problem"]["variables"]);
+  EXPECT_DOUBLE_EQ(ma["solver"]["objective"].get<double>(), mb["solver"]["objective"].get<double>());
+}
+
+}  // namespace
+}  // namespace gaitopt

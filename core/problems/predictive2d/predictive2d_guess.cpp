@@ -36,7 +36,7 @@ CoordinateGuess quasi_random_guess(const Predictive2dProblem& problem, int inter
     g.q[r][fwd] = intervals > 1 ? distance * r / (intervals - 1) : 0.0;
     g.qdot[r][fwd] = problem.options().speed;
     for (int k = 0; k < n; ++k) {
-      if (model.coordinates[problem.dynamics_model().dofs()[k]].name == "pelvis_ty") {
+      if (problem.options().role_of(model.coordinates[problem.dynamics_model().dofs()[k]].name) == "pelvis_ty") {
         g.q[r][k] = pelvis_height;
       }
     }

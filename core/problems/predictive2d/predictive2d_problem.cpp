@@ -90,7 +90,7 @@ Predictive2dProblem::Predictive2dProblem(const ModelFile& model,
   const ActivationDynamics& act = options_.muscle_variables.activation;
   for (int k = 0; k < n_dof_; ++k) {
     const Coordinate& c = coords[dofs[k]];
-    const CoordinateBounds b = paper_coordinate_bounds_2d(c.name);
+    const CoordinateBounds b = paper_coordinate_bounds_2d(options_.role_of(c.name));
     const std::string unit = c.rotational ? "rad" : "m";
     set_x(d, x_q(k), b.q_lower, b.q_upper, b.q_scale, c.name, unit);
     set_x(d, x_qdot(k), b.qdot_lower, b.qdot_upper, b.qdot_scale, c.name + "_speed", unit + "/s");

@@ -55,6 +55,14 @@ struct Predictive2dWeights {
 struct Predictive2dOptions {
   double speed = 1.33;                     ///< prescribed average forward speed [m/s]
   std::string forward_coordinate = "pelvis_tx";
+  /// model.roles: coordinate name → the 2D gait name whose bounds and role it takes (pelvis_tilt,
+  /// pelvis_tx, pelvis_ty, hip_flexion_r/_l, knee_angle_r/_l, ankle_angle_r/_l, lumbar…), for a
+  /// model whose coordinates are named otherwise; a name not listed is its own role.
+  std::map<std::string, std::string> roles;
+  const std::string& role_of(const std::string& coordinate) const {
+    const auto it = roles.find(coordinate);
+    return it == roles.end() ? coordinate : it->second;
+  }
   double duration_guess = 0.6;             ///< half gait cycle [s]
   double duration_lower = 0.1, duration_upper = 1.0;
   bool paper_friction_min = false;         ///< the paper's plain min() in contact friction

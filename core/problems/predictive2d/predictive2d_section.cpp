@@ -52,6 +52,11 @@ std::vector<MetabolicMuscle> read_metabolic_table(const std::string& file, const
   return out;
 }
 
+// The 2D gait model's coordinate names: the roles model.roles gives other names.
+const std::vector<std::string> kGaitRoles{"pelvis_tilt", "pelvis_tx", "pelvis_ty", "hip_flexion_r",
+                                          "hip_flexion_l", "knee_angle_r", "knee_angle_l",
+                                          "ankle_angle_r", "ankle_angle_l", "lumbar_extension"};
+
 // predictive2d walks in the sagittal (x–y) plane: every body must stay in it whatever each
 // degree of freedom does. Each DOF in turn is moved from the default pose, and every body's
 // orientation must remain a rotation about z and its z position unchanged.
@@ -134,6 +139,18 @@ void Predictive2dSection::read_problem(MapReader& top) {
   surrogate_file = model.existing_file("surrogates", (data / "surrogates" / "gait2d.yaml").string());
   o.paper_friction_min = model.choice("contact_friction", "smooth", {"smooth", "paper"}) == "paper";
   o.forward_coordinate = model.string("forward_coordinate", o.forward_coordinate);
+  {
+    // Roles of coordinates named otherwise than the 2D gait model's; every DOF needs one.
+    const ModelFile file = load_model(model_file);
+    MapReader roles = model.map("roles");
+    for (const std::string& name : roles.keys()) {
+      bool coordinate = false;
+      for (const Coordinate& c : file.model.coordinates) coordinate |= c.name == name;
+      if (!coordinate) roles.fail(name, fmt::format("the model has no coordinate '{}'", name));
+      o.roles[name] = roles.choice(name, "", kGaitRoles);
+    }
+    roles.finish();
+  }
   const ModelFile file = load_model(model_file);
   locks = read_coordinate_locks(model, file);
   MapReader contact = model.map("contact");
@@ -171,6 +188,17 @@ void Predictive2dSection::read_problem(MapReader& top) {
     actuators.push_back(spec);
   }
   const ModelFile m = this->model();
+  // Every DOF needs a role (after the locks: a held coordinate has none to play).
+  for (int c : m.model.dofs()) {
+    const std::string& name = m.model.coordinates[c].name;
+    try {
+      paper_coordinate_bounds_2d(o.role_of(name));
+    } catch (const Error&) {
+      model.fail("roles", fmt::format("the model's coordinate '{}' has no role in the 2D gait "
+                                      "problem: name its role (model.roles: {{{}: <role>}}; roles: "
+                                      "{}) or hold it (model.lock)", name, name, fmt::join(kGaitRoles, ", ")));
+    }
+  }
   check_planar(model, m);
   check_driven(model, m, surrogate_file);
   model.finish();
@@ -245,6 +273,11 @@ void Predictive2dSection::emit_problem(YAML::Emitter& e) const {
   e << YAML::Key << "surrogates" << YAML::Value << surrogate_file;
   e << YAML::Key << "contact_friction" << YAML::Value << (o.paper_friction_min ? "paper" : "smooth");
   e << YAML::Key << "forward_coordinate" << YAML::Value << o.forward_coordinate;
+  if (!o.roles.empty()) {
+    e << YAML::Key << "roles" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (const auto& [name, role] : o.roles) e << YAML::Key << name << YAML::Value << role;
+    e << YAML::EndMap;
+  }
   emit_coordinate_locks(e, locks);
   if (!spheres.empty()) {
     e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap;
