@@ -107,6 +107,7 @@ TEST(OwnModel, Gait2392TracksWithItsMtpLockedAndThePaperSpheres) {
   EXPECT_THAT(summary, HasSubstr("mtp_angle_r at 0°"));
   EXPECT_THAT(summary, Not(HasSubstr("the paper: 0.95")));  // not the paper's subject
   EXPECT_THAT(summary, HasSubstr("no EMG file"));
+  EXPECT_THAT(summary, HasSubstr("passive joint torques (the seed paper's"));
 }
 
 // Falisse et al. 2022: 31 DOF with mtp joints and arm actuators of its own, 12 contact spheres;

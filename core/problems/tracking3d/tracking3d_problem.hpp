@@ -60,6 +60,7 @@ struct Tracking3dOptions {
   Vec3<double> gravity{0, -9.81, 0};  ///< the seed paper's (docs/formulation.md §0.2)
   /// Passive joint torques by coordinate name (§3.4); coordinates not listed have none.
   std::map<std::string, PassiveJointTorque> passive_torques;
+  bool paper_passive_torques = false;  ///< the seed paper's, by name (the spec gave none)
   /// Coordinates not tracked in the cost (the paper: pelvis_ty).
   std::vector<std::string> untracked_coordinates{"pelvis_ty"};
   double actuator_optimal_force = 150.0;   ///< N·m per unit activation (§3.5)

@@ -207,6 +207,7 @@ void read_passive(MapReader& model_keys, const ModelFile& model, Tracking3dOptio
   const auto entries = model_keys.list_of_maps("passive_torques");
   if (!model_keys.has("passive_torques")) {
     o.passive_torques = paper_passive_torques_3d();
+    o.paper_passive_torques = true;
     return;
   }
   o.passive_torques.clear();

@@ -72,6 +72,17 @@ class Tracking3dSession : public ProblemSession {
     if (!section_.locks.empty()) notes_.push_back(coordinate_locks_note(section_.locks));
     for (const std::string& n : problem_->trial().notes) notes_.push_back(n);
     notes_.push_back(sphere_set_text(section_.options));
+    std::vector<std::string> passive;
+    for (int k = 0; k < problem_->n_dof(); ++k) {
+      const std::string& name = problem_->trial().coordinates[k];
+      if (section_.options.passive_torques.count(name)) passive.push_back(name);
+    }
+    notes_.push_back(fmt::format("passive joint torques ({}) on {} coordinates: {}",
+                                 section_.options.paper_passive_torques
+                                     ? "the seed paper's, docs/formulation.md §3.4, by coordinate "
+                                       "name; model.passive_torques gives others"
+                                     : "model.passive_torques",
+                                 passive.size(), passive.empty() ? "none" : fmt::format("{}", fmt::join(passive, ", "))));
     const int np = problem_->description().n_parameters;
     notes_.push_back(np == 0 ? std::string("contact model as given (no calibrated parameters)")
                              : fmt::format("{} contact parameters calibrated (shared by both feet)", np));
