@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every command of docs/own-model.md, in its order, into OUT (default /tmp/gaitopt-own-model):
-# OpenSim's gait2392 tracked on the paper subject's trial, the same at N = 50 from its N = 25
-# solution, and OpenSim's gait10dof18musc walking. tests/docs checks that each gaitopt
+# OpenSim's gait2392 tracked on the paper subject's trial and started again from its report,
+# and OpenSim's gait10dof18musc walking. tests/docs checks that each gaitopt
 # command of the walkthrough is in this script. About 10 minutes on one core.
 # Usage: scripts/own_model.sh [OUT]
 set -euo pipefail
@@ -36,23 +36,23 @@ python3 - my/track.yaml <<'EOF'
 import sys
 p = sys.argv[1]
 s = open(p).read().replace("  surrogates: gait2392_surrogates.yaml\n",
-    "  surrogates: gait2392_surrogates.yaml\n  lock: [mtp_angle_r, mtp_angle_l]\n")
+    "  surrogates: gait2392_surrogates.yaml\n  contact: {spheres: paper_subject1}\n")
 open(p, "w").write(s)
 EOF
 step "$gaitopt" validate my/track.yaml || true
 python3 - my/track.yaml <<'EOF'
 import sys
 p = sys.argv[1]
-s = open(p).read().replace("  lock: [mtp_angle_r, mtp_angle_l]\n",
-    "  lock: [mtp_angle_r, mtp_angle_l]\n  contact: {spheres: paper_subject1}\n")
+s = open(p).read().replace("  contact: {spheres: paper_subject1}\n",
+    "  contact: {spheres: paper_subject1}\n  lock: [mtp_angle_r, mtp_angle_l]\n")
 open(p, "w").write(s)
 EOF
 TAIL=1 step "$gaitopt" validate my/track.yaml
 
-# 3. Solve, coarse first, then the full mesh from the coarse solution.
-step "$gaitopt" solve my/track.yaml --set transcription.intervals=25 -o reports/track25
-step "$gaitopt" solve my/track.yaml --set initial_guess.from=reports/track25 -o reports/track50
-grep -E "^R²|Note: (coordinates locked|contact spheres|initial guess from)" reports/track50/summary.md | cut -c1-220
+# 3. Solve, then start again from the report (the same mesh: IPOPT resumes at its point).
+step "$gaitopt" solve my/track.yaml -o reports/track
+grep -E "^R²|Note: (coordinates locked|contact spheres|passive)" reports/track/summary.md | cut -c1-220
+step "$gaitopt" solve my/track.yaml --set initial_guess.from=reports/track -o reports/track_again
 
 # 4. Predictive 2D on OpenSim's gait10dof18musc.
 step "$gaitopt" import-osim shared/models/gait10dof18musc.osim -o my/gait10.yaml

@@ -188,6 +188,7 @@ void Predictive2dSection::read_problem(MapReader& top) {
     actuators.push_back(spec);
   }
   const ModelFile m = this->model();
+  check_planar(model, m);
   // Every DOF needs a role (after the locks: a held coordinate has none to play).
   for (int c : m.model.dofs()) {
     const std::string& name = m.model.coordinates[c].name;
@@ -199,7 +200,6 @@ void Predictive2dSection::read_problem(MapReader& top) {
                                       "{}) or hold it (model.lock)", name, name, fmt::join(kGaitRoles, ", ")));
     }
   }
-  check_planar(model, m);
   check_driven(model, m, surrogate_file);
   model.finish();
 
