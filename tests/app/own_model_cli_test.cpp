@@ -445,3 +445,30 @@ TEST(OwnModel, Predictive2dRolesMapCoordinatesNamedOtherwise) {
 
 }  // namespace
 }  // namespace gaitopt
+
+namespace gaitopt {
+namespace {
+
+// A muscle the metabolic table does not know needs a row only when the metabolic term is on.
+TEST(OwnModel, MetabolicRowsAreNeededOnlyWithTheMetabolicTerm) {
+  const std::string data = testing::source_dir() + "/data/";
+  auto rename_soleus = [](const std::string& file, const fs::path& out) {
+    std::string text = testing::read_text(file);
+    for (std::size_t at = text.find("soleus"); at != std::string::npos; at = text.find("soleus", at + 13)) {
+      text.replace(at, 6, "plantarflexor");
+    }
+    write_text(out, text);
+    return out.string();
+  };
+  const std::string spec = "problem: predictive2d\nmodel:\n  file: " +
+                           rename_soleus(data + "models/gait2d.yaml", work_dir() / "gait2d_plantarflexor.yaml") +
+                           "\n  surrogates: " +
+                           rename_soleus(data + "surrogates/gait2d.yaml", work_dir() / "gait2d_plantarflexor_surrogates.yaml") +
+                           "\n";
+  EXPECT_THAT(validate(spec, "metabolics_off"), HasSubstr("valid ("));
+  EXPECT_THAT(validate(spec + "ocp:\n  metabolics: {enabled: true}\n", "metabolics_on"),
+              AllOf(HasSubstr("ocp.metabolics.parameters"), HasSubstr("no row for muscle 'plantarflexor_r'")));
+}
+
+}  // namespace
+}  // namespace gaitopt
