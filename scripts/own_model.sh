@@ -14,6 +14,8 @@ cd "$out"
 ln -sfn "$shared" shared
 ln -sfn "$root/data" data
 step() { echo; echo "\$ $*"; "$@" 2>&1 | tail -n "${TAIL:-4}"; }
+# What the walkthrough adds to a spec: LINE after the line ANCHOR of FILE.
+add_after() { sed -i "/^$2\$/a\\$3" "$1"; }
 
 # 1. The model and its muscle paths.
 step "$gaitopt" import-osim shared/models/gait2392_thelen2003muscle.osim -o my/gait2392.yaml
@@ -32,21 +34,9 @@ tracking:
   window: [3.45, 4.25]
 EOF
 step "$gaitopt" validate my/track.yaml || true
-python3 - my/track.yaml <<'EOF'
-import sys
-p = sys.argv[1]
-s = open(p).read().replace("  surrogates: gait2392_surrogates.yaml\n",
-    "  surrogates: gait2392_surrogates.yaml\n  contact: {spheres: paper_subject1}\n")
-open(p, "w").write(s)
-EOF
+add_after my/track.yaml "  surrogates: gait2392_surrogates.yaml" "  contact: {spheres: paper_subject1}"
 step "$gaitopt" validate my/track.yaml || true
-python3 - my/track.yaml <<'EOF'
-import sys
-p = sys.argv[1]
-s = open(p).read().replace("  contact: {spheres: paper_subject1}\n",
-    "  contact: {spheres: paper_subject1}\n  lock: [mtp_angle_r, mtp_angle_l]\n")
-open(p, "w").write(s)
-EOF
+add_after my/track.yaml "  contact: {spheres: paper_subject1}" "  lock: [mtp_angle_r, mtp_angle_l]"
 TAIL=1 step "$gaitopt" validate my/track.yaml
 
 # 3. Solve, then start again from the report (the same mesh: IPOPT resumes at its point).

@@ -2,6 +2,17 @@
 
 namespace gaitopt {
 
+std::vector<bool> MultibodyModel::floating_base_coordinates() const {
+  std::vector<bool> base(coordinates.size(), false);
+  for (const Joint& j : joints) {
+    if (j.parent >= 0) continue;
+    for (const TransformAxis& a : j.axes) {
+      if (a.function.coordinate >= 0) base[a.function.coordinate] = true;
+    }
+  }
+  return base;
+}
+
 std::vector<int> MultibodyModel::dofs() const {
   std::vector<int> d;
   for (int i = 0; i < static_cast<int>(coordinates.size()); ++i) {

@@ -81,6 +81,8 @@ struct MultibodyModel {
 
   /// Indices of the unlocked coordinates: the degrees of freedom, in coordinate order.
   std::vector<int> dofs() const;
+  /// Per coordinate: whether it moves the floating base (an axis of a joint on ground).
+  std::vector<bool> floating_base_coordinates() const;
   int body_index(const std::string& name) const;  ///< -1 when absent
   double total_mass() const;                      ///< Σ body masses [kg]
 };

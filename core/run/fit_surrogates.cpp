@@ -21,13 +21,9 @@ namespace {
 // Every coordinate but those of the floating base (the joint on ground) and locked ones.
 std::vector<int> candidate_coordinates(const MultibodyModel& model) {
   std::vector<int> candidates;
-  for (std::size_t i = 0; i < model.coordinates.size(); ++i) {
-    bool base = false;
-    for (const auto& j : model.joints) {
-      if (j.parent >= 0) continue;
-      for (const auto& ax : j.axes) base |= ax.function.coordinate == static_cast<int>(i);
-    }
-    if (!base && !model.coordinates[i].locked) candidates.push_back(static_cast<int>(i));
+  const std::vector<bool> base = model.floating_base_coordinates();
+  for (int c : model.dofs()) {
+    if (!base[c]) candidates.push_back(c);
   }
   return candidates;
 }

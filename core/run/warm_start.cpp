@@ -10,6 +10,7 @@
 
 #include "core/common/atomic_file.hpp"
 #include "core/common/error.hpp"
+#include "core/common/linear_interpolation.hpp"
 #include "core/common/numeric_table.hpp"
 #include "core/ocp/radau.hpp"
 #include "core/ocp/radau_transcription.hpp"
@@ -65,14 +66,6 @@ SolutionTable read_solution_csv(const std::string& file) {
   const double t0 = t.time.front();
   for (double& v : t.time) v -= t0;
   return t;
-}
-
-double interpolate(const std::vector<double>& t, const std::vector<double>& y, double at) {
-  if (at <= t.front()) return y.front();
-  if (at >= t.back()) return y.back();
-  const std::size_t i = std::upper_bound(t.begin(), t.end(), at) - t.begin();
-  const double w = (at - t[i - 1]) / (t[i] - t[i - 1]);
-  return (1 - w) * y[i - 1] + w * y[i];
 }
 
 // ipopt_point.txt of a report, when its NLP has `n` variables and `m` constraints.
@@ -184,7 +177,7 @@ WarmStartSummary warm_start(const std::string& from, const OcpDescription& d, in
   // Normalized time: a point at fraction f of this horizon reads the report at f of its own.
   const double report_horizon = table.time.back();
   auto at = [&](int column, double t) {
-    return interpolate(table.time, table.columns[column], t / horizon * report_horizon);
+    return interpolate_linear(table.time, table.columns[column], t / horizon * report_horizon);
   };
   const RadauScheme& rs = radau3();
   const double h = horizon / intervals;

@@ -16,16 +16,6 @@ int coordinate_index(const ModelFile& m, const std::string& name) {
   return -1;
 }
 
-bool moves_the_base(const ModelFile& m, int coordinate) {
-  for (const Joint& j : m.model.joints) {
-    if (j.parent >= 0) continue;
-    for (const TransformAxis& a : j.axes) {
-      if (a.function.coordinate == coordinate) return true;
-    }
-  }
-  return false;
-}
-
 std::string unlocked_names(const ModelFile& m) {
   std::vector<std::string> names;
   for (int c : m.model.dofs()) names.push_back(m.model.coordinates[c].name);
@@ -56,7 +46,7 @@ std::vector<CoordinateLock> read_coordinate_locks(MapReader& m, const ModelFile&
       m.fail("lock", fmt::format("'{}' is not an unlocked coordinate of the model; they are: {}",
                                  name, unlocked_names(model)));
     }
-    if (moves_the_base(model, c)) {
+    if (model.model.floating_base_coordinates()[c]) {
       m.fail("lock", fmt::format("'{}' moves the floating base (the joint on ground); a walking "
                                  "model cannot hold it", name));
     }

@@ -76,12 +76,7 @@ void check_planar(MapReader& m, const ModelFile& model) {
     for (std::size_t b = 0; b < mb.bodies.size(); ++b) {
       // The rotation the move adds, R·R0ᵀ: about z for a planar motion (a body may rest at
       // any orientation, a forearm's pronation say).
-      Mat3<double> added;
-      for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) {
-          for (int k = 0; k < 3; ++k) added.m[i][j] += R[b].m[i][k] * R0[b].m[j][k];
-        }
-      }
+      const Mat3<double> added = R[b] * transpose(R0[b]);
       const auto& r = added.m;
       const double out_of_plane = std::max({std::abs(r[0][2]), std::abs(r[1][2]), std::abs(r[2][0]),
                                             std::abs(r[2][1]), std::abs(p[b].z - p0[b].z)});
@@ -106,17 +101,11 @@ void check_driven(MapReader& m, const ModelFile& model, const std::string& surro
         "radius}}], mirrored onto the left foot) or SmoothSphereHalfSpaceForce spheres to the .osim "
         "(docs/own-model.md)", model.model.name));
   }
-  std::vector<bool> driven(model.model.coordinates.size(), false);
+  std::vector<bool> driven = model.model.floating_base_coordinates();
   for (const MuscleSurrogate& s : read_surrogates_yaml(surrogates, model.model, model.muscles)) {
     for (int c : s.coordinates) driven[c] = true;
   }
   for (const CoordinateActuatorSpec& a : model.actuators) driven[a.coordinate] = true;
-  for (const Joint& j : model.model.joints) {
-    if (j.parent >= 0) continue;
-    for (const TransformAxis& a : j.axes) {
-      if (a.function.coordinate >= 0) driven[a.function.coordinate] = true;
-    }
-  }
   for (int c : model.model.dofs()) {
     if (!driven[c]) {
       m.fail("file", fmt::format("the model's coordinate '{}' has neither a muscle (in {}) nor an "
@@ -139,9 +128,9 @@ void Predictive2dSection::read_problem(MapReader& top) {
   surrogate_file = model.existing_file("surrogates", (data / "surrogates" / "gait2d.yaml").string());
   o.paper_friction_min = model.choice("contact_friction", "smooth", {"smooth", "paper"}) == "paper";
   o.forward_coordinate = model.string("forward_coordinate", o.forward_coordinate);
+  const ModelFile file = load_model(model_file);
   {
     // Roles of coordinates named otherwise than the 2D gait model's; every DOF needs one.
-    const ModelFile file = load_model(model_file);
     MapReader roles = model.map("roles");
     for (const std::string& name : roles.keys()) {
       bool coordinate = false;
@@ -151,8 +140,8 @@ void Predictive2dSection::read_problem(MapReader& top) {
     }
     roles.finish();
   }
-  const ModelFile file = load_model(model_file);
   locks = read_coordinate_locks(model, file);
+  model_spheres = static_cast<int>(file.contacts.size());
   MapReader contact = model.map("contact");
   if (!file.contacts.empty()) contact_law = file.contacts.front().parameters;
   if (contact.has("spheres")) spheres = read_right_foot_spheres(contact, file);
@@ -185,9 +174,9 @@ void Predictive2dSection::read_problem(MapReader& top) {
     spec.min_control = control[0];
     spec.max_control = control[1];
     a.finish();
-    actuators.push_back(spec);
+    actuators.push_back({name, spec});
   }
-  const ModelFile m = this->model();
+  const ModelFile m = model_from(file);
   check_planar(model, m);
   // Every DOF needs a role (after the locks: a held coordinate has none to play).
   for (int c : m.model.dofs()) {
@@ -237,10 +226,12 @@ void Predictive2dSection::read_problem(MapReader& top) {
   ocp.finish();
 }
 
-ModelFile Predictive2dSection::model() const {
-  ModelFile m = with_coordinate_locks(load_model(model_file), locks);
+ModelFile Predictive2dSection::model() const { return model_from(load_model(model_file)); }
+
+ModelFile Predictive2dSection::model_from(ModelFile file) const {
+  ModelFile m = with_coordinate_locks(std::move(file), locks);
   if (!spheres.empty()) m = with_mirrored_foot_spheres(std::move(m), spheres, contact_law, "predictive2d");
-  for (const CoordinateActuatorSpec& a : actuators) m.actuators.push_back(a);
+  for (const SpecActuator& a : actuators) m.actuators.push_back(a.actuator);
   return m;
 }
 
@@ -287,12 +278,11 @@ void Predictive2dSection::emit_problem(YAML::Emitter& e) const {
   }
   if (!actuators.empty()) {
     e << YAML::Key << "actuators" << YAML::Value << YAML::BeginSeq;
-    for (const CoordinateActuatorSpec& a : actuators) {
-      e << YAML::Flow << YAML::BeginMap << YAML::Key << "coordinate" << YAML::Value
-        << load_model(model_file).model.coordinates[a.coordinate].name << YAML::Key
-        << "optimal_force" << YAML::Value << a.optimal_force << YAML::Key << "control"
-        << YAML::Value << YAML::Flow << YAML::BeginSeq << a.min_control << a.max_control
-        << YAML::EndSeq << YAML::EndMap;
+    for (const SpecActuator& a : actuators) {
+      e << YAML::Flow << YAML::BeginMap << YAML::Key << "coordinate" << YAML::Value << a.coordinate
+        << YAML::Key << "optimal_force" << YAML::Value << a.actuator.optimal_force << YAML::Key
+        << "control" << YAML::Value << YAML::Flow << YAML::BeginSeq << a.actuator.min_control
+        << a.actuator.max_control << YAML::EndSeq << YAML::EndMap;
     }
     e << YAML::EndSeq;
   }

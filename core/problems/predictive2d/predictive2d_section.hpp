@@ -33,11 +33,19 @@ class Predictive2dSection : public ProblemSection {
   /// with the force law of every sphere.
   std::vector<FootSphere> spheres;
   SmoothContactParameters contact_law;
-  /// model.actuators: torque actuators the spec adds to the model (e.g. the lumbar joint's).
-  std::vector<CoordinateActuatorSpec> actuators;
+  int model_spheres = 0;  ///< the model file's own contact spheres (for the report's note)
+  /// model.actuators: torque actuators the spec adds to the model (e.g. the lumbar joint's),
+  /// each with the name of the coordinate it drives.
+  struct SpecActuator {
+    std::string coordinate;
+    CoordinateActuatorSpec actuator;
+  };
+  std::vector<SpecActuator> actuators;
 
   /// The model as the spec makes it: the file, its locks, spheres and actuators applied.
   ModelFile model() const;
+  /// `file` (the model file as loaded) with them applied.
+  ModelFile model_from(ModelFile file) const;
 
   void read_problem(MapReader& top) override;
   void read_guess(MapReader& top, const TranscriptionOptions& transcription) override;

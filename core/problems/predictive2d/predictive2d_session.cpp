@@ -47,12 +47,12 @@ class Predictive2dSession : public ProblemSession {
                          ? fmt::format("contact spheres: the model's own ({})", model_.contacts.size())
                          : fmt::format("contact spheres: the {} per foot listed in the spec "
                                        "(model.contact.spheres), replacing the model's {}",
-                                       section_.spheres.size(), load_model(section_.model_file).contacts.size()));
-    for (const CoordinateActuatorSpec& a : section_.actuators) {
+                                       section_.spheres.size(), section_.model_spheres));
+    for (const Predictive2dSection::SpecActuator& a : section_.actuators) {
       notes_.push_back(fmt::format("torque actuator from the spec (model.actuators) on {}: optimal "
-                                   "force {:g}, control [{:g}, {:g}]",
-                                   model_.model.coordinates[a.coordinate].name, a.optimal_force,
-                                   a.min_control, a.max_control));
+                                   "force {:g}, control [{:g}, {:g}]", a.coordinate,
+                                   a.actuator.optimal_force, a.actuator.min_control,
+                                   a.actuator.max_control));
     }
   }
 

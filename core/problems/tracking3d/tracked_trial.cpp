@@ -71,15 +71,6 @@ std::pair<double, double> widened(double lo, double hi) {
 
 }  // namespace
 
-double interpolate_linear(const std::vector<double>& t, const std::vector<double>& y, double at) {
-  GAITOPT_ASSERT(!t.empty() && t.size() == y.size(), "interpolation table");
-  if (at <= t.front()) return y.front();
-  if (at >= t.back()) return y.back();
-  const std::size_t i = std::upper_bound(t.begin(), t.end(), at) - t.begin();
-  const double w = (at - t[i - 1]) / (t[i] - t[i - 1]);
-  return (1 - w) * y[i - 1] + w * y[i];
-}
-
 std::array<double, 3> moment_about_origin(const std::array<double, 3>& f,
                                           const std::array<double, 3>& p, double free_torque_y) {
   return {p[1] * f[2] - p[2] * f[1], p[2] * f[0] - p[0] * f[2] + free_torque_y,

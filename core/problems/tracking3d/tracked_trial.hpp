@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/linear_interpolation.hpp"
 #include "core/io/motion_file.hpp"
 
 namespace gaitopt {
@@ -97,8 +98,5 @@ TrackedTrial process_trial(const MotionTable& ik, const MotionTable& id, const M
 /// T_y about the vertical: p × F + (0, T_y, 0).
 std::array<double, 3> moment_about_origin(const std::array<double, 3>& force,
                                           const std::array<double, 3>& point, double free_torque_y);
-
-/// Linear interpolation in a table column at t (t within the table's times).
-double interpolate_linear(const std::vector<double>& t, const std::vector<double>& y, double at);
 
 }  // namespace gaitopt

@@ -112,9 +112,8 @@ void read_spheres(MapReader& contact, const ModelFile& model, Tracking3dOptions&
 // Every degree of freedom has its IK and ID columns, and every value the problem will read is
 // a finite number: located errors in `validate`, saying how to lock or map a coordinate.
 void check_trial_columns(MapReader& t, const ModelFile& model, const Tracking3dFiles& files,
-                         const TrialProcessing& processing) {
-  const MotionTable ik = read_motion_table(files.ik), id = read_motion_table(files.id),
-                    grf = read_motion_table(files.grf);
+                         const TrialProcessing& processing, const MotionTable& ik,
+                         const MotionTable& id, const MotionTable& grf) {
   auto require_finite = [&](const MotionTable& table, int column, const char* key) {
     for (std::size_t r = 0; r < table.rows.size(); ++r) {
       if (!std::isfinite(table.rows[r][column])) {
@@ -160,16 +159,11 @@ void check_trial_columns(MapReader& t, const ModelFile& model, const Tracking3dF
 void check_actuated_dofs(MapReader& m, const ModelFile& model, const std::string& surrogates,
                          Tracking3dOptions& o) {
   const auto fits = read_surrogates_yaml(surrogates, model.model, model.muscles);
-  std::vector<bool> spanned(model.model.coordinates.size(), false), base(spanned);
+  std::vector<bool> spanned(model.model.coordinates.size(), false);
   for (const MuscleSurrogate& s : fits) {
     for (int c : s.coordinates) spanned[c] = true;
   }
-  for (const Joint& j : model.model.joints) {
-    if (j.parent >= 0) continue;
-    for (const TransformAxis& a : j.axes) {
-      if (a.function.coordinate >= 0) base[a.function.coordinate] = true;
-    }
-  }
+  const std::vector<bool> base = model.model.floating_base_coordinates();
   std::vector<const CoordinateActuatorSpec*> used;
   for (int c : model.model.dofs()) {
     if (base[c] || spanned[c]) continue;
@@ -285,10 +279,15 @@ void Tracking3dSection::read_problem(MapReader& top) {
     processing.window_start = w[0];
     processing.window_end = w[1];
   }
-  for (const std::string* file : {&files.ik, &files.id, &files.grf}) {
+  // The trial's three tables, read once for the checks below.
+  MotionTable tables[3];
+  const std::string* trial_files[3] = {&files.ik, &files.id, &files.grf};
+  const char* trial_keys[3] = {"ik", "id", "grf"};
+  for (int f = 0; f < 3; ++f) {
     // The window must lie inside every file's data: a located error now, not at solve time.
-    const char* key = file == &files.ik ? "ik" : file == &files.id ? "id" : "grf";
-    MotionTable table;
+    const std::string* file = trial_files[f];
+    const char* key = trial_keys[f];
+    MotionTable& table = tables[f];
     try {
       table = read_motion_table(*file);
     } catch (const Error& e) {
@@ -312,7 +311,7 @@ void Tracking3dSection::read_problem(MapReader& top) {
   processing.acceleration_cutoff_hz = t.number("acceleration_cutoff_hz", 10.0, 0.01, 1e4);
   {
     // Both filters run on the IK's samples: a cutoff at or above half their rate has no filter.
-    const MotionTable ik = read_motion_table(files.ik);
+    const MotionTable& ik = tables[0];
     const int time = ik.column("time");
     const double rate = (ik.rows.size() - 1) / (ik.rows.back()[time] - ik.rows.front()[time]);
     for (const char* key : {"ik_cutoff_hz", "acceleration_cutoff_hz"}) {
@@ -338,7 +337,7 @@ void Tracking3dSection::read_problem(MapReader& top) {
     processing.columns[name] = columns.string(name, "");
   }
   columns.finish();
-  check_trial_columns(t, model, files, processing);
+  check_trial_columns(t, model, files, processing, tables[0], tables[1], tables[2]);
   if (t.has("untracked")) {
     o.untracked_coordinates = t.strings("untracked");
     for (const std::string& name : o.untracked_coordinates) {
