@@ -11,28 +11,9 @@
 # TABLE_ONLY=1 re-tabulates the runs already in reports/walk_speed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-base=${1:?usage: scripts/walk_speed.sh BASE_COMMIT [REPEATS] [-- --set key=value ...]}
-shift
-repeats=3
-if [ $# -gt 0 ] && [ "$1" != "--" ]; then repeats=$1; shift; fi
-if [ $# -gt 0 ] && [ "$1" = "--" ]; then shift; fi
-extra=("$@")
-sha=$(git rev-parse --short=12 "$base")
-out=reports/walk_speed
-mkdir -p "$out"
-
-tree=build/base-$sha/src
-if [ "${TABLE_ONLY:-0}" != 1 ]; then
-  [ -x build/release/app/gaitopt ] || { scripts/setup.sh && scripts/build.sh release; }
-fi
-if [ "${TABLE_ONLY:-0}" != 1 ] && [ ! -x "build/base-$sha/build/app/gaitopt" ]; then
-  rm -rf "build/base-$sha" && mkdir -p "$tree"
-  git archive "$sha" | tar -x -C "$tree"
-  cmake -S "$tree" -B "build/base-$sha/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "build/base-$sha/build" -j "$(nproc)" --target gaitopt
-fi
-old_bin=build/base-$sha/build/app/gaitopt
-new_bin=build/release/app/gaitopt
+# shellcheck source=lib/side_by_side.sh
+source scripts/lib/side_by_side.sh
+side_by_side_setup walk_speed 3 "$@"
 
 run() {  # label binary spec guess repeat [--set ...]
   local label=$1 bin=$2 spec=$3 g=$4 r=$5; shift 5
@@ -58,13 +39,10 @@ if [ "${TABLE_ONLY:-0}" != 1 ]; then
 fi
 
 python3 - "$out" "$sha" "$(git rev-parse --short=12 HEAD)" "${extra[*]:-}" <<'PY' | tee "$out/table.md"
-import glob, json, os, re, statistics, sys
-out, old_sha, new_sha, extra = sys.argv[1:5]
-runs = {}
-for p in glob.glob(os.path.join(out, "*_g*_r*", "metrics.json")):
-    label, g, r = re.match(r"(old|new)_g(\d)_r(\d+)", os.path.basename(os.path.dirname(p))).groups()
-    m = json.load(open(p))
-    runs.setdefault((label, int(g)), []).append(m)
+import json, os, statistics, sys
+sys.path.insert(0, "scripts/lib")
+from side_by_side_runs import table_inputs
+out, old_sha, new_sha, extra, runs = table_inputs(sys.argv)
 print(f"walk.yaml, old = {old_sha} (its walk.yaml), new = {new_sha}"
       + (f" with {extra}" if extra else "") + "; medians over repeats, CPU s of the solve.\n")
 print("| guess | old CPU s | old iterations | old objective | new CPU s | new iterations | new objective | new/old CPU |")
