@@ -26,5 +26,9 @@ solver:
   hessian: limited-memory
   lbfgs_system: extended
   tol: 1e-6
+  ipopt:
+    # 10 L-BFGS pairs instead of IPOPT's 6: 450 iterations instead of 457 from guess 2 and
+    # fewer inertia corrections, 0.80 of the CPU time (docs/measurements/2026-12-23-tracking3d-speed.md)
+    limited_memory_max_history: 10
 initial_guess:
   number: 2                  # 1 quasi-random, 2 data-informed, 3 with a muscle-redundancy solution
