@@ -66,7 +66,8 @@ gaitopt_layer(problems
           problems/musculoskeletal/gait_cycle.cpp
           problems/musculoskeletal/muscle_driven_layout.cpp
           problems/musculoskeletal/musculoskeletal_dynamics.cpp
-          problems/musculoskeletal/musculoskeletal_files.cpp
+          problems/musculoskeletal/metabolics.cpp problems/musculoskeletal/motion_guess.cpp
+          problems/musculoskeletal/musculoskeletal_files.cpp problems/musculoskeletal/named_rows.cpp
           problems/pendulum/pendulum_guess.cpp problems/pendulum/pendulum_osim.cpp
           problems/pendulum/pendulum_problem.cpp problems/pendulum/pendulum_session.cpp
           problems/pendulum/pendulum_section.cpp
@@ -75,6 +76,10 @@ gaitopt_layer(problems
           problems/predictive2d/predictive2d_problem.cpp
           problems/predictive2d/predictive2d_session.cpp
           problems/predictive2d/predictive2d_section.cpp
+          problems/predictive3d/predictive3d_guess.cpp
+          problems/predictive3d/predictive3d_problem.cpp
+          problems/predictive3d/predictive3d_section.cpp
+          problems/predictive3d/predictive3d_session.cpp
           problems/tracking3d/tracked_trial.cpp problems/tracking3d/tracking3d_guess.cpp
           problems/tracking3d/tracking3d_problem.cpp problems/tracking3d/tracking3d_session.cpp
           problems/tracking3d/tracking3d_section.cpp problems/tracking3d/tracking_files.cpp

@@ -12,6 +12,14 @@
 //       state derivative (dim nx) at a collocation point
 //   template <class S> void path(const S* x, const S* u, const S* p, const S* data, S* c) const;
 //       path constraints (dim n_path) at the mesh point that starts an interval
+//   template <class S> void point_path(const S* x, const S* u, const S* p, const S* data,
+//                                      S* c) const;
+//       optional (required when n_point_path > 0): constraints (dim n_point_path) at each of
+//       the three collocation points of every interval
+//   template <class S> S point_path_and_lagrange(const S* x, const S* u, const S* p,
+//                                                 const S* data, S* c) const;
+//       optional, replaces point_path and lagrange: both from one evaluation (an integrand
+//       built from what the collocation-point constraints compute: metabolic energy)
 //   template <class S> S lagrange(const S* x, const S* u, const S* p, const S* data) const;
 //       integrand of the objective, integrated by Radau quadrature
 //   template <class S> void boundary(const S* x0, const S* xN, const S* p, const S& T,
@@ -33,7 +41,11 @@
 //       constant data of interval k (dim n_data), e.g. a measured perturbation at t_k (with a
 //       free final time, t_k is computed from OcpDescription::duration, the guess)
 //
-// Controls are piecewise constant per mesh interval.
+// Controls are piecewise constant per mesh interval, except the last `nu_point` of them, which
+// take a value of their own at each collocation point ("slack controls": q̈ and dF̃_T/dt of a
+// formulation that imposes the dynamics at the collocation points, docs/formulation.md §6.1).
+// Every u a problem receives holds all nu controls; at a mesh point (path, mesh_lagrange) the
+// per-point ones are those of the interval's first collocation point.
 
 #include <string>
 #include <vector>
@@ -46,8 +58,10 @@ struct Bounds {
 
 struct OcpDescription {
   int nx = 0;          ///< states
-  int nu = 0;          ///< controls (piecewise constant per interval)
+  int nu = 0;          ///< controls (piecewise constant per interval but the last nu_point)
+  int nu_point = 0;    ///< of the nu controls, the last ones: one value per collocation point
   int n_path = 0;      ///< path constraints per mesh point
+  int n_point_path = 0;  ///< constraints at each collocation point (point_path)
   int n_boundary = 0;  ///< boundary constraints
   int n_data = 0;      ///< constant data per interval
   int n_parameters = 0;   ///< static parameters (decision variables constant in time)
@@ -65,6 +79,7 @@ struct OcpDescription {
   Bounds x_bounds, u_bounds, p_bounds;   ///< physical units (dims nx, nu, n_parameters)
   Bounds x0_bounds;  ///< bounds of the first mesh state when they differ (empty = x_bounds)
   Bounds path_bounds, boundary_bounds;   ///< (dims n_path, n_boundary)
+  Bounds point_path_bounds;              ///< (dim n_point_path)
 
   /// States of X_0 and X_N passed to objective_factor (empty: the factor is 1).
   std::vector<int> objective_endpoint_states;
@@ -76,7 +91,10 @@ struct OcpDescription {
   std::vector<std::string> state_units, control_units;
   std::vector<std::string> parameter_names, parameter_units;
   /// Names of the path and boundary constraints (empty: named by index), for messages.
-  std::vector<std::string> path_names, boundary_names;
+  std::vector<std::string> path_names, boundary_names, point_path_names;
+
+  /// Controls constant over an interval (the first nu − nu_point).
+  int nu_interval() const { return nu - nu_point; }
 
   double parameter_offset(int i) const { return p_offset.empty() ? 0.0 : p_offset[i]; }
 };
@@ -85,12 +103,16 @@ struct OcpDescription {
 /// t_{k,r} = t_k + tau_r·h (index 4k + r, r = 0..3, plus 4N for t_N) and controls per interval.
 struct OcpGuess {
   std::vector<std::vector<double>> states;    ///< (4N+1) × nx
-  std::vector<std::vector<double>> controls;  ///< N × nu
+  std::vector<std::vector<double>> controls;  ///< N × nu (the per-point ones: see below)
+  /// 3N × nu_point: the per-point controls at collocation point j of interval k (row 3k + j − 1);
+  /// empty: each interval's row of `controls` at all three points.
+  std::vector<std::vector<double>> point_controls;
   std::vector<double> parameters;             ///< n_parameters
 };
 
 /// A solution trajectory in physical units: the initial mesh point and the 3N collocation
-/// points, each with the control of its interval.
+/// points, each with the control of its interval (per-point controls: the point's own; at the
+/// initial mesh point those of the first collocation point).
 struct Trajectory {
   std::vector<double> time;
   std::vector<std::vector<double>> states;    ///< rows × nx

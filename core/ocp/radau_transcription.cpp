@@ -11,18 +11,33 @@ void place_variables(const OcpDescription& d, const RadauLayout& layout, const O
   GAITOPT_ASSERT(static_cast<int>(guess.states.size()) == 4 * N + 1, "guess states");
   GAITOPT_ASSERT(static_cast<int>(guess.controls.size()) == N, "guess controls");
   GAITOPT_ASSERT(static_cast<int>(guess.parameters.size()) == d.n_parameters, "guess parameters");
+  GAITOPT_ASSERT(guess.point_controls.empty() || static_cast<int>(guess.point_controls.size()) == 3 * N,
+                 "guess point controls");
   nlp.add_variables(layout.n_variables(), 0.0, 0.0, 0.0);
+  // Entries [from, from + count) of the physical bounds, scales and values.
   auto place = [&](int first, int count, const std::vector<double>& scale, const Bounds& b,
-                   const std::vector<double>& value) {
-    for (int i = 0; i < count; ++i) {
-      nlp.set_variable(first + i, b.lower[i] / scale[i], b.upper[i] / scale[i],
+                   const std::vector<double>& value, int from = 0) {
+    for (int i = from; i < from + count; ++i) {
+      nlp.set_variable(first + i - from, b.lower[i] / scale[i], b.upper[i] / scale[i],
                        value[i] / scale[i]);
     }
   };
+  const int nu_k = d.nu_interval();
   place(layout.mesh_state(0), d.nx, d.x_scale, d.x0_bounds.lower.empty() ? d.x_bounds : d.x0_bounds,
         guess.states[0]);
   for (int k = 0; k < N; ++k) {
-    place(layout.control(k), d.nu, d.u_scale, d.u_bounds, guess.controls[k]);
+    place(layout.control(k), nu_k, d.u_scale, d.u_bounds, guess.controls[k]);
+    for (int j = 1; j <= 3; ++j) {
+      if (guess.point_controls.empty()) {
+        place(layout.point_control(k, j), d.nu_point, d.u_scale, d.u_bounds, guess.controls[k], nu_k);
+      } else {
+        std::vector<double> u(nu_k, 0.0);  // the interval part is not read
+        const std::vector<double>& w = guess.point_controls[3 * k + j - 1];
+        GAITOPT_ASSERT(static_cast<int>(w.size()) == d.nu_point, "guess point control size");
+        u.insert(u.end(), w.begin(), w.end());
+        place(layout.point_control(k, j), d.nu_point, d.u_scale, d.u_bounds, u, nu_k);
+      }
+    }
     for (int j = 1; j <= 3; ++j) {
       place(layout.collocation_state(k, j), d.nx, d.x_scale, d.x_bounds, guess.states[4 * k + j]);
     }
@@ -64,9 +79,14 @@ Trajectory extract_radau_trajectory(const OcpDescription& d, int intervals,
     for (int i = 0; i < d.nx; ++i) s[i] = x[first + i] * d.x_scale[i];
     return s;
   };
-  auto control = [&](int k) {
+  // The controls at collocation point j = 1..3 of interval k.
+  auto control = [&](int k, int j = 1) {
+    const int nu_k = d.nu_interval();
     std::vector<double> u(d.nu);
-    for (int i = 0; i < d.nu; ++i) u[i] = x[layout.control(k) + i] * d.u_scale[i];
+    for (int i = 0; i < nu_k; ++i) u[i] = x[layout.control(k) + i] * d.u_scale[i];
+    for (int i = nu_k; i < d.nu; ++i) {
+      u[i] = x[layout.point_control(k, j) + i - nu_k] * d.u_scale[i];
+    }
     return u;
   };
   if (mesh_points_only) {
@@ -84,7 +104,7 @@ Trajectory extract_radau_trajectory(const OcpDescription& d, int intervals,
     for (int j = 1; j <= 3; ++j) {
       t.time.push_back((k + rs.tau[j]) * h);
       t.states.push_back(state(layout.collocation_state(k, j)));
-      t.controls.push_back(control(k));
+      t.controls.push_back(control(k, j));
     }
   }
   return t;

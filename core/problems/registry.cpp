@@ -2,6 +2,7 @@
 
 #include "core/problems/pendulum/pendulum_type.hpp"
 #include "core/problems/predictive2d/predictive2d_type.hpp"
+#include "core/problems/predictive3d/predictive3d_type.hpp"
 #include "core/problems/tracking3d/tracking3d_type.hpp"
 
 namespace gaitopt {
@@ -11,7 +12,7 @@ namespace gaitopt {
 // registrars; a list also fixes the order users see.
 const std::vector<ProblemType>& problem_types() {
   static const std::vector<ProblemType> types{pendulum_type(), predictive2d_type(),
-                                               tracking3d_type()};
+                                               tracking3d_type(), predictive3d_type()};
   return types;
 }
 

@@ -201,7 +201,15 @@ WarmStartSummary warm_start(const std::string& from, const OcpDescription& d, in
       continue;
     }
     ++s.matched_controls;
-    for (int k = 0; k < intervals; ++k) set(layout.control(k) + i, at(c, (k + 0.5) * h), d.u_scale[i]);
+    for (int k = 0; k < intervals; ++k) {
+      if (i < d.nu_interval()) {
+        set(layout.control(k) + i, at(c, (k + 0.5) * h), d.u_scale[i]);
+      } else {  // a per-point control: at each collocation point's time
+        for (int j = 1; j <= 3; ++j) {
+          set(layout.point_control(k, j) + i - d.nu_interval(), at(c, (k + rs.tau[j]) * h), d.u_scale[i]);
+        }
+      }
+    }
   }
   for (int i = 0; i < d.n_parameters; ++i) {
     const auto p = parameters.find(d.parameter_names[i]);

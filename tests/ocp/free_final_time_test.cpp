@@ -70,8 +70,36 @@ class MinimumTimeTransfer {
   }
   std::vector<double> interval_data(int, double) const { return {}; }
 
- private:
+ protected:
   OcpDescription d_;
+};
+
+/// The same transfer with the dynamics imposed implicitly at the collocation points, as the
+/// 3D predictive problem does (docs/formulation.md §6.1): the acceleration w is a per-point
+/// ("slack") control, ẍ = w, and each collocation point constrains w − g·u = 0, with u still
+/// constant over the interval. The optimum is the same.
+class ImplicitTransfer : public MinimumTimeTransfer {
+ public:
+  ImplicitTransfer() {
+    d_.nu = 2;
+    d_.nu_point = 1;
+    d_.n_point_path = 1;
+    d_.u_scale = {1.0, 2.0};
+    d_.u_bounds = {{-1, -5}, {1, 5}};
+    d_.point_path_bounds = {{0}, {0}};
+    d_.control_names = {"u", "w"};
+    d_.control_units = {"m/s^2", "m/s^2"};
+  }
+  template <class S>
+  void dynamics(const S* x, const S* u, const S*, const S*, S* xdot) const {
+    xdot[0] = x[1];
+    xdot[1] = u[1];
+  }
+  template <class S>
+  S point_path_and_lagrange(const S*, const S* u, const S* p, const S*, S* c) const {
+    c[0] = u[1] - p[0] * u[0];
+    return S(1.0);
+  }
 };
 
 TEST(FreeFinalTime, MinimumTimeTransferReachesTheClosedForm) {
@@ -110,6 +138,45 @@ TEST(FreeFinalTime, MinimumTimeTransferReachesTheClosedForm) {
   double top_speed = 0;
   for (const auto& s : t.states) top_speed = std::max(top_speed, s[1]);
   EXPECT_NEAR(top_speed, 0.5, 1e-6);
+}
+
+TEST(FreeFinalTime, PerPointControlsWithCollocationPointConstraintsReachTheSameOptimum) {
+  const int N = 10;
+  const ImplicitTransfer problem;
+  OcpGuess guess;
+  for (int p = 0; p <= 4 * N; ++p) {
+    const double s = static_cast<double>(p) / (4 * N);
+    guess.states.push_back({s, 0.25});
+  }
+  guess.controls.assign(N, {0.0, 0.0});
+  for (int r = 0; r < 3 * N; ++r) guess.point_controls.push_back({0.01 * r});
+  guess.parameters = {0.75};
+  const Nlp nlp = transcribe_radau(problem, N, guess);
+  // Per interval: u, three w, three collocation states and the next mesh state.
+  EXPECT_EQ(nlp.n_variables(), 2 + N * (1 + 3 + 8) + 1 + 1);
+  EXPECT_EQ(nlp.n_inequality_constraints(), N);
+  EXPECT_EQ(nlp.n_equality_constraints(), 4 + N * (8 + 3));
+  // The guess's per-point controls land at their collocation points (scaled by 2).
+  const RadauLayout layout(problem.description(), N);
+  EXPECT_DOUBLE_EQ(nlp.x_start()[layout.point_control(4, 3)], 0.01 * 14 / 2.0);
+
+  FiniteDifferenceBackend backend;
+  NlpEvaluator evaluator(nlp, backend);
+  SolverOptions options;
+  options.tol = 1e-9;
+  const SolveResult r = solve_with_ipopt(evaluator, options, "", {});
+  ASSERT_TRUE(r.success) << r.status;
+  EXPECT_NEAR(r.objective, 2.5, 1e-6);
+
+  const Trajectory t = extract_radau_trajectory(problem.description(), N, r.x);
+  EXPECT_NEAR(t.final_time, 2.5, 1e-6);
+  for (int k = 0; k < N; ++k) {
+    const double expected = k < 2 ? 1.0 : (k >= N - 2 ? -1.0 : 0.0);
+    for (int j = 1; j <= 3; ++j) {
+      EXPECT_NEAR(t.controls[3 * k + j][0], expected, 1e-4) << "interval " << k;
+      EXPECT_NEAR(t.controls[3 * k + j][1], expected, 1e-4) << "interval " << k << " point " << j;
+    }
+  }
 }
 
 }  // namespace

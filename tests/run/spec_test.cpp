@@ -113,7 +113,7 @@ TEST(SpecErrors, RequiredKeysAndProblemChoice) {
   EXPECT_THAT(error_of(write_spec("nodofs", "problem: pendulum\n")),
               HasSubstr("model.dofs: required key missing"));
   EXPECT_THAT(error_of(write_spec("badproblem", "problem: pendullum\nmodel:\n  dofs: 2\n")),
-              HasSubstr("got 'pendullum'; valid choices: pendulum, predictive2d, tracking3d (did you mean 'pendulum'?)"));
+              HasSubstr("got 'pendullum'; valid choices: pendulum, predictive2d, tracking3d, predictive3d (did you mean 'pendulum'?)"));
 }
 
 TEST(SpecErrors, ExactHessianNeedsSecondDerivatives) {

@@ -45,6 +45,7 @@ void MuscleDrivenLayout::describe_muscles(OcpDescription& d, const std::vector<M
                                           const MuscleVariableScaling& s) const {
   d.nx = nx();
   d.nu = nu();
+  d.nu_point = nu_point();
   d.x_scale.assign(d.nx, 1.0);
   d.u_scale.assign(d.nu, 1.0);
   d.x_bounds.lower.assign(d.nx, 0.0);

@@ -6,6 +6,9 @@
 //   ȧ and dF̃_T/dt are controls (implicit activation and contraction dynamics,
 //   docs/formulation.md §2.5–2.6), q̈ too (implicit skeleton dynamics), and the ideal torque actuators follow
 //   ȧ_act = (e_act − a_act)/τ (§2.4, §3.5).
+// With SlackControls::kPerPoint (the 3D predictive problem, §6.1) dF̃_T/dt and q̈ take a value
+// at each collocation point and come last, u = [ȧ (n_m), e_act (n_act), dF̃_T/dt (n_m),
+// q̈ (n_dof)], the last n_m + n_dof being OcpDescription::nu_point.
 
 #include <string>
 #include <vector>
@@ -36,22 +39,29 @@ struct MuscleDrivenRows {
   void set_muscles(int muscles, double value, double rate);
 };
 
+/// Whether dF̃_T/dt and q̈ are constant over an interval or take a value per collocation point.
+enum class SlackControls { kPerInterval, kPerPoint };
+
 class MuscleDrivenLayout {
  public:
-  explicit MuscleDrivenLayout(int n_muscle = 0, int n_dof = 0, int n_actuator = 0)
-      : muscles_(n_muscle), dofs_(n_dof), actuators_(n_actuator) {}
+  explicit MuscleDrivenLayout(int n_muscle = 0, int n_dof = 0, int n_actuator = 0,
+                              SlackControls slack = SlackControls::kPerInterval)
+      : muscles_(n_muscle), dofs_(n_dof), actuators_(n_actuator),
+        per_point_(slack == SlackControls::kPerPoint) {}
 
   int nx() const { return 2 * muscles_ + 2 * dofs_ + actuators_; }
   int nu() const { return 2 * muscles_ + dofs_ + actuators_; }
+  /// Controls with a value per collocation point (OcpDescription::nu_point).
+  int nu_point() const { return per_point_ ? muscles_ + dofs_ : 0; }
   int x_activation(int m) const { return m; }
   int x_tendon_force(int m) const { return muscles_ + m; }
   int x_q(int k) const { return 2 * muscles_ + 2 * k; }
   int x_qdot(int k) const { return 2 * muscles_ + 2 * k + 1; }
   int x_actuator(int j) const { return 2 * muscles_ + 2 * dofs_ + j; }
   int u_activation_rate(int m) const { return m; }
-  int u_tendon_force_rate(int m) const { return muscles_ + m; }
-  int u_qddot(int k) const { return 2 * muscles_ + k; }
-  int u_excitation(int j) const { return 2 * muscles_ + dofs_ + j; }
+  int u_tendon_force_rate(int m) const { return (per_point_ ? actuators_ : 0) + muscles_ + m; }
+  int u_qddot(int k) const { return (per_point_ ? actuators_ : 0) + 2 * muscles_ + k; }
+  int u_excitation(int j) const { return per_point_ ? muscles_ + j : 2 * muscles_ + dofs_ + j; }
 
   /// The state of row r (nx values; the layout's states, nothing else).
   std::vector<double> guess_state(const MuscleDrivenRows& rows, int r) const;
@@ -76,7 +86,7 @@ class MuscleDrivenLayout {
     }
   }
 
-  /// Sizes d's states and controls (nx, nu; unit scales, zero bounds, no names) and describes
+  /// Sizes d's states and controls (nx, nu, nu_point; unit scales, zero bounds, no names) and describes
   /// the muscles': a ∈ [0, 1]; F̃_T and the rates as `s` says; names a_, Ft_, adot_, Ftdot_
   /// followed by the muscle's. The coordinates and actuators are the problem's to describe.
   void describe_muscles(OcpDescription& d, const std::vector<Muscle>& muscles,
@@ -101,6 +111,7 @@ class MuscleDrivenLayout {
 
  private:
   int muscles_, dofs_, actuators_;
+  bool per_point_;
 };
 
 }  // namespace gaitopt

@@ -22,6 +22,7 @@
 #include "core/ocp/ocp.hpp"
 #include "core/problems/musculoskeletal/feet.hpp"
 #include "core/problems/musculoskeletal/gait_cycle.hpp"
+#include "core/problems/musculoskeletal/metabolics.hpp"
 #include "core/problems/musculoskeletal/muscle_driven_layout.hpp"
 #include "core/problems/musculoskeletal/musculoskeletal_dynamics.hpp"
 
@@ -37,12 +38,6 @@ struct CoordinateBounds {
 /// The seed paper's bounds and scales for the 2D model's coordinates (docs/formulation.md §2.9), by
 /// coordinate name; throws gaitopt::Error naming the coordinate when it is not one of them.
 CoordinateBounds paper_coordinate_bounds_2d(const std::string& coordinate);
-
-/// Metabolic data of one muscle (docs/formulation.md §2.5, §2.8).
-struct MetabolicMuscle {
-  double specific_tension_mpa = 0;
-  double slow_twitch_fraction = 0;
-};
 
 struct Predictive2dWeights {
   double activation = 1.0;    ///< Σ a³ (at collocation points)

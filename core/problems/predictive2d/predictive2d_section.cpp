@@ -16,42 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Metabolic parameters per model muscle, matched by the muscle name without its side suffix.
-std::vector<MetabolicMuscle> read_metabolic_table(const std::string& file, const ModelFile& model,
-                                                  MapReader& where, const std::string& key) {
-  std::ifstream in(file);
-  std::map<std::string, MetabolicMuscle> table;
-  std::string line;
-  int line_no = 0;
-  bool header = true;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    const std::vector<std::string> cells = split_table_line(line);
-    if (cells.size() != 3) {
-      where.fail(key, fmt::format("{}:{}: expected muscle,specific_tension_MPa,"
-                                  "slow_twitch_fraction, got '{}'", file, line_no, line));
-    }
-    table[cells[0]] = {parse_table_cell(cells[1], file, line_no, 2, "specific_tension_MPa"),
-                       parse_table_cell(cells[2], file, line_no, 3, "slow_twitch_fraction")};
-  }
-  std::vector<MetabolicMuscle> out;
-  for (const Muscle& m : model.muscles) {
-    std::string base = m.name;
-    if (base.size() > 2 && (base.ends_with("_l") || base.ends_with("_r"))) base.resize(base.size() - 2);
-    const auto it = table.count(m.name) ? table.find(m.name) : table.find(base);
-    if (it == table.end()) {
-      where.fail(key, fmt::format("{} has no row for muscle '{}' (nor '{}')", file, m.name, base));
-    }
-    out.push_back(it->second);
-  }
-  return out;
-}
-
 // The 2D gait model's coordinate names: the roles model.roles gives other names.
 const std::vector<std::string> kGaitRoles{"pelvis_tilt", "pelvis_tx", "pelvis_ty", "hip_flexion_r",
                                           "hip_flexion_l", "knee_angle_r", "knee_angle_l",
