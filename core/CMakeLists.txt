@@ -63,7 +63,9 @@ gaitopt_layer(report
 gaitopt_layer(problems
   SOURCES problems/musculoskeletal/coordinate_locks.cpp problems/musculoskeletal/feet.cpp
           problems/musculoskeletal/foot_contact_keys.cpp
-          problems/musculoskeletal/gait_cycle.cpp
+          problems/musculoskeletal/gait_cycle.cpp problems/musculoskeletal/gait_report.cpp
+          problems/musculoskeletal/gait_keys.cpp
+          problems/musculoskeletal/half_cycle_guess.cpp
           problems/musculoskeletal/muscle_driven_layout.cpp
           problems/musculoskeletal/musculoskeletal_dynamics.cpp
           problems/musculoskeletal/metabolics.cpp problems/musculoskeletal/motion_guess.cpp
@@ -76,7 +78,6 @@ gaitopt_layer(problems
           problems/predictive2d/predictive2d_problem.cpp
           problems/predictive2d/predictive2d_session.cpp
           problems/predictive2d/predictive2d_section.cpp
-          problems/predictive3d/predictive3d_guess.cpp
           problems/predictive3d/predictive3d_problem.cpp
           problems/predictive3d/predictive3d_section.cpp
           problems/predictive3d/predictive3d_session.cpp

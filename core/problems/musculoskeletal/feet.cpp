@@ -87,4 +87,15 @@ ModelFile with_mirrored_foot_spheres(ModelFile m, const std::vector<FootSphere>&
   return m;
 }
 
+std::vector<FootLoad> foot_loads(const Feet& feet, const std::vector<ContactForce<double>>& contacts) {
+  std::vector<double> force(3 * feet.size()), moment(3 * feet.size());
+  sum_foot_loads(feet, contacts, force.data(), moment.data());
+  std::vector<FootLoad> loads;
+  for (int f = 0; f < feet.size(); ++f) {
+    loads.push_back(foot_load({force[3 * f], force[3 * f + 1], force[3 * f + 2]},
+                              {moment[3 * f], moment[3 * f + 1], moment[3 * f + 2]}));
+  }
+  return loads;
+}
+
 }  // namespace gaitopt

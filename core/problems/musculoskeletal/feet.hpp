@@ -61,6 +61,9 @@ inline constexpr double kCopMinVerticalForce = 10.0;  ///< N
 FootLoad foot_load(const Vec3<double>& force, const Vec3<double>& moment_about_origin,
                    double min_vertical_force = kCopMinVerticalForce);
 
+/// Each foot's load (Feet order) from every sphere's contact force (sum_foot_loads, foot_load).
+std::vector<FootLoad> foot_loads(const Feet& feet, const std::vector<ContactForce<double>>& contacts);
+
 /// The same load seen in a mirror through the sagittal plane (z → −z): forces and positions
 /// change the sign of z, moments that of x and y.
 FootLoad mirrored_sagittally(const FootLoad& load);

@@ -10,6 +10,7 @@
 #include "core/dynamics/inverse_dynamics.hpp"
 #include "core/dynamics/smooth_contact.hpp"
 #include "core/io/model_file.hpp"
+#include "core/muscle/bhargava2004.hpp"
 #include "core/muscle/degroote2016.hpp"
 #include "core/muscle/surrogate.hpp"
 
@@ -131,6 +132,21 @@ void MusculoskeletalDynamics::evaluate(const S* q, const S* qd, const S* qdd, co
     }
     if (details) details->hill.push_back(h);
   }
+}
+
+/// The Bhargava 2004 energy rate of muscle `p` at activation `a` and Hill state `h`, with
+/// excitation := activation as the seed paper and PredSim evaluate it (docs/formulation.md §2.8,
+/// §6.9): the active force F_ce includes the fiber damping, the passive force is separate.
+template <class S>
+MetabolicRate<S> muscle_energy_rate(const MuscleParameters& p, const HillState<S>& h, const S& a,
+                                    double mass, double slow_twitch_fraction) {
+  const DeGroote2016Curves curves;
+  const S active = S(p.max_isometric_force) *
+                   (a * h.active_force_length * h.force_velocity +
+                    S(curves.fiber_damping) * h.fiber_velocity_normalized);
+  const S passive = S(p.max_isometric_force) * h.passive_force;
+  return bhargava2004_smooth(a, a, h.fiber_length_normalized, h.fiber_velocity, active, passive,
+                             h.active_force_length, p.max_isometric_force, mass, slow_twitch_fraction);
 }
 
 }  // namespace gaitopt

@@ -24,14 +24,7 @@ GaitSamples evaluate_mesh_points(const Predictive2dProblem& p, const Trajectory&
                  &u[p.u_tendon_force_rate(0)], residual.data(), hill.data(), &details);
     std::vector<double> torque(nd);
     for (int i = 0; i < nd; ++i) torque[i] = residual[i] + details.muscle_torques[i];
-    const Feet& feet = p.feet();
-    std::vector<double> force(3 * feet.size()), moment(3 * feet.size());
-    sum_foot_loads(feet, details.contacts, force.data(), moment.data());
-    std::vector<FootLoad> loads;
-    for (int f = 0; f < feet.size(); ++f) {
-      loads.push_back(foot_load({force[3 * f], force[3 * f + 1], force[3 * f + 2]},
-                                {moment[3 * f], moment[3 * f + 1], moment[3 * f + 2]}));
-    }
+    std::vector<FootLoad> loads = foot_loads(p.feet(), details.contacts);
     std::vector<double> a(nm), e(nm), ft(nm);
     for (int m = 0; m < nm; ++m) {
       a[m] = x[p.x_activation(m)];

@@ -190,19 +190,10 @@ void Predictive2dProblem::metabolic_rates(const S* x, const S* u, MetabolicRate<
   MusculoskeletalDetails<S> details;
   dyn_.evaluate(q.data(), qd.data(), qdd.data(), x + x_activation(0), x + x_tendon_force(0),
                 u + u_tendon_force_rate(0), residual.data(), hill.data(), &details);
-  const DeGroote2016Curves curves;
   for (int m = 0; m < n_muscle_; ++m) {
-    const HillState<S>& h = details.hill[m];
-    const MuscleParameters& p = dyn_.model().muscles[m].parameters;
-    const S& a = x[x_activation(m)];
-    const S active = S(p.max_isometric_force) *
-                     (a * h.active_force_length * h.force_velocity +
-                      S(curves.fiber_damping) * h.fiber_velocity_normalized);
-    const S passive = S(p.max_isometric_force) * h.passive_force;
-    // The seed paper evaluates the model with excitation := activation (docs/formulation.md §2.8).
-    rates[m] = bhargava2004_smooth(a, a, h.fiber_length_normalized, h.fiber_velocity, active,
-                                   passive, h.active_force_length, p.max_isometric_force,
-                                   muscle_mass_[m], options_.metabolics[m].slow_twitch_fraction);
+    rates[m] = muscle_energy_rate(dyn_.model().muscles[m].parameters, details.hill[m],
+                                  x[x_activation(m)], muscle_mass_[m],
+                                  options_.metabolics[m].slow_twitch_fraction);
   }
 }
 

@@ -10,6 +10,7 @@
 #include "core/dynamics/inverse_dynamics.hpp"
 #include "core/io/model_file.hpp"
 #include "core/io/surrogate_file.hpp"
+#include "core/problems/musculoskeletal/gait_keys.hpp"
 
 namespace gaitopt {
 namespace fs = std::filesystem;
@@ -157,15 +158,7 @@ void Predictive2dSection::read_problem(MapReader& top) {
   model.finish();
 
   MapReader ocp = top.map("ocp");
-  o.speed = ocp.number("speed", 1.33, 0.05, 10.0);
-  MapReader duration = ocp.map("duration");
-  o.duration_guess = duration.number("guess", 0.6, 0.01, 10.0);
-  o.duration_lower = duration.number("lower", 0.1, 0.001, 10.0);
-  o.duration_upper = duration.number("upper", 1.0, 0.001, 10.0);
-  if (o.duration_lower >= o.duration_upper) {
-    duration.fail("upper", fmt::format("must exceed ocp.duration.lower ({})", o.duration_lower));
-  }
-  duration.finish();
+  read_half_cycle_timing(ocp, {o.speed, o.duration_guess, o.duration_lower, o.duration_upper});
   MapReader weights = ocp.map("weights");
   o.weights.activation = weights.number("activation", 1.0, 0, 1e6);
   o.weights.actuator = weights.number("actuator", 1.0, 0, 1e6);
@@ -252,10 +245,7 @@ void Predictive2dSection::emit_problem(YAML::Emitter& e) const {
   }
   e << YAML::EndMap;
   e << YAML::Key << "ocp" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "speed" << YAML::Value << o.speed;
-  e << YAML::Key << "duration" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-    << "guess" << YAML::Value << o.duration_guess << YAML::Key << "lower" << YAML::Value
-    << o.duration_lower << YAML::Key << "upper" << YAML::Value << o.duration_upper << YAML::EndMap;
+  emit_half_cycle_timing(e, o.speed, o.duration_guess, o.duration_lower, o.duration_upper);
   e << YAML::Key << "weights" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
     << "activation" << YAML::Value << o.weights.activation << YAML::Key << "actuator"
     << YAML::Value << o.weights.actuator << YAML::Key << "acceleration" << YAML::Value

@@ -9,6 +9,7 @@
 #include "core/io/surrogate_file.hpp"
 #include "core/ocp/radau_transcription.hpp"
 #include "core/problems/musculoskeletal/gait_cycle.hpp"
+#include "core/problems/musculoskeletal/gait_report.hpp"
 #include "core/problems/musculoskeletal/musculoskeletal_files.hpp"
 #include "core/problems/predictive2d/gait_files.hpp"
 #include "core/problems/predictive2d/gait_samples.hpp"
@@ -101,27 +102,9 @@ class Predictive2dSession : public ProblemSession {
                      {"activations", emg_activation_sheet()}};
     for (const auto& f : write_gait_plots(dir, curves, record.notes, layout)) record.files.push_back(f);
 
-    std::string gait = "## Gait\n\n| | |\n|---|---|\n";
-    gait += fmt::format("| speed | {:.4f} m/s |\n", cycle.speed);
-    gait += fmt::format("| stride length | {:.4f} m |\n", cycle.stride_length);
-    gait += fmt::format("| stride time | {:.4f} s |\n", cycle.stride_time);
-    gait += fmt::format("| cadence | {:.1f} steps/min |\n", cycle.cadence);
-    gait += fmt::format("| stance (right foot, vertical GRF > {} N) | {:.1f} % |\n",
-                        kContactThreshold, 100 * cycle.stance_fraction);
-    double peak_fy = 0;
-    for (const auto& feet : cycle.samples.feet) peak_fy = std::max(peak_fy, feet[0].force.y);
-    const double bw = cycle.body_mass * 9.81;
-    gait += fmt::format("| peak vertical GRF (right) | {:.1f} %BW |\n", 100 * peak_fy / bw);
-    if (cycle.cost_of_transport >= 0) {
-      gait += fmt::format("| metabolic cost of transport (Bhargava 2004{}) | {:.3f} J/(kg·m) |\n",
-                          problem_.options().weights.metabolic > 0 ? "" : "; not in the objective",
-                          cycle.cost_of_transport);
-    }
-    gait += fmt::format("| heel strike | {} |\n\n",
-                        cycle.heel_strike_found
-                            ? fmt::format("mesh point {} of the half cycle{}", cycle.heel_strike_index,
-                                          cycle.from_left ? " (left, mirrored)" : "")
-                            : std::string("not found"));
+    std::string gait = gait_table(cycle, problem_.options().weights.metabolic > 0
+                                             ? "Bhargava 2004"
+                                             : "Bhargava 2004; not in the objective");
     gait += "## Against measured gait (subject1, mean ± SD of 11 trials)\n\n";
     gait += gait_curves_table(curves);
     gait += "\nR² = max(0, 1 − Σ(y − f)²/Σ(y − ȳ)²) with y the measured mean and f the simulation "
@@ -130,17 +113,7 @@ class Predictive2dSession : public ProblemSession {
     record.sections.push_back(gait);
 
     nlohmann::ordered_json& j = record.results;
-    j["speed_m_per_s"] = cycle.speed;
-    j["stride_length_m"] = cycle.stride_length;
-    j["stride_time_s"] = cycle.stride_time;
-    j["cadence_steps_per_min"] = cycle.cadence;
-    j["stance_fraction"] = cycle.stance_fraction;
-    j["peak_vertical_grf_bw"] = peak_fy / bw;
-    j["heel_strike_found"] = cycle.heel_strike_found;
-    j["heel_strike_index"] = cycle.heel_strike_index;
-    j["half_cycle_duration_s"] = mesh.final_time;
-    j["distance_m"] = distance;
-    if (cycle.cost_of_transport >= 0) j["cost_of_transport_J_per_kg_m"] = cycle.cost_of_transport;
+    add_gait_metrics(cycle, mesh.final_time, distance, j);
     nlohmann::ordered_json fits = nlohmann::ordered_json::object();
     for (const GaitCurve& c : curves) {
       if (!c.has_measurement()) continue;

@@ -201,20 +201,12 @@ Predictive3dPoint<S> Predictive3dProblem::evaluate_point(const S* x, const S* u,
   const OcpDescription& d = description_;
 
   // Objective terms (§6.13), each the mean over its group.
-  const DeGroote2016Curves curves;
   S energy(0.0), activation(0.0), rates(0.0), tendon_rates(0.0), excitation(0.0);
   out.rates.resize(nm);
   for (int m = 0; m < nm; ++m) {
-    const HillState<S>& h = details.hill[m];
-    const MuscleParameters& p = dyn_.model().muscles[m].parameters;
     const S& a = x[x_activation(m)];
-    const S active = S(p.max_isometric_force) * (a * h.active_force_length * h.force_velocity +
-                                                 S(curves.fiber_damping) * h.fiber_velocity_normalized);
-    const S passive = S(p.max_isometric_force) * h.passive_force;
-    // PredSim evaluates the energy model with excitation := activation (§6.9).
-    out.rates[m] = bhargava2004_smooth(a, a, h.fiber_length_normalized, h.fiber_velocity, active,
-                                       passive, h.active_force_length, p.max_isometric_force,
-                                       muscle_mass_[m], options_.metabolics[m].slow_twitch_fraction);
+    out.rates[m] = muscle_energy_rate(dyn_.model().muscles[m].parameters, details.hill[m], a,
+                                      muscle_mass_[m], options_.metabolics[m].slow_twitch_fraction);
     energy += squared(out.rates[m].total);
     activation += squared(a);
     rates += squared(u[u_activation_rate(m)] / S(d.u_scale[u_activation_rate(m)]));

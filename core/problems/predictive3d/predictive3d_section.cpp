@@ -4,6 +4,7 @@
 
 #include "core/io/data_dirs.hpp"
 #include "core/io/surrogate_file.hpp"
+#include "core/problems/musculoskeletal/gait_keys.hpp"
 #include "core/problems/musculoskeletal/named_rows.hpp"
 
 namespace gaitopt {
@@ -77,15 +78,7 @@ void Predictive3dSection::read_problem(MapReader& top) {
   model.finish();
 
   MapReader ocp = top.map("ocp");
-  o.speed = ocp.number("speed", 1.33, 0.05, 10.0);
-  MapReader duration = ocp.map("duration");
-  o.duration_guess = duration.number("guess", 0.65, 0.01, 10.0);
-  o.duration_lower = duration.number("lower", 0.1, 0.001, 10.0);
-  o.duration_upper = duration.number("upper", 1.0, 0.001, 10.0);
-  if (o.duration_lower >= o.duration_upper) {
-    duration.fail("upper", fmt::format("must exceed ocp.duration.lower ({})", o.duration_lower));
-  }
-  duration.finish();
+  read_half_cycle_timing(ocp, {o.speed, o.duration_guess, o.duration_lower, o.duration_upper});
   o.start_at_origin = ocp.boolean("start_at_origin", true);
   bounds_file = ocp.existing_file("coordinate_bounds", (data / "predictive3d" / "coordinate_bounds.csv").string());
   o.limits = read_coordinate_limits(bounds_file, m, ocp, "coordinate_bounds");
@@ -171,10 +164,7 @@ void Predictive3dSection::emit_problem(YAML::Emitter& e) const {
   e << YAML::Key << "forward_coordinate" << YAML::Value << o.forward_coordinate;
   e << YAML::EndMap;
   e << YAML::Key << "ocp" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "speed" << YAML::Value << o.speed;
-  e << YAML::Key << "duration" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-    << "guess" << YAML::Value << o.duration_guess << YAML::Key << "lower" << YAML::Value
-    << o.duration_lower << YAML::Key << "upper" << YAML::Value << o.duration_upper << YAML::EndMap;
+  emit_half_cycle_timing(e, o.speed, o.duration_guess, o.duration_lower, o.duration_upper);
   e << YAML::Key << "start_at_origin" << YAML::Value << o.start_at_origin;
   e << YAML::Key << "coordinate_bounds" << YAML::Value << bounds_file;
   if (!height_coordinate.empty()) {

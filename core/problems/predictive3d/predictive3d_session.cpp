@@ -11,8 +11,9 @@
 #include "core/ocp/radau.hpp"
 #include "core/ocp/radau_transcription.hpp"
 #include "core/problems/musculoskeletal/gait_cycle.hpp"
+#include "core/problems/musculoskeletal/gait_report.hpp"
 #include "core/problems/musculoskeletal/musculoskeletal_files.hpp"
-#include "core/problems/predictive3d/predictive3d_guess.hpp"
+#include "core/problems/musculoskeletal/half_cycle_guess.hpp"
 #include "core/problems/predictive3d/predictive3d_problem.hpp"
 #include "core/problems/predictive3d/predictive3d_section.hpp"
 #include "core/problems/predictive3d/predictive3d_type.hpp"
@@ -52,14 +53,7 @@ GaitSamples evaluate_mesh_points(const Predictive3dProblem& p, const Trajectory&
       qd[i] = x[p.x_qdot(i)];
       qdd[i] = u[p.u_qddot(i)];
     }
-    const Feet& feet = p.feet();
-    std::vector<double> force(3 * feet.size()), moment(3 * feet.size());
-    sum_foot_loads(feet, details.contacts, force.data(), moment.data());
-    std::vector<FootLoad> loads;
-    for (int f = 0; f < feet.size(); ++f) {
-      loads.push_back(foot_load({force[3 * f], force[3 * f + 1], force[3 * f + 2]},
-                                {moment[3 * f], moment[3 * f + 1], moment[3 * f + 2]}));
-    }
+    std::vector<FootLoad> loads = foot_loads(p.feet(), details.contacts);
     std::vector<double> a(nm), e(nm), ft(nm);
     double metabolic = 0;
     for (int m = 0; m < nm; ++m) {
@@ -128,7 +122,7 @@ class Predictive3dSession : public ProblemSession {
     const int N = intervals;
     const CoordinateGuess coords = motion_guess(problem_, read_motion_table(section_.guess_file), N,
                                                 section_.guess_motion, notes_);
-    nlp_ = transcribe_radau(problem_, N, predictive3d_guess(problem_, coords));
+    nlp_ = transcribe_radau(problem_, N, half_cycle_guess(problem_, problem_.symmetry(), coords));
     transcribed(problem_.description(), N);
     if (!section_.height_coordinate.empty()) {
       const CoordinateLimits& l = problem_.options().limits.at(section_.height_coordinate);
@@ -183,22 +177,7 @@ class Predictive3dSession : public ProblemSession {
                            "moments per foot (OpenSim external loads)");
 
     const ObjectiveTerms terms = distance > 0 ? objective_terms(problem_, full, N, distance) : ObjectiveTerms{};
-    std::string gait = "## Gait\n\n| | |\n|---|---|\n";
-    gait += fmt::format("| speed | {:.4f} m/s |\n", cycle.speed);
-    gait += fmt::format("| stride length | {:.4f} m |\n", cycle.stride_length);
-    gait += fmt::format("| stride time | {:.4f} s |\n", cycle.stride_time);
-    gait += fmt::format("| cadence | {:.1f} steps/min |\n", cycle.cadence);
-    gait += fmt::format("| stance (right foot, vertical GRF > {} N) | {:.1f} % |\n",
-                        kContactThreshold, 100 * cycle.stance_fraction);
-    if (cycle.cost_of_transport >= 0) {
-      gait += fmt::format("| metabolic cost of transport (Bhargava 2004, muscles only) | {:.3f} J/(kg·m) |\n",
-                          cycle.cost_of_transport);
-    }
-    gait += fmt::format("| heel strike | {} |\n\n",
-                        cycle.heel_strike_found
-                            ? fmt::format("mesh point {} of the half cycle{}", cycle.heel_strike_index,
-                                          cycle.from_left ? " (left, mirrored)" : "")
-                            : std::string("not found"));
+    std::string gait = gait_table(cycle, "Bhargava 2004, muscles only");
     gait += "## Objective terms (docs/formulation.md §6.13)\n\n| term | value | share |\n|---|---|---|\n";
     const double total = terms.total();
     auto row = [&](const char* name, double v) {
@@ -214,16 +193,7 @@ class Predictive3dSession : public ProblemSession {
     record.sections.push_back(gait);
 
     nlohmann::ordered_json& j = record.results;
-    j["speed_m_per_s"] = cycle.speed;
-    j["stride_length_m"] = cycle.stride_length;
-    j["stride_time_s"] = cycle.stride_time;
-    j["cadence_steps_per_min"] = cycle.cadence;
-    j["stance_fraction"] = cycle.stance_fraction;
-    j["heel_strike_found"] = cycle.heel_strike_found;
-    j["heel_strike_index"] = cycle.heel_strike_index;
-    j["half_cycle_duration_s"] = mesh.final_time;
-    j["distance_m"] = distance;
-    if (cycle.cost_of_transport >= 0) j["cost_of_transport_J_per_kg_m"] = cycle.cost_of_transport;
+    add_gait_metrics(cycle, mesh.final_time, distance, j);
     j["objective_terms"] = {{"metabolic", terms.metabolic}, {"activation", terms.activation},
                             {"acceleration", terms.acceleration}, {"limit_torque", terms.limit_torque},
                             {"slack", terms.slack}, {"actuator_excitation", terms.actuator_excitation}};
