@@ -78,6 +78,7 @@ gaitopt_layer(problems
           problems/predictive2d/predictive2d_problem.cpp
           problems/predictive2d/predictive2d_session.cpp
           problems/predictive2d/predictive2d_section.cpp
+          problems/predictive3d/predictive3d_files.cpp
           problems/predictive3d/predictive3d_problem.cpp
           problems/predictive3d/predictive3d_section.cpp
           problems/predictive3d/predictive3d_session.cpp

@@ -67,3 +67,22 @@ with open("data/predictive3d/ik_guess_full_cycle.mot", "w") as out:
         out.write("\t".join(c for c in l.split()) + "\n")
 PY
 echo "wrote data/models/falisse2022.yaml, data/surrogates/falisse2022.yaml, data/predictive3d/*, data/muscle/falisse2022_metabolics.csv"
+
+# PredSim's reference solve's gait cycle (its .mot holds two identical cycles; the first 100
+# rows are one), for the comparison of scripts/predictive3d_reference.sh. Needs a PredSim
+# clone: PREDSIM_REPO=path/to/PredSim scripts/make_predictive3d_data.sh
+if [[ -n "${PREDSIM_REPO:-}" ]]; then
+  ref=Tests/ReferenceResults/Falisse_et_al_2022/Falisse_et_al_2022_paper.mot
+  git -C "$PREDSIM_REPO" show "04a892a:$ref" | python3 -c '
+import sys
+lines = sys.stdin.read().splitlines()
+end = lines.index("endheader")
+out = ["predsim_reference_gait_cycle",
+       "# PredSim reference solve (Tests/ReferenceResults/Falisse_et_al_2022/Falisse_et_al_2022_paper.mot,",
+       "# KULeuvenNeuromechanics/PredSim at commit 04a892a, MIT): its first gait cycle, from right heel strike",
+       "version=1", "nRows=100", "nColumns=124", "inDegrees=yes", "endheader"]
+out.append("\t".join(lines[end + 1].split()))
+out += ["\t".join(l.split()) for l in lines[end + 2:end + 102]]
+print("\n".join(out))' > data/predictive3d/predsim_reference_gait_cycle.mot
+  echo "wrote data/predictive3d/predsim_reference_gait_cycle.mot"
+fi

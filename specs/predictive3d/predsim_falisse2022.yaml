@@ -51,3 +51,6 @@ initial_guess:
   file: ../../data/predictive3d/ik_guess_full_cycle.mot
   cutoff_hz: 6                 # Butterworth 2nd order, forward–backward, over the whole cycle
   fraction: 0.5                # the first half of the cycle's samples for the half cycle
+reference:                     # PredSim's reference solve, its first gait cycle (data/README.md)
+  motion: ../../data/predictive3d/predsim_reference_gait_cycle.mot
+  label: PredSim reference solve

@@ -1,5 +1,7 @@
 #include "core/problems/musculoskeletal/gait_cycle.hpp"
 
+#include <cmath>
+
 #include "core/common/error.hpp"
 
 namespace gaitopt {
@@ -130,6 +132,14 @@ GaitCycle reconstruct_gait_cycle(const BilateralSymmetry& sym, const GaitSamples
     c.cost_of_transport = energy / (c.body_mass * distance);
   }
   return c;
+}
+
+double periodic_at(const std::vector<double>& y, double percent) {
+  const int n = static_cast<int>(y.size());
+  const double pos = percent / 100.0 * n;
+  const int i = static_cast<int>(std::floor(pos));
+  const double w = pos - i;
+  return (1 - w) * y[((i % n) + n) % n] + w * y[(((i + 1) % n) + n) % n];
 }
 
 }  // namespace gaitopt

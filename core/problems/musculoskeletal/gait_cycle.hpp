@@ -73,4 +73,7 @@ struct GaitCycle {
 GaitCycle reconstruct_gait_cycle(const BilateralSymmetry& symmetry, const GaitSamples& half,
                                  double distance, double duration, double body_mass);
 
+/// Linear interpolation of a periodic curve sampled at 100·i/n % (i = 0..n−1) at `percent`.
+double periodic_at(const std::vector<double>& y, double percent);
+
 }  // namespace gaitopt

@@ -23,15 +23,6 @@ std::string strip_side(const std::string& name) {
              : name;
 }
 
-/// Linear interpolation of a periodic curve sampled at 100·i/n % (i = 0..n−1) at `percent`.
-double periodic_at(const std::vector<double>& y, double percent) {
-  const int n = static_cast<int>(y.size());
-  const double pos = percent / 100.0 * n;
-  const int i = static_cast<int>(std::floor(pos));
-  const double w = pos - i;
-  return (1 - w) * y[((i % n) + n) % n] + w * y[(((i + 1) % n) + n) % n];
-}
-
 /// A measured table: columns <name>_mean, <name>_std over gc_point (percent).
 struct Measured {
   MotionTable table;

@@ -144,6 +144,15 @@ void Predictive3dSection::read_problem(MapReader& top) {
   wt.actuator_excitation = w.number("actuator_excitation", wt.actuator_excitation, 0, 1e9);
   w.finish();
   ocp.finish();
+  MapReader reference = top.map("reference");
+  reference_file = reference.path("motion", "");
+  if (!reference_file.empty()) {
+    reference_file = reference.existing_file("motion", "");
+    reference_label = reference.string("label", "reference");
+  } else if (reference.has("label")) {
+    reference.fail("label", "a label without reference.motion; give the motion (.mot of one gait cycle)");
+  }
+  reference.finish();
 }
 
 void Predictive3dSection::read_guess(MapReader& top, const TranscriptionOptions&) {
@@ -202,6 +211,11 @@ void Predictive3dSection::emit_problem(YAML::Emitter& e) const {
     << w.slack << YAML::Key << "actuator_excitation" << YAML::Value << w.actuator_excitation
     << YAML::EndMap;
   e << YAML::EndMap;
+  if (!reference_file.empty()) {
+    e << YAML::Key << "reference" << YAML::Value << YAML::BeginMap << YAML::Key << "motion"
+      << YAML::Value << reference_file << YAML::Key << "label" << YAML::Value << reference_label
+      << YAML::EndMap;
+  }
 }
 
 void Predictive3dSection::emit_guess(YAML::Emitter& e) const {

@@ -1,7 +1,8 @@
 #pragma once
 // The 3D predictive walking problem's sections of a spec (docs/spec.md, docs/formulation.md §6):
 // `model:` (model, surrogates, forward coordinate), `ocp:` (speed, duration, coordinate bounds,
-// passive torques, distances, muscle bounds, metabolics, weights) and `initial_guess:`.
+// passive torques, distances, muscle bounds, metabolics, weights), `reference:` (a gait cycle
+// to compare with) and `initial_guess:`.
 
 #include <string>
 
@@ -22,6 +23,8 @@ class Predictive3dSection : public ProblemSection {
   Predictive3dOptions options;  ///< limits, limit torques and metabolics filled from the files
   std::string guess_file;
   MotionGuessOptions guess_motion;
+  /// `reference:` a gait cycle to compare the solution with (empty: none), and what it is.
+  std::string reference_file, reference_label;
 
   /// The model as the spec names it.
   ModelFile model() const;

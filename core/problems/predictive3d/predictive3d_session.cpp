@@ -14,6 +14,7 @@
 #include "core/problems/musculoskeletal/gait_report.hpp"
 #include "core/problems/musculoskeletal/musculoskeletal_files.hpp"
 #include "core/problems/musculoskeletal/half_cycle_guess.hpp"
+#include "core/problems/predictive3d/predictive3d_files.hpp"
 #include "core/problems/predictive3d/predictive3d_problem.hpp"
 #include "core/problems/predictive3d/predictive3d_section.hpp"
 #include "core/problems/predictive3d/predictive3d_type.hpp"
@@ -190,10 +191,50 @@ class Predictive3dSession : public ProblemSession {
     row("slack controls", terms.slack);
     row("actuator excitations", terms.actuator_excitation);
     gait += fmt::format("| total | {:.8g} | |\n", total);
+    std::unique_ptr<ReferenceCycle> reference;
+    if (!section_.reference_file.empty()) {
+      reference = std::make_unique<ReferenceCycle>(
+          read_reference_cycle(section_.reference_file, section_.reference_label, problem_));
+    }
+    const std::vector<GaitCurve> curves = predictive3d_curves(problem_, cycle, reference.get());
+    CurvePlotLayout layout;
+    layout.against = reference ? reference->label + " (dashed)" : "nothing";
+    layout.sheets = {{"kinematics", {.title = "coordinates"}},
+                     {"grf", {.title = "ground reactions"}},
+                     {"activations", {.title = "activations (right leg, trunk)", .y_label = "activation (0–1)",
+                                      .y_from_zero = true}}};
+    for (const auto& f : write_gait_plots(dir, curves, record.notes, layout)) record.files.push_back(f);
+    double angle_r2 = 0, angle_rmse = 0;
+    int angles = 0;
+    for (const GaitCurve& c : curves) {
+      if (c.has_measurement() && c.unit == "deg") {
+        angle_r2 += c.r2;
+        angle_rmse += c.rmse;
+        ++angles;
+      }
+    }
+    if (reference) {
+      gait += fmt::format("## Against {} ({})\n\n", reference->label, reference->file);
+      gait += gait_curves_table(curves);
+      if (angles > 0) {
+        gait += fmt::format("\nJoint angles: mean R² {:.3f}, mean RMSE {:.2f}° over {} coordinates; R² = max(0, 1 − "
+                            "Σ(y − f)²/Σ(y − ȳ)²) with y the reference on its grid (docs/formulation.md §4.2).\n",
+                            angle_r2 / angles, angle_rmse / angles, angles);
+      }
+    }
     record.sections.push_back(gait);
 
     nlohmann::ordered_json& j = record.results;
     add_gait_metrics(cycle, mesh.final_time, distance, j);
+    if (reference && angles > 0) {
+      j["reference_angle_r2_mean"] = angle_r2 / angles;
+      j["reference_angle_rmse_deg_mean"] = angle_rmse / angles;
+    }
+    nlohmann::ordered_json fits = nlohmann::ordered_json::object();
+    for (const GaitCurve& c : curves) {
+      if (c.has_measurement()) fits[c.id] = {{"r2", c.r2}, {"rmse", c.rmse}, {"unit", c.unit}};
+    }
+    j["curves"] = fits;
     j["objective_terms"] = {{"metabolic", terms.metabolic}, {"activation", terms.activation},
                             {"acceleration", terms.acceleration}, {"limit_torque", terms.limit_torque},
                             {"slack", terms.slack}, {"actuator_excitation", terms.actuator_excitation}};
