@@ -75,6 +75,8 @@ gaitopt_test(predictive2d_cli_test app/predictive2d_cli_test.cpp)
 add_dependencies(predictive2d_cli_test gaitopt)
 gaitopt_test(tracking3d_cli_test app/tracking3d_cli_test.cpp)
 add_dependencies(tracking3d_cli_test gaitopt)
+gaitopt_test(predictive3d_cli_test app/predictive3d_cli_test.cpp)
+add_dependencies(predictive3d_cli_test gaitopt)
 gaitopt_test(own_model_cli_test app/own_model_cli_test.cpp)
 add_dependencies(own_model_cli_test gaitopt)
 

@@ -12,6 +12,7 @@
 #include "core/ocp/radau_transcription.hpp"
 #include "core/io/surrogate_file.hpp"
 #include "core/problems/musculoskeletal/gait_cycle.hpp"
+#include "core/problems/musculoskeletal/musculoskeletal_dynamics.hpp"
 #include "core/problems/predictive3d/predictive3d_problem.hpp"
 #include "core/problems/predictive3d/predictive3d_section.hpp"
 #include "core/run/spec.hpp"
@@ -114,6 +115,58 @@ TEST(Predictive3d, DistanceConstraintsAreTheSquaredGroundPlaneDistancesOfBodyOri
     EXPECT_DOUBLE_EQ(d.point_path_bounds.lower[first + i], b.min * b.min);
     EXPECT_DOUBLE_EQ(d.point_path_bounds.upper[first + i], 4.0);
   }
+}
+
+TEST(Predictive3d, ObjectiveTermsAreTheWeightedMeansOfFormulation6_13) {
+  // At one collocation point, every term recomputed by hand from the inputs: the 23 coordinates
+  // without an actuator in the acceleration term, the 8 arm accelerations with the slack
+  // controls, the 17 limit torques, the energy rates per kilogram of the 62 kg model.
+  const Spec spec = load_spec(predsim_spec());
+  const Predictive3dSection& section = spec.section<Predictive3dSection>();
+  const ModelFile model = section.model();
+  const Predictive3dProblem p(model, read_surrogates_yaml(section.surrogate_file, model.model, model.muscles),
+                              section.options);
+  const OcpDescription& d = p.description();
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(0.2, 0.8);
+  std::vector<double> x(d.nx), u(d.nu), c(d.n_point_path);
+  for (int i = 0; i < d.nx; ++i) x[i] = d.x_bounds.lower[i] + unit(rng) * (d.x_bounds.upper[i] - d.x_bounds.lower[i]);
+  for (int i = 0; i < d.nu; ++i) u[i] = d.u_bounds.lower[i] + unit(rng) * (d.u_bounds.upper[i] - d.u_bounds.lower[i]);
+  const Predictive3dPoint<double> point = p.evaluate_point(x.data(), u.data(), c.data());
+  ASSERT_EQ(p.n_actuator(), 8);
+  ASSERT_EQ(p.n_limit_torques(), 17);
+  double qdd = 0, arm_qdd = 0, limit = 0, e = 0, a2 = 0, adot = 0, ftdot = 0, energy = 0;
+  for (int k = 0; k < p.n_dof(); ++k) {
+    const double scaled = u[p.u_qddot(k)] / d.u_scale[p.u_qddot(k)];
+    (p.dof_role(k) == Predictive3dProblem::DofRole::kActuated ? arm_qdd : qdd) += scaled * scaled;
+    const std::string& name = model.model.coordinates[p.dynamics_model().dofs()[k]].name;
+    const auto it = section.options.limit_torques.find(name);
+    if (it != section.options.limit_torques.end()) {
+      const PassiveJointTorque& t = it->second;
+      const double q = x[p.x_q(k)];
+      const double tau = t.k1 * std::exp(t.k2 * (q - t.theta_up)) + t.k3 * std::exp(t.k4 * (q - t.theta_low));
+      limit += tau * tau;
+    }
+  }
+  for (int j = 0; j < 8; ++j) e += u[p.u_excitation(j)] * u[p.u_excitation(j)];
+  for (int m = 0; m < 92; ++m) {
+    a2 += x[p.x_activation(m)] * x[p.x_activation(m)];
+    adot += std::pow(u[p.u_activation_rate(m)] / 100, 2);
+    ftdot += std::pow(u[p.u_tendon_force_rate(m)] / 100, 2);
+    const MuscleParameters& mp = model.muscles[m].parameters;
+    const double mass = mp.max_isometric_force * mp.optimal_fiber_length * 1059.7 /
+                        (section.options.metabolics[m].specific_tension_mpa * 1e6);
+    const double rate = muscle_energy_rate(mp, point.details.hill[m], x[p.x_activation(m)], mass,
+                                           section.options.metabolics[m].slow_twitch_fraction).total;
+    energy += rate * rate;
+  }
+  EXPECT_NEAR(model.model.total_mass(), 62.0, 0.01);
+  EXPECT_NEAR(point.acceleration, 50000 * qdd / 23, 1e-9 * point.acceleration);
+  EXPECT_NEAR(point.limit_torque, 1000 * limit / 17, 1e-9 * point.limit_torque);
+  EXPECT_NEAR(point.actuator_excitation, 1e6 * e / 8, 1e-9 * point.actuator_excitation);
+  EXPECT_NEAR(point.activation, 2000 * a2 / 92, 1e-12 * point.activation);
+  EXPECT_NEAR(point.slack, 0.001 * ((adot + ftdot) / 92 + arm_qdd / 8), 1e-12);
+  EXPECT_NEAR(point.metabolic, 500 / model.model.total_mass() * energy / 92, 1e-9 * point.metabolic);
 }
 
 TEST(Predictive3d, TranscriptionDerivativesMatchDifferences) {
