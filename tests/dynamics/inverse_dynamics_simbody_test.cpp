@@ -382,5 +382,63 @@ TEST(InverseDynamicsVsSimbody, ImportedOpenSimModels) {
   }
 }
 
+// The 3D predictive problem's distance constraints read body origins from body_poses, and its
+// symmetry map swaps _r/_l coordinates and negates pelvis_list, pelvis_rotation, pelvis_tz,
+// lumbar_bending and lumbar_rotation (tests/problems/predictive3d_test.cpp). In Simbody, on the
+// Falisse et al. 2022 model: the origins are Simbody's, and that map puts every body at the
+// mirror image (z → −z) of its twin.
+TEST(InverseDynamicsVsSimbody, Falisse2022BodyOriginsAndTheirMirrorImage) {
+  const std::string path = shared_models() + "/Falisse_et_al_2022.osim";
+  if (!std::filesystem::exists(path)) {
+    const char* ci = std::getenv("CI");
+    if (ci && std::string(ci) == "true") FAIL() << "shared data missing: " << path;
+    GTEST_SKIP() << "shared model not found: " << path;
+  }
+  const MultibodyModel m = import_osim(path).model;
+  testing::SimbodyOracle oracle(m);
+  const std::vector<int> dofs = m.dofs();
+  const int n = static_cast<int>(dofs.size());
+  auto twin_name = [](const std::string& s) {
+    if (s.size() > 2 && s.compare(s.size() - 2, 2, "_r") == 0) return s.substr(0, s.size() - 2) + "_l";
+    if (s.size() > 2 && s.compare(s.size() - 2, 2, "_l") == 0) return s.substr(0, s.size() - 2) + "_r";
+    return s;
+  };
+  const std::vector<std::string> negated{"pelvis_list", "pelvis_rotation", "pelvis_tz", "lumbar_bending",
+                                         "lumbar_rotation"};
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-0.4, 0.4);
+  for (int trial = 0; trial < 5; ++trial) {
+    std::vector<double> q(n), mirrored(n), zero(n, 0.0);
+    for (double& v : q) v = u(rng);
+    for (int k = 0; k < n; ++k) {
+      const std::string& name = m.coordinates[dofs[k]].name;
+      int t = -1;
+      for (int j = 0; j < n; ++j) {
+        if (m.coordinates[dofs[j]].name == twin_name(name)) t = j;
+      }
+      ASSERT_GE(t, 0) << name;
+      const bool flips = std::find(negated.begin(), negated.end(), name) != negated.end();
+      mirrored[t] = flips ? -q[k] : q[k];
+    }
+    std::vector<double> all(m.coordinates.size(), 0.0);
+    for (int k = 0; k < n; ++k) all[dofs[k]] = q[k];
+    std::vector<Mat3<double>> R;
+    std::vector<Vec3<double>> p;
+    body_poses(m, all, R, p);
+    const SimTK::State s = oracle.state(q, zero);
+    const SimTK::State sm = oracle.state(mirrored, zero);
+    for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+      const SimTK::Vec3 origin = oracle.mobilized_body(static_cast<int>(b)).getBodyOriginLocation(s);
+      for (int a = 0; a < 3; ++a) EXPECT_NEAR(p[b][a], origin[a], 1e-12) << m.bodies[b].name;
+      const int t = m.body_index(twin_name(m.bodies[b].name));
+      ASSERT_GE(t, 0) << m.bodies[b].name;
+      const SimTK::Vec3 image = oracle.mobilized_body(t).getBodyOriginLocation(sm);
+      EXPECT_NEAR(image[0], origin[0], 1e-12) << m.bodies[b].name;
+      EXPECT_NEAR(image[1], origin[1], 1e-12) << m.bodies[b].name;
+      EXPECT_NEAR(image[2], -origin[2], 1e-12) << m.bodies[b].name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gaitopt

@@ -72,9 +72,13 @@ TEST(Predictive3d, TheSymmetryMapIsTheModelsMirrorImage) {
   std::vector<Vec3<double>> pos, pos_m;
   body_poses(mb, q, R, pos);
   body_poses(mb, mirrored, Rm, pos_m);
-  int negated = 0;
-  for (int k = 0; k < p.n_dof(); ++k) negated += p.mirror_sign(k) < 0;
-  EXPECT_EQ(negated, 5);  // pelvis_list, pelvis_rotation, pelvis_tz, lumbar_bending, lumbar_rotation
+  std::vector<std::string> negated;
+  for (int k = 0; k < p.n_dof(); ++k) {
+    if (p.mirror_sign(k) < 0) negated.push_back(mb.coordinates[dofs[k]].name);
+  }
+  // The map tests/dynamics/inverse_dynamics_simbody_test.cpp checks against Simbody's mirror.
+  EXPECT_EQ(negated, (std::vector<std::string>{"pelvis_list", "pelvis_rotation", "pelvis_tz",
+                                               "lumbar_bending", "lumbar_rotation"}));
   for (std::size_t b = 0; b < mb.bodies.size(); ++b) {
     std::string twin = side_twin(mb.bodies[b].name);
     const int t = mb.body_index(twin);
