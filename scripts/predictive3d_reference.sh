@@ -18,7 +18,7 @@ spec=specs/predictive3d/predsim_falisse2022.yaml
 if [ "${REPORT_ONLY:-0}" != 1 ]; then
   mkdir -p "$out"
   # Every derivative backend against the interpreter on the problem's kernels (3 intervals).
-  "$bin" check-derivatives "$spec" --set transcription.intervals=3 --points 1 \
+  "$bin" check-derivatives "$spec" --set transcription.intervals=3 --points 1 --set codegen.compiler=libtcc \
     > "$out.check-derivatives.txt" 2>&1 || echo "check-derivatives failed: $out.check-derivatives.txt" >&2
   tail -n 20 "$out.check-derivatives.txt"
   "$bin" solve "$spec" --overwrite -o "$out" "$@" || true

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 
@@ -58,6 +59,14 @@ inline CliRun gaitopt_with_test_hooks(const std::string& args, const std::string
 inline nlohmann::json metrics(const std::string& dir) {
   std::ifstream in(std::filesystem::path(dir) / "metrics.json");
   return in ? nlohmann::json::parse(in) : nlohmann::json{};
+}
+
+/// The whole text of a file ("" when it cannot be read).
+inline std::string file_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace gaitopt::testing

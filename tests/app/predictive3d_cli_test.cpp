@@ -11,7 +11,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -26,13 +25,6 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(Predictive3dCli, CoarseHalfCycleWalksAtTheSpeedWithBothFeetStriking) {
   const std::string out = (fs::temp_directory_path() / "gaitopt_predictive3d_cli" / "walk10").string();
   fs::remove_all(out);
@@ -41,7 +33,7 @@ TEST(Predictive3dCli, CoarseHalfCycleWalksAtTheSpeedWithBothFeetStriking) {
       "solve " + testing::source_dir() + "/specs/predictive3d/predsim_falisse2022.yaml -o " + out +
       " -q --set transcription.intervals=10" + compiler);
   ASSERT_EQ(r.code, 0) << r.output;
-  const auto m = nlohmann::json::parse(read_file(fs::path(out) / "metrics.json"));
+  const auto m = nlohmann::json::parse(testing::file_text(fs::path(out) / "metrics.json"));
   EXPECT_EQ(m["solver"]["status"], "Solve_Succeeded");
   // 254 initial states + N·(100 interval controls + 3·123 per-point controls + 4·254 states)
   // + the duration; the collocation-point constraints 3·(31 + 92) and 3·(2·92 + 5) per interval.
@@ -80,13 +72,13 @@ TEST(Predictive3dCli, CoarseHalfCycleWalksAtTheSpeedWithBothFeetStriking) {
     EXPECT_LT(lo, 20.0) << column;
     EXPECT_GT(hi, 62 * 9.81 * 0.9) << column;
   }
-  const std::string motion = read_file(fs::path(out) / "motion.mot");
+  const std::string motion = testing::file_text(fs::path(out) / "motion.mot");
   EXPECT_THAT(motion, HasSubstr("inDegrees=yes"));
   EXPECT_THAT(motion, HasSubstr("nRows=20"));
   for (const char* c : {"pelvis_list", "mtp_angle_l", "lumbar_rotation", "elbow_flex_r"}) {
     EXPECT_THAT(motion, HasSubstr(c));
   }
-  const std::string summary = read_file(fs::path(out) / "summary.md");
+  const std::string summary = testing::file_text(fs::path(out) / "summary.md");
   EXPECT_THAT(summary, HasSubstr("## Objective terms"));
   EXPECT_THAT(summary, HasSubstr("## Against PredSim reference solve"));
 }
