@@ -29,17 +29,28 @@ TEST(Predictive3dCli, CoarseHalfCycleWalksAtTheSpeedWithBothFeetStriking) {
   const std::string out = (fs::temp_directory_path() / "gaitopt_predictive3d_cli" / "walk10").string();
   fs::remove_all(out);
   const std::string compiler = ad::libtcc_available() ? " --set codegen.compiler=libtcc" : "";
+#if defined(__SANITIZE_ADDRESS__)
+  // Under the sanitizers the whole solve (336 iterations, 3 minutes in the release build)
+  // would outgrow the suite; 20 iterations run every part of the pipeline and the report.
+  const std::string iterations = " --set solver.max_iter=20";
+  const bool whole_solve = false;
+#else
+  const std::string iterations;
+  const bool whole_solve = true;
+#endif
   const testing::CliRun r = testing::gaitopt(
       "solve " + testing::source_dir() + "/specs/predictive3d/predsim_falisse2022.yaml -o " + out +
-      " -q --set transcription.intervals=10" + compiler);
-  ASSERT_EQ(r.code, 0) << r.output;
+      " -q --set transcription.intervals=10" + compiler + iterations);
+  ASSERT_EQ(r.code, whole_solve ? 0 : 1) << r.output;
   const auto m = nlohmann::json::parse(testing::file_text(fs::path(out) / "metrics.json"));
-  EXPECT_EQ(m["solver"]["status"], "Solve_Succeeded");
   // 254 initial states + N·(100 interval controls + 3·123 per-point controls + 4·254 states)
   // + the duration; the collocation-point constraints 3·(31 + 92) and 3·(2·92 + 5) per interval.
   EXPECT_EQ(m["problem"]["variables"], 254 + 10 * 1485 + 1);
   EXPECT_EQ(m["problem"]["equality_constraints"], 10 * (3 * 254 + 3 * 123 + 254) + 254);
   EXPECT_EQ(m["problem"]["inequality_constraints"], 10 * 3 * 189);
+  EXPECT_THAT(testing::file_text(fs::path(out) / "summary.md"), HasSubstr("## Objective terms"));
+  if (!whole_solve) return;
+  EXPECT_EQ(m["solver"]["status"], "Solve_Succeeded");
 
   const auto& res = m["results"];
   EXPECT_NEAR(res["speed_m_per_s"].get<double>(), 1.33, 1e-6);
