@@ -42,6 +42,14 @@ solver:
   ipopt:
     constr_viol_tol: 1e-6      # PredSim: constr_viol_tol_ipopt = 6
     limited_memory_max_history: 10   # gaitopt's choice from the 3D tracking solve (PredSim: 6)
+    # gaitopt's: IPOPT 3.11.9's adaptive barrier stalls at this optimum (μ at its floor, the
+    # dual infeasibility stuck at 1e-2…10 after iteration ~900, docs/measurements/
+    # 2026-12-24-predictive3d.md), so the solve also ends at the acceptable level: 15
+    # iterations in a row with the scaled error below 1e-2 and the violation below 1e-3
+    # (777 iterations, objective 339.763; PredSim's log: 895 to 339.988 under IPOPT 3.14).
+    acceptable_tol: 1e-2
+    acceptable_iter: 15
+    acceptable_constr_viol_tol: 1e-3
 initial_guess:
   file: ../../data/predictive3d/ik_guess_full_cycle.mot
   cutoff_hz: 6                 # Butterworth 2nd order, forward–backward, over the whole cycle

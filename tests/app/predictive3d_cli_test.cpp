@@ -50,7 +50,9 @@ TEST(Predictive3dCli, CoarseHalfCycleWalksAtTheSpeedWithBothFeetStriking) {
   EXPECT_EQ(m["problem"]["inequality_constraints"], 10 * 3 * 189);
   EXPECT_THAT(testing::file_text(fs::path(out) / "summary.md"), HasSubstr("## Objective terms"));
   if (!whole_solve) return;
-  EXPECT_EQ(m["solver"]["status"], "Solve_Succeeded");
+  // The spec ends the solve at IPOPT's acceptable level too (see its solver options).
+  EXPECT_THAT(m["solver"]["status"].get<std::string>(),
+              ::testing::AnyOf("Solve_Succeeded", "Solved_To_Acceptable_Level"));
 
   const auto& res = m["results"];
   EXPECT_NEAR(res["speed_m_per_s"].get<double>(), 1.33, 1e-6);
