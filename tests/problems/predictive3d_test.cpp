@@ -25,6 +25,15 @@ namespace {
 
 std::string predsim_spec() { return testing::source_dir() + "/specs/predictive3d/predsim_falisse2022.yaml"; }
 
+/// The problem of the reference spec, built directly (the session keeps its problem to itself).
+struct PredSimProblem {
+  Spec spec = load_spec(predsim_spec());
+  ModelFile model = section().model();
+  Predictive3dProblem problem{model, read_surrogates_yaml(section().surrogate_file, model.model, model.muscles),
+                              section().options};
+  const Predictive3dSection& section() const { return spec.section<Predictive3dSection>(); }
+};
+
 TEST(Predictive3d, PredSimReferenceSizesAtFiftyIntervals) {
   // §6.16: 74 505 declared variables (74 504 after IPOPT removes pelvis_tx at t = 0),
   // 69 504 equalities, 28 350 inequalities.
@@ -56,11 +65,9 @@ TEST(Predictive3d, TheSymmetryMapIsTheModelsMirrorImage) {
   // Mirroring a pose by the map the problem derives from the joint axes (twins swapped, the
   // pelvis's list, rotation and lateral position and the trunk's bending and rotation negated)
   // must put every body where the mirror image (z → −z) of its twin was.
-  const Spec spec = load_spec(predsim_spec());
-  const Predictive3dSection& section = spec.section<Predictive3dSection>();
-  const ModelFile model = section.model();
-  const Predictive3dProblem p(model, read_surrogates_yaml(section.surrogate_file, model.model, model.muscles),
-                              section.options);
+  const PredSimProblem r;
+  const ModelFile& model = r.model;
+  const Predictive3dProblem& p = r.problem;
   const MultibodyModel& mb = model.model;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> angle(-0.4, 0.4);
@@ -90,11 +97,10 @@ TEST(Predictive3d, TheSymmetryMapIsTheModelsMirrorImage) {
 }
 
 TEST(Predictive3d, DistanceConstraintsAreTheSquaredGroundPlaneDistancesOfBodyOrigins) {
-  const Spec spec = load_spec(predsim_spec());
-  const Predictive3dSection& section = spec.section<Predictive3dSection>();
-  const ModelFile model = section.model();
-  const Predictive3dProblem p(model, read_surrogates_yaml(section.surrogate_file, model.model, model.muscles),
-                              section.options);
+  const PredSimProblem r;
+  const Predictive3dSection& section = r.section();
+  const ModelFile& model = r.model;
+  const Predictive3dProblem& p = r.problem;
   const OcpDescription& d = p.description();
   ASSERT_EQ(section.options.distances.size(), 5u);
   std::mt19937 rng(11);
@@ -125,11 +131,10 @@ TEST(Predictive3d, ObjectiveTermsAreTheWeightedMeansOfFormulation6_13) {
   // At one collocation point, every term recomputed by hand from the inputs: the 23 coordinates
   // without an actuator in the acceleration term, the 8 arm accelerations with the slack
   // controls, the 17 limit torques, the energy rates per kilogram of the 62 kg model.
-  const Spec spec = load_spec(predsim_spec());
-  const Predictive3dSection& section = spec.section<Predictive3dSection>();
-  const ModelFile model = section.model();
-  const Predictive3dProblem p(model, read_surrogates_yaml(section.surrogate_file, model.model, model.muscles),
-                              section.options);
+  const PredSimProblem r;
+  const Predictive3dSection& section = r.section();
+  const ModelFile& model = r.model;
+  const Predictive3dProblem& p = r.problem;
   const OcpDescription& d = p.description();
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> unit(0.2, 0.8);
