@@ -102,26 +102,34 @@ class ImplicitTransfer : public MinimumTimeTransfer {
   }
 };
 
+/// A straight-line start: x from 0 to 1 at speed 0.25 on the 4N + 1 points, controls 0, g = 0.75.
+OcpGuess straight_guess(int N, int controls) {
+  OcpGuess guess;
+  for (int p = 0; p <= 4 * N; ++p) guess.states.push_back({static_cast<double>(p) / (4 * N), 0.25});
+  guess.controls.assign(N, std::vector<double>(controls, 0.0));
+  guess.parameters = {0.75};
+  return guess;
+}
+
+/// IPOPT with finite differences to tol 1e-9.
+SolveResult solve_tightly(const Nlp& nlp) {
+  FiniteDifferenceBackend backend;
+  NlpEvaluator evaluator(nlp, backend);
+  SolverOptions options;
+  options.tol = 1e-9;
+  return solve_with_ipopt(evaluator, options, "", {});
+}
+
 TEST(FreeFinalTime, MinimumTimeTransferReachesTheClosedForm) {
   const int N = 10;
   const MinimumTimeTransfer problem;
-  OcpGuess guess;
-  for (int p = 0; p <= 4 * N; ++p) {
-    const double s = static_cast<double>(p) / (4 * N);
-    guess.states.push_back({s, 0.25});
-  }
-  guess.controls.assign(N, {0.0});
-  guess.parameters = {0.75};
+  const OcpGuess guess = straight_guess(N, 1);
   const Nlp nlp = transcribe_radau(problem, N, guess);
   EXPECT_EQ(nlp.n_variables(), 2 + N * (1 + 8) + 1 + 1);
   EXPECT_EQ(nlp.n_inequality_constraints(), N);
   EXPECT_EQ(nlp.n_equality_constraints(), 4 + N * 8);
 
-  FiniteDifferenceBackend backend;
-  NlpEvaluator evaluator(nlp, backend);
-  SolverOptions options;
-  options.tol = 1e-9;
-  const SolveResult r = solve_with_ipopt(evaluator, options, "", {});
+  const SolveResult r = solve_tightly(nlp);
   ASSERT_TRUE(r.success) << r.status;
   EXPECT_NEAR(r.objective, 2.5, 1e-6);
 
@@ -143,14 +151,8 @@ TEST(FreeFinalTime, MinimumTimeTransferReachesTheClosedForm) {
 TEST(FreeFinalTime, PerPointControlsWithCollocationPointConstraintsReachTheSameOptimum) {
   const int N = 10;
   const ImplicitTransfer problem;
-  OcpGuess guess;
-  for (int p = 0; p <= 4 * N; ++p) {
-    const double s = static_cast<double>(p) / (4 * N);
-    guess.states.push_back({s, 0.25});
-  }
-  guess.controls.assign(N, {0.0, 0.0});
+  OcpGuess guess = straight_guess(N, 2);
   for (int r = 0; r < 3 * N; ++r) guess.point_controls.push_back({0.01 * r});
-  guess.parameters = {0.75};
   const Nlp nlp = transcribe_radau(problem, N, guess);
   // Per interval: u, three w, three collocation states and the next mesh state.
   EXPECT_EQ(nlp.n_variables(), 2 + N * (1 + 3 + 8) + 1 + 1);
@@ -160,11 +162,7 @@ TEST(FreeFinalTime, PerPointControlsWithCollocationPointConstraintsReachTheSameO
   const RadauLayout layout(problem.description(), N);
   EXPECT_DOUBLE_EQ(nlp.x_start()[layout.point_control(4, 3)], 0.01 * 14 / 2.0);
 
-  FiniteDifferenceBackend backend;
-  NlpEvaluator evaluator(nlp, backend);
-  SolverOptions options;
-  options.tol = 1e-9;
-  const SolveResult r = solve_with_ipopt(evaluator, options, "", {});
+  const SolveResult r = solve_tightly(nlp);
   ASSERT_TRUE(r.success) << r.status;
   EXPECT_NEAR(r.objective, 2.5, 1e-6);
 

@@ -1,10 +1,9 @@
 #include "core/problems/predictive2d/predictive2d_guess.hpp"
 
-#include "core/problems/musculoskeletal/half_cycle_guess.hpp"
-
 #include <cmath>
 
 #include "core/common/error.hpp"
+#include "core/problems/musculoskeletal/half_cycle_guess.hpp"
 
 namespace gaitopt {
 namespace {

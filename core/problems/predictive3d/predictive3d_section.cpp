@@ -145,8 +145,7 @@ void Predictive3dSection::read_problem(MapReader& top) {
   w.finish();
   ocp.finish();
   MapReader reference = top.map("reference");
-  reference_file = reference.path("motion", "");
-  if (!reference_file.empty()) {
+  if (reference.has("motion")) {
     reference_file = reference.existing_file("motion", "");
     reference_label = reference.string("label", "reference");
   } else if (reference.has("label")) {
